@@ -1,0 +1,486 @@
+"""Brown, Scott & Loeb 1996 Hill-type muscles, compiled (the body half of the kernel ABI).
+
+Two Numba functions are called by the generated kernel's ``coupled_step`` once per
+physics step (see docs/internals.md, "The kernel ABI", and docs/body.md):
+
+    body_sense(q, dq, contact, grf, B, BI, BS, sig)
+        geometry -> MTU length and speed of every muscle, moment arms, soft joint-limit
+        torques; writes the bound sensory signals (value and rate) into ``sig``.
+    body_actuate(X, B, BI, BS, tau, dt)
+        motor-neuron outputs (read from ``X``) -> activation (first order) ->
+        Brown-Scott-Loeb force (optionally through a series-elastic tendon solved
+        implicitly) -> joint torques ``tau``.
+
+Everything a muscle needs is packed by :mod:`npgdsl.body.bind` into three flat arrays:
+
+    B   float64  body constants (muscle parameters, moment-arm model, soft limits)
+    BI  int64    body indices (counts, offsets, dof indices, X and sig indices)
+    BS  float64  body state (activation, fibre length, last force, moment arms, ...)
+
+The layout constants below are the single definition of that packing; ``bind.py``
+imports them. Pure-numpy reference curves (``fl_ref``, ``fv_ref``, ``pe1_ref``,
+``pe2_ref``, ``se_ref``) are written independently of the compiled ones and are
+what the tests compare against.
+
+Conventions (docs/body.md): lengths in m inside the kernel, normalised fibre length
+x = L_fibre / L0, normalised fibre velocity v = dL_fibre/dt / L0 (L0/s, negative when
+shortening); moment arm r_j = -dL_MTU/dtheta_j, so a muscle pulling with force F
+produces the torque F * r_j on dof j.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+# --------------------------------------------------------------------------
+# Layout of BI (int64)
+# --------------------------------------------------------------------------
+# header
+H_NM = 0  # number of muscles
+H_NS = 1  # number of (muscle, joint) spans
+H_NK = 2  # number of bound signals
+H_NF = 3  # number of feet
+H_ND = 4  # number of dofs of the skeleton
+H_NL = 5  # number of soft-limited dofs
+H_NG = 6  # number of constant generalised forces (support push)
+H_OMI = 7  # BI offset of the muscle int table
+H_OSI = 8  # BI offset of the span int table
+H_OKI = 9  # BI offset of the signal table
+H_OLI = 10  # BI offset of the soft-limit dof table
+H_OGI = 11  # BI offset of the generalised-force dof table
+H_OMF = 12  # B offset of the muscle float table
+H_OSF = 13  # B offset of the span float table
+H_OLF = 14  # B offset of the soft-limit float table
+H_OGF = 15  # B offset of the generalised-force float table
+H_OMS = 16  # BS offset of the muscle state table
+H_OSS = 17  # BS offset of the span state table (moment arms)
+H_OJS = 18  # BS offset of the per-dof torque scratch (soft limits)
+H_SIZE = 20
+
+# muscle int table, stride MI
+MI_TENDON = 0  # 1: series-elastic tendon, fibre length is a state
+MI_XIDX = 1  # index into X of the motor-neuron output, -1: no actuator (excitation 0)
+MI_SPAN0 = 2  # first span of this muscle
+MI_NSPAN = 3  # number of spans
+MI = 4
+
+# muscle float table, stride MF
+MF_FMAX = 0  # maximal isometric force F0 (N)
+MF_L0 = 1  # optimal ("natural") fibre length (m)
+MF_LREF = 2  # MTU length at the reference posture (m)
+MF_LT0 = 3  # tendon length at F0 (m); 0 without tendon
+MF_TACT = 4  # activation time constant, rising (s)
+MF_TDEACT = 5  # activation time constant, falling (s)
+MF_LMAX = 6  # Lmax / L0 for PE1
+MF_BETA = 7
+MF_OMEGA = 8
+MF_RHO = 9
+MF_VMAX = 10
+MF_CV0 = 11
+MF_CV1 = 12
+MF_AV0 = 13
+MF_AV1 = 14
+MF_AV2 = 15
+MF_BV = 16
+MF_C1 = 17
+MF_K1 = 18
+MF_LR1 = 19
+MF_ETA = 20
+MF_C2 = 21
+MF_K2 = 22
+MF_LR2 = 23
+MF_CT = 24
+MF_KT = 25
+MF_LRT = 26
+MF_ACT0 = 27  # initial activation (used by bind to fill BS)
+MF = 28
+
+# span int table, stride SI
+SI_TYPE = 0  # 0: constant arm, 1: triangle (attachment geometry)
+SI_DOF = 1  # dof index in q / tau
+SI_MUSCLE = 2
+SI = 3
+
+# span float table, stride SF
+SF_R = 0  # constant arm r (m), signed: r = -dL/dtheta
+SF_THREF = 1  # reference angle (rad)
+SF_A = 2  # triangle: distance joint-origin (m)
+SF_B = 3  # triangle: distance joint-insertion (m)
+SF_GREF = 4  # triangle: angle at the joint at the reference posture (rad)
+SF_SIGN = 5  # triangle: +1 if the muscle shortens as theta grows
+SF = 6
+
+# signal table, stride KI
+KI_SLOT = 0  # signal index k (sig[2k], sig[2k+1])
+KI_QTY = 1  # 0 length, 1 velocity, 2 force, 3 contact, 4 grf
+KI_SUBJ = 2  # muscle index or foot index
+KI = 3
+Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF = 0, 1, 2, 3, 4
+
+# soft-limit table: LI (dof), LF (lower onset, upper onset, k, w, max torque)
+LI = 1
+LF_LO, LF_HI, LF_K, LF_W, LF_TMAX = 0, 1, 2, 3, 4
+LF = 5
+
+# generalised forces: GI (dof), GF (value)
+GI = 1
+GF = 1
+
+# muscle state, stride MS
+MS_ACT = 0  # activation
+MS_X = 1  # normalised fibre length
+MS_V = 2  # normalised fibre velocity (L0/s)
+MS_F = 3  # last applied MTU force (N)
+MS_FPREV = 4  # the force before that (N)
+MS_LMTU = 5  # MTU length (m), from geometry
+MS_VMTU = 6  # MTU speed (m/s), from geometry
+MS_DT = 7  # dt of the last actuate (s); 0 before the first
+MS_XPREV = 8  # fibre length at the previous step (tendon muscles)
+MS_VPREV = 9  # the fibre velocity before the last update (for the velocity rate)
+MS = 10
+
+
+# --------------------------------------------------------------------------
+# Muscle curves (compiled). p is the muscle float row.
+# --------------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def _fl(x, beta, omega, rho):
+    if x <= 0.0:
+        return 0.0
+    return math.exp(-(abs((x**beta - 1.0) / omega) ** rho))
+
+
+@njit(cache=True, inline="always")
+def _fv(x, v, vmax, cv0, cv1, av0, av1, av2, bv):
+    if v <= 0.0:  # shortening
+        if v <= vmax:
+            return 0.0
+        den = vmax + (cv0 + cv1 * x) * v
+        if den >= 0.0:  # past the pole of the fast-twitch branch at short lengths
+            return 0.0
+        f = (vmax - v) / den
+        if f < 0.0:
+            return 0.0
+        if f > 1.0:
+            return 1.0
+        return f
+    # lengthening
+    return (bv - (av0 + av1 * x + av2 * x * x) * v) / (bv + v)
+
+
+@njit(cache=True, inline="always")
+def _pe1(x, v, lmax, c1, k1, lr1, eta):
+    z = (x / lmax - lr1) / k1
+    if z > 30.0:
+        sp = z
+    else:
+        sp = math.log(math.exp(z) + 1.0)
+    return c1 * k1 * sp + eta * v
+
+
+@njit(cache=True, inline="always")
+def _pe2(x, c2, k2, lr2):
+    f = c2 * (math.exp(k2 * (x - lr2)) - 1.0)
+    if f > 0.0:
+        return 0.0
+    return f
+
+
+@njit(cache=True, inline="always")
+def _se(xt, ct, kt, lrt):
+    z = (xt - lrt) / kt
+    if z > 30.0:
+        return ct * kt * z
+    return ct * kt * math.log(math.exp(z) + 1.0)
+
+
+@njit(cache=True, inline="always")
+def _fibre_force(a, x, v, B, o):
+    """Normalised fibre force (active + passive), F / F0."""
+    fl = _fl(x, B[o + MF_BETA], B[o + MF_OMEGA], B[o + MF_RHO])
+    fv = _fv(x, v, B[o + MF_VMAX], B[o + MF_CV0], B[o + MF_CV1], B[o + MF_AV0],
+             B[o + MF_AV1], B[o + MF_AV2], B[o + MF_BV])
+    act = a * (fl * fv + _pe2(x, B[o + MF_C2], B[o + MF_K2], B[o + MF_LR2]))
+    if act < 0.0:
+        act = 0.0
+    return act + _pe1(x, v, B[o + MF_LMAX], B[o + MF_C1], B[o + MF_K1], B[o + MF_LR1],
+                      B[o + MF_ETA])
+
+
+# --------------------------------------------------------------------------
+# The two ABI entry points.
+# --------------------------------------------------------------------------
+
+
+@njit(cache=True)
+def body_sense(q, dq, contact, grf, B, BI, BS, sig):
+    nm = BI[H_NM]
+    ns = BI[H_NS]
+    omi = BI[H_OMI]
+    osi = BI[H_OSI]
+    omf = BI[H_OMF]
+    osf = BI[H_OSF]
+    oms = BI[H_OMS]
+    oss = BI[H_OSS]
+    ojs = BI[H_OJS]
+    # MTU length and speed: reference length plus the sum of the span contributions.
+    for m in range(nm):
+        BS[oms + m * MS + MS_LMTU] = B[omf + m * MF + MF_LREF]
+        BS[oms + m * MS + MS_VMTU] = 0.0
+    for s in range(ns):
+        si = osi + s * SI
+        sf = osf + s * SF
+        d = BI[si + SI_DOF]
+        m = BI[si + SI_MUSCLE]
+        th = q[d]
+        if BI[si + SI_TYPE] == 0:
+            r = B[sf + SF_R]
+            dl = -r * (th - B[sf + SF_THREF])
+        else:
+            a = B[sf + SF_A]
+            b = B[sf + SF_B]
+            sg = B[sf + SF_SIGN]
+            g = B[sf + SF_GREF] - sg * (th - B[sf + SF_THREF])
+            g0 = B[sf + SF_GREF]
+            ell = math.sqrt(a * a + b * b - 2.0 * a * b * math.cos(g))
+            ell0 = math.sqrt(a * a + b * b - 2.0 * a * b * math.cos(g0))
+            dl = ell - ell0
+            r = sg * a * b * math.sin(g) / ell
+        BS[oss + s] = r
+        BS[oms + m * MS + MS_LMTU] += dl
+        BS[oms + m * MS + MS_VMTU] -= r * dq[d]
+    # Fibre length and speed of rigid-tendon muscles follow the geometry directly.
+    for m in range(nm):
+        o = oms + m * MS
+        if BI[omi + m * MI + MI_TENDON] == 0:
+            l0 = B[omf + m * MF + MF_L0]
+            BS[o + MS_VPREV] = BS[o + MS_V]
+            BS[o + MS_X] = BS[o + MS_LMTU] / l0
+            BS[o + MS_V] = BS[o + MS_VMTU] / l0
+    # Soft joint limits: exponential restoring torques, kept for body_actuate.
+    nd = BI[H_ND]
+    for d in range(nd):
+        BS[ojs + d] = 0.0
+    nl = BI[H_NL]
+    oli = BI[H_OLI]
+    olf = BI[H_OLF]
+    for i in range(nl):
+        d = BI[oli + i * LI]
+        f = olf + i * LF
+        th = q[d]
+        k = B[f + LF_K]
+        w = B[f + LF_W]
+        tmax = B[f + LF_TMAX]
+        t = 0.0
+        if th < B[f + LF_LO]:
+            t = k * (math.exp(min((B[f + LF_LO] - th) / w, 50.0)) - 1.0)
+            if t > tmax:
+                t = tmax
+        elif th > B[f + LF_HI]:
+            t = -k * (math.exp(min((th - B[f + LF_HI]) / w, 50.0)) - 1.0)
+            if t < -tmax:
+                t = -tmax
+        BS[ojs + d] = t
+    # Bound signals.
+    nk = BI[H_NK]
+    oki = BI[H_OKI]
+    for i in range(nk):
+        ki = oki + i * KI
+        k = BI[ki + KI_SLOT]
+        qty = BI[ki + KI_QTY]
+        j = BI[ki + KI_SUBJ]
+        if qty == Q_LENGTH:
+            o = oms + j * MS
+            sig[2 * k] = BS[o + MS_X]
+            sig[2 * k + 1] = BS[o + MS_V]
+        elif qty == Q_VELOCITY:
+            o = oms + j * MS
+            sig[2 * k] = BS[o + MS_V]
+            dt = BS[o + MS_DT]
+            if dt > 0.0:
+                sig[2 * k + 1] = (BS[o + MS_V] - BS[o + MS_VPREV]) / dt
+            else:
+                sig[2 * k + 1] = 0.0
+        elif qty == Q_FORCE:
+            o = oms + j * MS
+            sig[2 * k] = BS[o + MS_F]
+            dt = BS[o + MS_DT]
+            if dt > 0.0:
+                sig[2 * k + 1] = (BS[o + MS_F] - BS[o + MS_FPREV]) / dt
+            else:
+                sig[2 * k + 1] = 0.0
+        elif qty == Q_CONTACT:
+            sig[2 * k] = 1.0 if contact[j] != 0 else 0.0
+            sig[2 * k + 1] = 0.0
+        else:  # Q_GRF
+            sig[2 * k] = grf[j]
+            sig[2 * k + 1] = 0.0
+
+
+@njit(cache=True)
+def body_actuate(X, B, BI, BS, tau, dt):
+    nm = BI[H_NM]
+    ns = BI[H_NS]
+    nd = BI[H_ND]
+    omi = BI[H_OMI]
+    osi = BI[H_OSI]
+    omf = BI[H_OMF]
+    oms = BI[H_OMS]
+    oss = BI[H_OSS]
+    ojs = BI[H_OJS]
+    for d in range(nd):
+        tau[d] = BS[ojs + d]
+    ng = BI[H_NG]
+    ogi = BI[H_OGI]
+    ogf = BI[H_OGF]
+    for i in range(ng):
+        tau[BI[ogi + i * GI]] += B[ogf + i * GF]
+    for m in range(nm):
+        mi = omi + m * MI
+        o = omf + m * MF
+        s = oms + m * MS
+        # activation: first order, separate rising and falling time constants
+        xi = BI[mi + MI_XIDX]
+        u = 0.0
+        if xi >= 0:
+            u = X[xi]
+            if u < 0.0:
+                u = 0.0
+            elif u > 1.0:
+                u = 1.0
+        a = BS[s + MS_ACT]
+        tc = B[o + MF_TACT] if u > a else B[o + MF_TDEACT]
+        a = u + (a - u) * math.exp(-dt / tc)
+        BS[s + MS_ACT] = a
+        f0 = B[o + MF_FMAX]
+        l0 = B[o + MF_L0]
+        if BI[mi + MI_TENDON] == 0:
+            f = f0 * _fibre_force(a, BS[s + MS_X], BS[s + MS_V], B, o)
+        else:
+            # Backward Euler on the fibre length x: find x with
+            #   F_fibre(a, x, (x - x_old)/dt) = F_SE((L_MTU - x L0) / LT0);
+            # g(x) = F_fibre - F_SE is increasing in x, so bisect.
+            lt0 = B[o + MF_LT0]
+            lm = BS[s + MS_LMTU]
+            xold = BS[s + MS_X]
+            ct = B[o + MF_CT]
+            kt = B[o + MF_KT]
+            lrt = B[o + MF_LRT]
+            lo_ = 0.05
+            hi_ = lm / l0
+            if hi_ <= lo_:
+                hi_ = lo_ + 1e-6
+            for _ in range(40):
+                x = 0.5 * (lo_ + hi_)
+                g = _fibre_force(a, x, (x - xold) / (dt * 1.0), B, o) - _se((lm - x * l0) / lt0, ct, kt, lrt)
+                if g > 0.0:
+                    hi_ = x
+                else:
+                    lo_ = x
+            x = 0.5 * (lo_ + hi_)
+            BS[s + MS_VPREV] = BS[s + MS_V]
+            BS[s + MS_XPREV] = xold
+            BS[s + MS_X] = x
+            BS[s + MS_V] = (x - xold) / dt
+            f = f0 * _se((lm - x * l0) / lt0, ct, kt, lrt)
+        BS[s + MS_FPREV] = BS[s + MS_F]
+        BS[s + MS_F] = f
+        BS[s + MS_DT] = dt
+    for sp in range(ns):
+        si = osi + sp * SI
+        m = BI[si + SI_MUSCLE]
+        tau[BI[si + SI_DOF]] += BS[oms + m * MS + MS_F] * BS[oss + sp]
+
+
+# --------------------------------------------------------------------------
+# Pure-numpy references (written from the equations, not from the code above).
+# --------------------------------------------------------------------------
+
+SLOW = dict(beta=2.30, omega=1.12, rho=1.62, vmax=-7.88, cv0=5.88, cv1=0.0, av0=-4.70,
+            av1=8.41, av2=-5.34, bv=0.35)
+FAST = dict(beta=1.55, omega=0.75, rho=2.12, vmax=-9.15, cv0=-5.70, cv1=9.18, av0=-1.53,
+            av1=0.0, av2=0.0, bv=0.69)
+PASSIVE = dict(c1=23.0, k1=0.046, lr1=1.17, eta=0.01, c2=-0.02, k2=-21.0, lr2=0.70)
+TENDON = dict(ct=27.8, kt=0.0047, lrt=0.964)
+
+
+def fl_ref(x, beta, omega, rho):
+    x = np.asarray(x, float)
+    return np.exp(-np.abs((np.power(x, beta) - 1.0) / omega) ** rho)
+
+
+def fv_ref(x, v, vmax, cv0, cv1, av0, av1, av2, bv):
+    """Brown et al. FV; shortening branch clipped to [0, 1] (docs/body.md)."""
+    x = np.asarray(x, float)
+    v = np.asarray(v, float)
+    x, v = np.broadcast_arrays(x, v)
+    out = np.empty(x.shape)
+    sh = v <= 0
+    with np.errstate(divide="ignore", invalid="ignore"):
+        den = vmax + (cv0 + cv1 * x) * v
+        fsh = np.where((v > vmax) & (den < 0), (vmax - v) / den, 0.0)
+        out[sh] = np.clip(fsh, 0.0, 1.0)[sh]
+        fl = (bv - (av0 + av1 * x + av2 * x * x) * v) / (bv + v)
+    out[~sh] = fl[~sh]
+    return out
+
+
+def pe1_ref(x, v, lmax, c1, k1, lr1, eta):
+    x = np.asarray(x, float)
+    return c1 * k1 * np.logaddexp(0.0, (x / lmax - lr1) / k1) + eta * np.asarray(v, float)
+
+
+def pe2_ref(x, c2, k2, lr2):
+    x = np.asarray(x, float)
+    return np.minimum(c2 * (np.exp(k2 * (x - lr2)) - 1.0), 0.0)
+
+
+def se_ref(xt, ct, kt, lrt):
+    return ct * kt * np.logaddexp(0.0, (np.asarray(xt, float) - lrt) / kt)
+
+
+def force_ref(a, x, v, fmax, lmax, fibre, passive=PASSIVE):
+    """Rigid-tendon MTU force (N) from the references: F0*(max(0, a(FL FV + PE2)) + PE1)."""
+    act = a * (fl_ref(x, fibre["beta"], fibre["omega"], fibre["rho"]) * fv_ref(x, v, **fibre)
+               + pe2_ref(x, passive["c2"], passive["k2"], passive["lr2"]))
+    return fmax * (np.maximum(act, 0.0) + pe1_ref(x, v, lmax, passive["c1"], passive["k1"],
+                                                  passive["lr1"], passive["eta"]))
+
+
+@njit(cache=True)
+def body_init_fibres(B, BI, BS):
+    """Set each tendon muscle's fibre length to isometric equilibrium at its current
+    activation and MTU length (call after one ``body_sense``); rigid muscles untouched."""
+    nm = BI[H_NM]
+    omi = BI[H_OMI]
+    omf = BI[H_OMF]
+    oms = BI[H_OMS]
+    for m in range(nm):
+        if BI[omi + m * MI + MI_TENDON] == 0:
+            continue
+        o = omf + m * MF
+        s = oms + m * MS
+        l0 = B[o + MF_L0]
+        lt0 = B[o + MF_LT0]
+        lm = BS[s + MS_LMTU]
+        a = BS[s + MS_ACT]
+        lo_ = 0.05
+        hi_ = max(lm / l0, lo_ + 1e-6)
+        for _ in range(50):
+            x = 0.5 * (lo_ + hi_)
+            g = _fibre_force(a, x, 0.0, B, o) - _se((lm - x * l0) / lt0, B[o + MF_CT], B[o + MF_KT], B[o + MF_LRT])
+            if g > 0.0:
+                hi_ = x
+            else:
+                lo_ = x
+        x = 0.5 * (lo_ + hi_)
+        BS[s + MS_X] = x
+        BS[s + MS_XPREV] = x
+        BS[s + MS_V] = 0.0
+        BS[s + MS_VPREV] = 0.0
+        BS[s + MS_F] = B[o + MF_FMAX] * _se((lm - x * l0) / lt0, B[o + MF_CT], B[o + MF_KT], B[o + MF_LRT])
+        BS[s + MS_FPREV] = BS[s + MS_F]
