@@ -1,0 +1,206 @@
+"""YAML with places: load a file into plain data plus the line and column of every key path,
+and turn pydantic validation errors into ``UserError``s that name ``file:line:col``.
+
+Used by the body files (codes B0xx) and the scenario files (codes B05x).
+"""
+from __future__ import annotations
+
+import difflib
+from pathlib import Path
+from typing import Any, Iterable
+
+import yaml
+
+from ..errors import UserError
+
+Path_ = tuple  # a key path: ("legs", "LH", "offset")
+
+
+class Located:
+    """Data loaded from YAML plus the place of every key path."""
+
+    def __init__(self, path: str, data: Any, marks: dict[tuple, tuple[int, int]], key_marks: dict[tuple, tuple[int, int]]):
+        self.path = path
+        self.data = data
+        self.marks = marks  # value places
+        self.key_marks = key_marks  # key places (mapping keys)
+
+    def where(self, keypath: Iterable, key: bool = False) -> str:
+        kp = tuple(keypath)
+        table = self.key_marks if key else self.marks
+        while kp:
+            if kp in table:
+                line, col = table[kp]
+                return f"{self.path}:{line}:{col}"
+            if not key and kp in self.key_marks:
+                line, col = self.key_marks[kp]
+                return f"{self.path}:{line}:{col}"
+            kp = kp[:-1]
+        line, col = table.get((), (1, 1))
+        return f"{self.path}:{line}:{col}"
+
+    def error(self, code: str, keypath: Iterable, message: str, hint: str | None = None, key: bool = False) -> UserError:
+        kp = tuple(keypath)
+        dotted = ".".join(str(k) for k in kp) or "(top level)"
+        return UserError(code, f"{self.where(kp, key=key)}: at '{dotted}': {message}", hint)
+
+
+_TAG = "tag:yaml.org,2002:"
+
+
+def _scalar(node: yaml.ScalarNode) -> Any:
+    tag = node.tag
+    v = node.value
+    if tag == _TAG + "null":
+        return None
+    if tag == _TAG + "bool":
+        return v.lower() in ("true", "yes", "on", "y")
+    if tag == _TAG + "int":
+        try:
+            return int(v.replace("_", ""), 0)
+        except ValueError:
+            return float(v)
+    if tag == _TAG + "float":
+        t = v.lower().replace("_", "")
+        if t in (".inf", "+.inf"):
+            return float("inf")
+        if t == "-.inf":
+            return float("-inf")
+        if t == ".nan":
+            return float("nan")
+        return float(t)
+    return v
+
+
+def load_located(path: str | Path, code_syntax: str = "B001") -> Located:
+    path = str(path)
+    try:
+        text = Path(path).read_text(encoding="utf-8")
+    except OSError:
+        raise UserError("E092", f"file not found: {path}", "check the path")
+    try:
+        root = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError as e:
+        mark = getattr(e, "problem_mark", None)
+        where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else path
+        problem = getattr(e, "problem", None) or str(e)
+        raise UserError(code_syntax, f"{where}: not valid YAML: {problem}", "check the indentation and the ':' after each key")
+    marks: dict[tuple, tuple[int, int]] = {}
+    key_marks: dict[tuple, tuple[int, int]] = {}
+
+    def conv(node, kp):
+        marks[kp] = (node.start_mark.line + 1, node.start_mark.column + 1)
+        if isinstance(node, yaml.MappingNode):
+            out = {}
+            for knode, vnode in node.value:
+                k = _scalar(knode) if isinstance(knode, yaml.ScalarNode) else None
+                if not isinstance(k, (str, int, float)) or isinstance(k, bool):
+                    raise UserError(code_syntax, f"{path}:{knode.start_mark.line + 1}:{knode.start_mark.column + 1}: a key must be a name")
+                k = str(k)
+                if k in out:
+                    raise UserError(code_syntax, f"{path}:{knode.start_mark.line + 1}:{knode.start_mark.column + 1}: key '{k}' given twice")
+                key_marks[kp + (k,)] = (knode.start_mark.line + 1, knode.start_mark.column + 1)
+                out[k] = conv(vnode, kp + (k,))
+            return out
+        if isinstance(node, yaml.SequenceNode):
+            return [conv(n, kp + (i,)) for i, n in enumerate(node.value)]
+        return _scalar(node)
+
+    data = conv(root, ()) if root is not None else {}
+    return Located(path, data, marks, key_marks)
+
+
+def suggest(name: str, candidates: Iterable[str]) -> str | None:
+    cands = sorted({str(c) for c in candidates})
+    best = difflib.get_close_matches(str(name), cands, n=1, cutoff=0.5)
+    if best:
+        return f"did you mean '{best[0]}'?"
+    if cands:
+        return "expected one of: " + ", ".join(cands[:12]) + (" ..." if len(cands) > 12 else "")
+    return None
+
+
+def raise_validation(src: Located, exc, model_cls, code_unknown: str, code_bad: str, prefix: tuple = ()) -> None:
+    """Raise the first pydantic error of ``exc`` as a located ``UserError``."""
+    err = exc.errors()[0]
+    loc = prefix + tuple(err["loc"])
+    # pydantic puts tagged-union / function-validator names into loc: keep only data keys
+    kp = _data_path(src.data, loc)
+    etype = err["type"]
+    if etype == "extra_forbidden":
+        name = kp[-1] if kp else "?"
+        allowed = _allowed_keys(model_cls, loc[len(prefix):-1])
+        raise src.error(code_unknown, kp, f"unknown key '{name}'", suggest(str(name), allowed), key=True)
+    if etype == "missing":
+        missing = loc[-1]
+        raise src.error(code_bad, kp, f"missing required key '{missing}'")
+    msg = err.get("msg", "bad value")
+    if msg.startswith("Value error, "):
+        msg = msg[len("Value error, "):]
+    ctx = err.get("ctx") or {}
+    hint = None
+    if etype == "literal_error" and "expected" in ctx:
+        hint = f"expected {ctx['expected']}"
+        got = err.get("input")
+        if isinstance(got, str):
+            opts = [o.strip(" '") for o in str(ctx["expected"]).replace(" or ", ",").split(",")]
+            hint = suggest(got, [o for o in opts if o]) or hint
+    raise src.error(code_bad, kp, msg, hint)
+
+
+def _data_path(data, loc):
+    out = []
+    cur = data
+    for part in loc:
+        if isinstance(cur, dict) and str(part) in cur:
+            out.append(str(part))
+            cur = cur[str(part)]
+        elif isinstance(cur, list) and isinstance(part, int) and 0 <= part < len(cur):
+            out.append(part)
+            cur = cur[part]
+        elif isinstance(cur, dict) and isinstance(part, str) and part not in cur and not out_is_model_tag(part):
+            out.append(part)  # a key that does not exist (extra / missing)
+            cur = None
+        else:
+            continue
+    return tuple(out)
+
+
+def out_is_model_tag(part: str) -> bool:
+    return part[:1].isupper() or "[" in part or part.startswith("function-")
+
+
+def _allowed_keys(model_cls, loc) -> list[str]:
+    from pydantic import BaseModel
+    import typing
+
+    cls = model_cls
+    for part in loc:
+        if isinstance(part, int):
+            continue
+        fields = getattr(cls, "model_fields", None)
+        if fields is None:
+            return []
+        if part in fields:
+            ann = fields[part].annotation
+            cls = _unwrap_model(ann)
+            if cls is None:
+                return []
+        else:
+            # a dict key (user-chosen name): stay on the value type
+            continue
+    fields = getattr(cls, "model_fields", None)
+    return list(fields) if fields else []
+
+
+def _unwrap_model(ann):
+    import typing
+    from pydantic import BaseModel
+
+    if isinstance(ann, type) and issubclass(ann, BaseModel):
+        return ann
+    for a in typing.get_args(ann):
+        m = _unwrap_model(a)
+        if m is not None:
+            return m
+    return None
