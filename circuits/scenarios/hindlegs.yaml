@@ -1,0 +1,38 @@
+# The paper's hind-leg experiment (section 4): the hind half of the cat, the front of the
+# trunk on a support that holds it at a set height and moves forward freely, with viscous
+# damping on its forward progression (the forelegs' braking role); pitch free, roll and yaw
+# locked (prismatic x -> 1 g slider -> revolute pitch, as walking-feasibility.md built it).
+# Values: [WR] = ../shared/reference/walking-robustness.md, "Best set's parameters".
+scenario: hindlegs
+doc: hind half-body, front of the trunk on a damped forward-moving support
+body: bodies/cat.yaml
+legs: [LH, RH]
+root: support
+support: front
+start:
+  LH: {solve: knee, foot_still: true}   # stance leg: knee solved for toe contact [WR]; toe starts at rest
+  RH: {solve: knee}                     # swing leg: knee solved for the toe 1 cm up [WR]
+parameters:
+  dt: 0.5 ms                # chosen by the dt test (docs/body.md, tests/test_body_sim.py)
+  duration: 12 s            # issue 4: 2 s of settling + at least 10 s
+  record_dt: 1 ms
+  support_height: 0.234 m   # [WR] pivot height (hip then rides at about 0.211 m)
+  support_damping: 1.25 N*s/m   # [WR]
+  push: 0 N
+  start_speed: 0.5 m/s      # [WR] nominal start speed
+  start_pitch: -4 deg       # [WR] (- = hips lower than the front pivot)
+  trunk_mass: 1.83 kg       # [WR]/[WF] the hind half's share of the trunk
+  trunk_com: -2 cm          # [WR] COM 0.12 m in front of the hips (hips at -14 cm)
+  friction: 1.0
+  fmax_scale: 1.0
+  max_joint_speed: 200 rad/s   # divergence bound [est]: walking joints stay below ~20 rad/s
+  activation_init: 0.0
+  LH.hip: -52 deg           # [WR] stance leg at early stance
+  LH.knee: 60 deg           # initial guess, solved
+  LH.ankle: -60 deg         # [WR]
+  LH.hip.speed: -0.27 rad/s # [WR]
+  LH.foot_height: 0 cm
+  RH.hip: 20 deg            # [WR] swing leg at lift-off
+  RH.knee: 60 deg           # initial guess, solved
+  RH.ankle: -50 deg         # [WR]
+  RH.foot_height: 1 cm      # [WR] the lift-off leg must start unloaded

@@ -1,0 +1,3 @@
+"""npgdsl: a declarative language and compiler for locomotor neural circuits."""
+
+__version__ = "0.1.0"

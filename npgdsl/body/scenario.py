@@ -1,0 +1,199 @@
+"""Scenario files: which legs, which root (a support rig or a FreeJoint), the start state and
+the run's named parameters. Every knob is a named parameter that ``--set NAME=VALUE``
+overrides (docs/body.md lists them). Codes: B050 (bad file), B051 (unknown key),
+B052 (bad value), B053 (unknown name), B054 (bad --set).
+"""
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Literal, Optional
+
+from pydantic import BaseModel, ConfigDict, ValidationError
+
+from ..errors import UserError
+from ..model import Dim
+from ..resources import circuits_dir
+from ..units import DIMENSIONLESS, FORCE, LENGTH, MASS, TIME, describe_dim, parse_quantity
+from .schema import ANGULAR_SPEED, LIN_DAMPING, SPEED, BodySpec, load_body
+from .yamlsrc import Located, load_located, raise_validation, suggest
+
+ANGLE = DIMENSIONLESS
+
+# name -> (dimension, description). Per-leg names are patterns (see _leg_param).
+PARAMS: dict[str, tuple[Dim, str]] = {
+    "dt": (TIME, "physics (and controller) time step"),
+    "duration": (TIME, "simulated time"),
+    "record_dt": (TIME, "trace sampling interval (a multiple of dt)"),
+    "support_height": (LENGTH, "height of the support pivot above the ground"),
+    "support_damping": (LIN_DAMPING, "implicit viscous damping on the support's forward progression"),
+    "push": (FORCE, "constant forward force on the support slider"),
+    "start_speed": (SPEED, "initial forward speed"),
+    "start_pitch": (ANGLE, "initial trunk pitch (+ = front end lower)"),
+    "start_height": (LENGTH, "free: initial height of the trunk centre (0 = stand on the lowest foot)"),
+    "trunk_mass": (MASS, "trunk mass (a half body carries its share)"),
+    "trunk_com": (LENGTH, "forward offset of the trunk COM from the box centre"),
+    "friction": (DIMENSIONLESS, "friction coefficient of feet and ground"),
+    "fmax_scale": (DIMENSIONLESS, "factor on every muscle's maximal force"),
+    "max_joint_speed": (ANGULAR_SPEED, "divergence bound on |dq| of the leg joints"),
+    "activation_init": (DIMENSIONLESS, "initial activation of every muscle"),
+}
+LEG_PARAM_RE = re.compile(r"^(?P<leg>[A-Za-z0-9_]+)\.(?P<joint>[A-Za-z0-9_]+)(?:\.(?P<what>speed))?$")
+
+
+class _M(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class StartLeg(_M):
+    solve: Optional[str] = None  # the joint adjusted so that the foot's lowest point is at foot_height
+    foot_still: bool = False  # set the leg's joint speeds so that the toe starts at rest (stance leg)
+
+
+class ScenarioFile(_M):
+    scenario: str
+    doc: str = ""
+    body: str  # relative to circuits/ (or to this file)
+    legs: list[str]
+    root: Literal["support", "free"]
+    support: Optional[str] = None  # a named support of the body (root: support)
+    start: dict[str, StartLeg] = {}
+    parameters: dict[str, object]
+
+
+@dataclass
+class Scenario:
+    name: str
+    doc: str
+    path: str
+    body: BodySpec
+    legs: tuple[str, ...]
+    root: str
+    support: Optional[str]
+    start: dict
+    params: dict = field(default_factory=dict)  # name -> SI float
+    param_dims: dict = field(default_factory=dict)
+    source: Optional[Located] = None
+
+    def with_overrides(self, sets: dict[str, str] | list[str] | None) -> "Scenario":
+        """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked)."""
+        if not sets:
+            return self
+        if isinstance(sets, (list, tuple)):
+            d = {}
+            for s in sets:
+                if "=" not in s:
+                    raise UserError("B054", f"--set {s!r}: expected NAME=VALUE", "e.g. --set support_height=0.24m")
+                k, v = s.split("=", 1)
+                d[k.strip()] = v.strip()
+            sets = d
+        params = dict(self.params)
+        for k, v in sets.items():
+            if k not in params:
+                raise UserError("B054", f"--set {k}: unknown scenario parameter of '{self.name}'",
+                                suggest(k, params))
+            params[k] = _convert(v, self.param_dims[k], f"--set {k}")
+        return Scenario(self.name, self.doc, self.path, self.body, self.legs, self.root, self.support,
+                        self.start, params, dict(self.param_dims), self.source)
+
+
+def _convert(v, dim: Dim, where: str) -> float:
+    if isinstance(v, bool):
+        raise UserError("B054", f"{where}: expected a number, got {v!r}")
+    if isinstance(v, (int, float)):
+        if dim != DIMENSIONLESS and v != 0:
+            raise UserError("B054", f"{where}: {v} needs a unit ({describe_dim(dim)})")
+        return float(v)
+    try:
+        value, d = parse_quantity(str(v))
+    except (KeyError, ValueError) as e:
+        raise UserError("B054", f"{where}: cannot read {v!r} as a quantity ({e})")
+    if d != dim:
+        raise UserError("B054", f"{where}: expected {describe_dim(dim)}, got {v!r}, which is {describe_dim(d)}")
+    return value
+
+
+def scenario_dir() -> Path:
+    return circuits_dir() / "scenarios"
+
+
+def list_scenarios() -> list[tuple[str, str]]:
+    out = []
+    for p in sorted(scenario_dir().glob("*.yaml")):
+        try:
+            out.append((p.stem, load_scenario(p.stem).doc))
+        except UserError as e:
+            out.append((p.stem, f"(invalid: {e.message})"))
+    return out
+
+
+def load_scenario(name_or_path: str | Path, sets=None) -> Scenario:
+    p = Path(name_or_path)
+    if not p.suffix:
+        cand = scenario_dir() / f"{name_or_path}.yaml"
+        if not cand.exists():
+            raise UserError("B053", f"unknown scenario '{name_or_path}'",
+                            suggest(str(name_or_path), [q.stem for q in scenario_dir().glob('*.yaml')]))
+        p = cand
+    src = load_located(p, "B050")
+    try:
+        sf = ScenarioFile.model_validate(src.data)
+    except ValidationError as e:
+        raise_validation(src, e, ScenarioFile, "B051", "B052")
+    bpath = Path(sf.body)
+    if not bpath.is_absolute():
+        for base in (circuits_dir(), p.parent):
+            if (base / bpath).exists():
+                bpath = base / bpath
+                break
+        else:
+            raise src.error("B053", ("body",), f"body file not found: {sf.body}")
+    body = load_body(bpath)
+    for i, leg in enumerate(sf.legs):
+        if leg not in body.legs:
+            raise src.error("B053", ("legs", i), f"unknown leg '{leg}' (the body has {', '.join(body.legs)})",
+                            suggest(leg, body.legs))
+    if sf.root == "support":
+        if sf.support is None:
+            raise src.error("B052", ("support",), "root 'support' needs a named support", suggest("", body.supports))
+        if sf.support not in body.supports:
+            raise src.error("B053", ("support",), f"unknown support '{sf.support}'", suggest(sf.support, body.supports))
+    for leg, st in sf.start.items():
+        if leg not in sf.legs:
+            raise src.error("B053", ("start", leg), f"unknown leg '{leg}'", suggest(leg, sf.legs), key=True)
+        if st.solve is not None and st.solve not in [j.short for j in body.legs[leg].joints]:
+            raise src.error("B053", ("start", leg, "solve"), f"unknown joint '{st.solve}'",
+                            suggest(st.solve, [j.short for j in body.legs[leg].joints]))
+    params, dims = {}, {}
+    for k, v in sf.parameters.items():
+        dim = _param_dim(k, body, sf.legs)
+        if dim is None:
+            names = list(PARAMS) + [f"{l}.{j.short}" for l in sf.legs for j in body.legs[l].joints] + \
+                [f"{l}.foot_height" for l in sf.legs]
+            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
+        try:
+            params[k] = _convert(v, dim, k)
+        except UserError as e:
+            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
+        dims[k] = dim
+    for req in ("dt", "duration", "record_dt"):
+        if req not in params:
+            raise src.error("B052", ("parameters",), f"missing parameter '{req}'")
+    sc = Scenario(sf.scenario, sf.doc, str(p), body, tuple(sf.legs), sf.root, sf.support, dict(sf.start),
+                  params, dims, src)
+    return sc.with_overrides(sets)
+
+
+def _param_dim(k: str, body: BodySpec, legs) -> Dim | None:
+    if k in PARAMS:
+        return PARAMS[k][0]
+    m = LEG_PARAM_RE.match(k)
+    if m and m.group("leg") in legs:
+        leg = body.legs[m.group("leg")]
+        j = m.group("joint")
+        if j == "foot_height" and m.group("what") is None:
+            return LENGTH
+        if j in [x.short for x in leg.joints]:
+            return ANGULAR_SPEED if m.group("what") == "speed" else ANGLE
+    return None

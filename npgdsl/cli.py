@@ -1,0 +1,732 @@
+"""``npgc``: the command line of npgdsl.
+
+Commands (``npgc COMMAND --help`` for each)::
+
+    npgc check FILE...                 check circuits; diagnostics on stderr
+    npgc compile [FILE...] [-o DIR]    checked model JSON, kernel source, manifest
+    npgc sim [TARGET] [options]        run a scenario, a .circuit or a compiled dir
+    npgc analyze TRACE [--json]        gait summary of a trace
+    npgc plot TRACE [-o DIR]           Fig. 6 of a trace (PNG, SVG, GIF)
+    npgc graph FILE                    the circuit as Graphviz DOT (SVG with dot)
+    npgc schema                        JSON schema of the checked model
+    npgc passes                        the compiler's named passes
+    npgc info                          versions and where the data files are
+
+Exit codes: 0 success; 1 a user error (invalid circuit, missing file, bad
+``--set`` or CSV, bad usage), printed as ``error[CODE]: message`` without a
+traceback; 2 an internal error (a bug in npgdsl; ``NPGDSL_DEBUG=1`` shows
+the traceback).
+"""
+from __future__ import annotations
+
+import json
+import os
+import sys
+import tempfile
+import time as _time
+import traceback
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Optional
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from . import __version__
+
+# The target of `npgc sim` without TARGET (and so of `make sim`). The one place
+# to change it: "fictive" until the body walks, then "hindlegs" (issue 4).
+DEFAULT_TARGET = "fictive"
+
+# Scenarios that need no body: name -> (circuit file, description). The
+# circuit is looked up in the package's circuits folder, then in examples/ of a
+# source checkout.
+BODYLESS_SCENARIOS: dict[str, tuple[str, str]] = {
+    "fictive": ("fictive.circuit",
+                "fictive locomotion: one NPG without sensory input (H -> T1 strong enough to oscillate)"),
+}
+
+DEFAULT_DURATION = 5.0
+DEFAULT_OUT = "runs"
+
+out = Console(highlight=False, soft_wrap=True)
+err = Console(stderr=True, highlight=False, soft_wrap=True)
+
+app = typer.Typer(
+    name="npgc",
+    help="npgdsl: check, compile and run locomotor neural circuits (Maufroy, Kimura & Takase 2008).",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    context_settings={"help_option_names": ["-h", "--help"]},
+)
+
+
+# --------------------------------------------------------------------------
+# Errors and small helpers
+# --------------------------------------------------------------------------
+
+
+def _user_error(code: str, message: str, hint: str | None = None):
+    from .errors import UserError
+
+    return UserError(code, message, hint)
+
+
+def _print_user_error(e) -> None:
+    sys.stderr.write(f"error[{e.code}]: {e.message}\n")
+    if getattr(e, "hint", None):
+        sys.stderr.write(f"help: {e.hint}\n")
+    sys.stderr.flush()
+
+
+def _require_file(path: str, what: str = "file") -> Path:
+    p = Path(path)
+    if not p.exists():
+        from .errors import missing_file
+
+        raise missing_file(path, what)
+    return p
+
+
+def atomic_write_bytes(path: Path, data: bytes) -> Path:
+    """Write ``data`` to ``path`` through a temporary file and a rename."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def atomic_write_text(path: Path, text: str) -> Path:
+    return atomic_write_bytes(path, text.encode("utf-8"))
+
+
+def _json_default(o: Any):
+    import numpy as np
+
+    if isinstance(o, (np.floating, np.integer)):
+        return o.item()
+    if isinstance(o, np.ndarray):
+        return o.tolist()
+    if isinstance(o, Path):
+        return str(o)
+    raise TypeError(f"not JSON serialisable: {type(o).__name__}")
+
+
+def _dumps(obj: Any) -> str:
+    return json.dumps(obj, indent=2, default=_json_default, allow_nan=False) + "\n"
+
+
+def _print_diagnostics(diagnostics) -> int:
+    """Print diagnostics on stderr; return the number of errors."""
+    from .diagnostics import render
+
+    n = 0
+    for d in diagnostics:
+        sys.stderr.write(render(d) + "\n")
+        if d.severity == "error":
+            n += 1
+    sys.stderr.flush()
+    return n
+
+
+def _check(paths: list[str]):
+    """Check circuit files; print diagnostics; raise Exit(1) on any error. Returns the models."""
+    from .frontend import check_files
+
+    missing = [p for p in paths if not Path(p).exists()]
+    for p in missing:
+        sys.stderr.write(f"{p}: error[E092]: file not found\n")
+    present = [p for p in paths if Path(p).exists()]
+    res = check_files(present) if present else None
+    n_err = _print_diagnostics(res.diagnostics) if res is not None else 0
+    if missing or n_err:
+        total = n_err + len(missing)
+        sys.stderr.write(f"{total} error{'s' if total != 1 else ''}\n")
+        raise typer.Exit(1)
+    return list(res.models)
+
+
+def _project_circuits() -> list[Path]:
+    """The project's own circuits: the top-level ``.circuit`` files of circuits/ (not std/)."""
+    from .resources import circuits_dir
+
+    return sorted(circuits_dir().glob("*.circuit"))
+
+
+# --------------------------------------------------------------------------
+# Version and info
+# --------------------------------------------------------------------------
+
+
+def _info() -> dict[str, Any]:
+    import platform
+
+    from . import resources
+
+    info: dict[str, Any] = {"npgdsl": __version__, "python": platform.python_version(),
+                            "package": str(Path(__file__).resolve().parent)}
+    for name in ("grammar", "codegen", "circuits"):
+        try:
+            info[f"{name}_dir"] = str(resources.data_dir(name))
+        except FileNotFoundError:
+            info[f"{name}_dir"] = None
+    try:
+        info["grammar_file"] = str(resources.grammar_path()) if resources.grammar_path().is_file() else None
+    except FileNotFoundError:
+        info["grammar_file"] = None
+    for mod in ("numba", "numpy", "lark", "pydantic"):
+        try:
+            info[mod] = __import__(mod).__version__
+        except Exception:  # noqa: BLE001 - informative only
+            info[mod] = None
+    try:
+        from importlib.metadata import version
+
+        info["dartpy"] = version("dartpy")
+    except Exception:  # noqa: BLE001
+        info["dartpy"] = None
+    try:
+        from .cache import cache_dir
+
+        info["cache_dir"] = str(cache_dir())
+    except Exception:  # noqa: BLE001 - the kernel cache may not be importable
+        info["cache_dir"] = os.environ.get("NPGDSL_CACHE")
+    return info
+
+
+def _version_callback(value: bool) -> None:
+    if value:
+        out.print(f"npgc {__version__}")
+        raise typer.Exit(0)
+
+
+@app.callback()
+def _root(
+    version: bool = typer.Option(False, "--version", callback=_version_callback, is_eager=True,
+                                 help="Print the version and exit."),
+) -> None:
+    """npgdsl: check, compile and run locomotor neural circuits (Maufroy, Kimura & Takase 2008)."""
+
+
+@app.command()
+def info(as_json: bool = typer.Option(False, "--json", help="Print as JSON.")) -> None:
+    """Versions, and where the grammar, code templates, circuits and kernel cache are."""
+    data = _info()
+    if as_json:
+        sys.stdout.write(_dumps(data))
+        return
+    t = Table(show_header=False, box=None)
+    for k, v in data.items():
+        t.add_row(k, str(v))
+    out.print(t)
+
+
+# --------------------------------------------------------------------------
+# check, schema, passes, graph
+# --------------------------------------------------------------------------
+
+
+@app.command()
+def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circuit files to check.")) -> None:
+    """Check circuits. Exit 0 when valid; otherwise every diagnostic on stderr and exit 1."""
+    models = _check(files)
+    for m in models:
+        out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
+                  f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+
+
+@app.command()
+def schema() -> None:
+    """Print the JSON schema of the checked model."""
+    from .model import CheckedModel
+
+    sys.stdout.write(_dumps(CheckedModel.model_json_schema()))
+
+
+def _passes() -> list[tuple[str, str]]:
+    from . import frontend
+
+    passes = getattr(frontend, "PASSES", None)
+    rows: list[tuple[str, str]] = []
+    if passes:
+        items = passes.items() if isinstance(passes, dict) else passes
+        for item in items:
+            if isinstance(item, tuple):
+                name, fn = item[0], item[1]
+            else:
+                name, fn = getattr(item, "name", str(item)), getattr(item, "fn", item)
+            doc = item[2] if isinstance(item, tuple) and len(item) > 2 else (getattr(item, "doc", None)
+                                                                             or (fn.__doc__ or ""))
+            rows.append((str(name), str(doc).strip().splitlines()[0] if doc else ""))
+    return rows
+
+
+@app.command()
+def passes() -> None:
+    """List the compiler's named passes, in order."""
+    rows = _passes()
+    t = Table(show_header=True, box=None)
+    t.add_column("pass")
+    t.add_column("what it does")
+    for name, doc in rows:
+        t.add_row(name, doc)
+    out.print(t)
+
+
+@app.command()
+def graph(
+    file: str = typer.Argument(..., help="A circuit file."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output",
+                                          help="Write the DOT here (and an SVG beside it when Graphviz is installed)."),
+) -> None:
+    """The circuit as a Graphviz graph: DOT on stdout, or to -o; SVG when `dot` exists."""
+    from . import dot
+
+    _require_file(file, "circuit file")
+    models = _check([file])
+    for m in models:
+        text = dot.to_dot(m, _weights(m))
+        if output is None:
+            sys.stdout.write(text)
+            continue
+        target = output if len(models) == 1 else output.with_name(f"{output.stem}_{m.name}{output.suffix}")
+        if target.suffix == ".svg":
+            atomic_write_bytes(target, dot.dot_to_svg(text))
+            err.print(f"wrote {target}")
+            continue
+        atomic_write_text(target, text)
+        err.print(f"wrote {target}")
+        if dot.have_dot():
+            svg = target.with_suffix(".svg")
+            atomic_write_bytes(svg, dot.dot_to_svg(text))
+            err.print(f"wrote {svg}")
+        else:
+            err.print("note: Graphviz `dot` is not installed: no SVG (render with `dot -Tsvg`)")
+
+
+def _weights(model) -> dict[str, float]:
+    from .symbols import evaluate_symbols
+
+    try:
+        return evaluate_symbols(model)
+    except Exception:  # noqa: BLE001 - labels only
+        return {}
+
+
+# --------------------------------------------------------------------------
+# compile
+# --------------------------------------------------------------------------
+
+
+def _compile_one(model, dest: Path) -> dict[str, Any]:
+    """Write model.json, the kernel source and manifest.json for ``model`` into ``dest``."""
+    from .compiler import compile_model
+
+    ck = compile_model(model)
+    dest.mkdir(parents=True, exist_ok=True)
+    model_json = model.model_dump_json(indent=2)
+    atomic_write_text(dest / "model.json", model_json + "\n")
+    kernel_name = f"{ck.module_name}.py"
+    atomic_write_text(dest / kernel_name, ck.source)
+    manifest = dict(ck.manifest)
+    manifest.update({
+        "circuit": model.name,
+        "model": "model.json",
+        "kernel": kernel_name,
+        "sources": [{"path": s.path, "sha256": s.sha256} for s in model.sources],
+    })
+    atomic_write_text(dest / "manifest.json", _dumps(manifest))
+    return manifest
+
+
+@app.command("compile")
+def compile_(
+    files: Optional[list[str]] = typer.Argument(None, metavar="[FILE...]",
+                                                help="Circuit files (default: the project's circuits)."),
+    output: Path = typer.Option(Path("build"), "-o", "--output", help="Output folder; one sub-folder per circuit."),
+    dump: Optional[list[str]] = typer.Option(None, "--dump", metavar="PASS",
+                                             help="Also write the value a pass produced (see `npgc passes`)."),
+) -> None:
+    """Compile circuits: checked model JSON, generated kernel source, manifest (hashes, versions)."""
+    paths = list(files) if files else [str(p) for p in _project_circuits()]
+    if not paths:
+        raise _user_error("E052", "no circuit to compile", "give FILE arguments, or run inside the repository")
+    models = _check(paths)
+    for m in models:
+        dest = output / m.name
+        manifest = _compile_one(m, dest)
+        for name in dump or ():
+            _dump_pass(m, name, dest)
+        out.print(f"{m.name}: {dest}/ (kernel {manifest['kernel']})")
+
+
+def _dump_pass(model, name: str, dest: Path) -> None:
+    from .compiler import dump_pass
+
+    path, text = dump_pass(model, name)
+    atomic_write_text(dest / path, text)
+    out.print(f"  dumped pass {name}: {dest / path}")
+
+
+# --------------------------------------------------------------------------
+# sim
+# --------------------------------------------------------------------------
+
+
+@dataclass
+class Target:
+    name: str  # used for output file names
+    kind: str  # "scenario" | "circuit" | "compiled"
+    model: Any = None
+    scenario: Any = None  # a body scenario object (npgdsl.body.scenario), if any
+    description: str = ""
+    extra: dict = field(default_factory=dict)
+
+
+def _find_bodyless_circuit(filename: str) -> Path | None:
+    from .resources import circuits_dir
+
+    candidates = [circuits_dir() / filename, circuits_dir() / "examples" / filename,
+                  Path(__file__).resolve().parent.parent / "examples" / filename]
+    return next((c for c in candidates if c.is_file()), None)
+
+
+def _body_scenarios() -> dict[str, Any]:
+    """name -> scenario description object from the body package, when it has scenarios."""
+    try:
+        from .body import scenario as sc
+    except ImportError:
+        return {}
+    lister = getattr(sc, "list_scenarios", None)
+    if lister is None:
+        return {}
+    return dict(lister())
+
+
+def scenarios() -> dict[str, str]:
+    """Every named scenario and its one-line description."""
+    names: dict[str, str] = {}
+    for n, (fname, desc) in BODYLESS_SCENARIOS.items():
+        if _find_bodyless_circuit(fname) is not None:
+            names[n] = desc
+    for n, s in _body_scenarios().items():
+        names[n] = getattr(s, "description", "") or ""
+    return dict(sorted(names.items()))
+
+
+def _resolve_target(target: str) -> Target:
+    p = Path(target)
+    if p.is_dir():
+        man = p / "manifest.json"
+        if not man.is_file():
+            raise _user_error("E092", f"{p} is not a compiled output (no manifest.json)",
+                              "make one with `npgc compile FILE -o DIR`, or give a .circuit file or a scenario name")
+        from .model import CheckedModel
+
+        manifest = json.loads(man.read_text())
+        model = CheckedModel.model_validate_json((p / manifest.get("model", "model.json")).read_text())
+        return Target(name=model.name, kind="compiled", model=model, extra={"manifest": manifest})
+    if p.suffix == ".circuit" or p.exists():
+        _require_file(target, "circuit file")
+        models = _check([target])
+        if len(models) != 1:
+            raise _user_error("E052", f"{target} defines {len(models)} circuits; sim runs one")
+        return Target(name=p.stem, kind="circuit", model=models[0])
+    body = _body_scenarios()
+    if target in body:
+        return Target(name=target, kind="scenario", scenario=body[target],
+                      description=getattr(body[target], "description", ""))
+    if target in BODYLESS_SCENARIOS:
+        fname, desc = BODYLESS_SCENARIOS[target]
+        path = _find_bodyless_circuit(fname)
+        if path is None:
+            raise _user_error("E092", f"the circuit of scenario {target!r} ({fname}) is not installed")
+        models = _check([str(path)])
+        return Target(name=target, kind="scenario", model=models[0], description=desc)
+    from .diagnostics import did_you_mean
+
+    known = scenarios()
+    hint = did_you_mean(target, known) or ("scenarios: " + ", ".join(known) if known else None)
+    raise _user_error("E092", f"no such file, compiled output or scenario: {target}", hint)
+
+
+def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
+    """(trace .npz, summary .json) for --out: a .npz file, or a folder (default runs/)."""
+    o = Path(out_arg) if out_arg else Path(DEFAULT_OUT)
+    if o.suffix == ".npz":
+        return o, o.with_suffix(".summary.json")
+    return o / f"{name}.npz", o / f"{name}.summary.json"
+
+
+def _simulate(t: Target, duration: float, dt: Optional[float], sets: list[str], inputs: Optional[str]):
+    """Run the target; returns (trace mapping, meta dict)."""
+    from . import run as run_mod
+
+    kwargs: dict[str, Any] = {}
+    if inputs is not None:
+        _require_file(inputs, "inputs file")
+        kwargs["inputs"] = inputs
+    t0 = _time.perf_counter()
+    if t.scenario is not None:
+        from .body import sim as body_sim
+
+        trace = body_sim.simulate_scenario(t.scenario, duration=duration, dt=dt, overrides=sets, **kwargs)
+    else:
+        trace = run_mod.simulate(t.model, duration, dt, sets, **kwargs)
+    wall = _time.perf_counter() - t0
+    return trace, wall
+
+
+def _trace_arrays(trace) -> dict[str, Any]:
+    """The arrays of a Trace object (or of a mapping)."""
+    if hasattr(trace, "arrays"):
+        a = trace.arrays
+        return dict(a() if callable(a) else a)
+    if hasattr(trace, "as_dict"):
+        return dict(trace.as_dict())
+    return dict(trace)
+
+
+def _trace_meta(trace) -> dict[str, Any]:
+    m = getattr(trace, "meta", None)
+    return dict(m) if isinstance(m, dict) else {}
+
+
+def _write_trace(trace, path: Path) -> None:
+    from .trace import write_npz
+
+    path.parent.mkdir(parents=True, exist_ok=True)
+    write_npz(trace, path)
+
+
+@app.command()
+def sim(
+    target: Optional[str] = typer.Argument(None, help=f"A scenario name (see --list), a .circuit file, or a "
+                                                      f"compiled output folder. Default: {DEFAULT_TARGET}."),
+    duration: float = typer.Option(DEFAULT_DURATION, "--duration", "-t", min=0.0, help="Simulated time, s."),
+    dt: Optional[float] = typer.Option(None, "--dt", min=0.0, help="Time step, s (default: the scenario's)."),
+    sets: Optional[list[str]] = typer.Option(None, "--set", metavar="NAME=VALUE",
+                                             help="Override a parameter (repeatable), e.g. --set fb_tau=10ms."),
+    inputs: Optional[str] = typer.Option(None, "--inputs", metavar="CSV",
+                                         help="Sensory signals: a CSV with a time column and one column per signal."),
+    out_path: Optional[str] = typer.Option(None, "--out", "-o", metavar="PATH",
+                                           help=f"Trace file (.npz) or folder (default {DEFAULT_OUT}/)."),
+    as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON on stdout."),
+    list_: bool = typer.Option(False, "--list", help="List the named scenarios and exit."),
+    plot: bool = typer.Option(False, "--plot", help="Also draw the figures beside the trace."),
+    settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the gait analysis."),
+) -> None:
+    """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
+    if list_:
+        sc = scenarios()
+        if as_json:
+            sys.stdout.write(_dumps(sc))
+            return
+        t = Table(show_header=True, box=None)
+        t.add_column("scenario")
+        t.add_column("description")
+        for n, d in sc.items():
+            t.add_row(n + (" (default)" if n == DEFAULT_TARGET else ""), d)
+        out.print(t)
+        return
+    for s in sets or ():
+        if "=" not in s:
+            raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
+    tgt = _resolve_target(target or DEFAULT_TARGET)
+    trace_path, summary_path = _out_paths(out_path, tgt.name)
+    with err.status(f"simulating {tgt.name} for {duration:g} s ...", spinner="dots") if not as_json and err.is_terminal \
+            else _nullcontext():
+        trace, wall = _simulate(tgt, duration, dt, list(sets or ()), inputs)
+    arrays = _trace_arrays(trace)
+    meta = _trace_meta(trace)
+    steps = meta.get("steps")
+    if steps is None and "time" in arrays:
+        steps = max(0, len(arrays["time"]) - 1)
+    sim_time = float(arrays["time"][-1]) if "time" in arrays and len(arrays["time"]) else duration
+    meta.setdefault("wall_time", wall)
+    meta.setdefault("realtime_factor", sim_time / wall if wall > 0 else None)
+    meta.setdefault("steps", steps)
+    _write_trace(trace, trace_path)
+
+    from .analysis import analyze
+
+    summary = analyze(arrays, settle=settle, meta=meta)
+    record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind, "circuit": getattr(tgt.model, "name", None),
+              "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt), "overrides": list(sets or ()),
+              **json.loads(summary.model_dump_json())}
+    figures: list[str] = []
+    if plot:
+        from .plots import plot_trace
+
+        res = plot_trace(arrays, trace_path.parent, stem=trace_path.stem, settle=settle, gif=True,
+                         title=f"{tgt.name} ({sim_time:g} s)")
+        figures = [str(p) for p in res.files]
+        record["figures"] = figures
+        record["figure_notes"] = list(res.notes)
+    atomic_write_text(summary_path, _dumps(record))
+    if as_json:
+        sys.stdout.write(_dumps(record))
+        return
+    _print_summary(record, summary, summary_path)
+
+
+class _nullcontext:
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *a):
+        return False
+
+
+def _print_summary(record: dict, summary, summary_path: Path | None) -> None:
+    t = Table(show_header=False, box=None, pad_edge=False)
+    t.add_column(style="bold")
+    t.add_column()
+    for k in ("target", "circuit", "trace"):
+        if record.get(k):
+            t.add_row(k, str(record[k]))
+    if record.get("duration") is not None:
+        t.add_row("simulated", f"{record['duration']:g} s" + (f" at dt {record['dt']:g} s" if record.get("dt") else ""))
+    if summary.wall_time is not None:
+        t.add_row("wall time", f"{summary.wall_time:.2f} s")
+    for k, v in summary.table():
+        t.add_row(k, v)
+    for n in summary.notes:
+        t.add_row("note", n)
+    for f in record.get("figures", ()):
+        t.add_row("figure", f)
+    for n in record.get("figure_notes", ()):
+        t.add_row("note", n)
+    if summary_path is not None:
+        t.add_row("summary", str(summary_path))
+    out.print(t)
+
+
+# --------------------------------------------------------------------------
+# analyze, plot
+# --------------------------------------------------------------------------
+
+
+def _load_trace(path: str) -> dict[str, Any]:
+    import numpy as np
+
+    _require_file(path, "trace")
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (OSError, ValueError) as e:
+        raise _user_error("E091", f"{path} is not a readable trace (.npz): {e}",
+                          "traces are written by `npgc sim`; numpy.load must open them") from None
+
+
+@app.command()
+def analyze(
+    trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
+    as_json: bool = typer.Option(False, "--json", help="Print as JSON."),
+    settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the analysis."),
+) -> None:
+    """Gait summary of a trace: speed, fall, cycle period, duty factor, stance/swing, phase, joint ranges."""
+    from .analysis import analyze as _analyze
+
+    arrays = _load_trace(trace)
+    try:
+        s = _analyze(arrays, settle=settle)
+    except ValueError as e:
+        raise _user_error("E091", f"{trace}: {e}") from None
+    if as_json:
+        sys.stdout.write(s.model_dump_json(indent=2) + "\n")
+        return
+    _print_summary({"trace": trace}, s, None)
+
+
+@app.command()
+def plot(
+    trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
+    output: Optional[Path] = typer.Option(None, "-o", "--output", help="Output folder (default: beside the trace)."),
+    settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds of settling not drawn (when long enough)."),
+    window: float = typer.Option(4.0, "--window", min=0.1, help="Seconds drawn (the end of the run)."),
+    gif: bool = typer.Option(True, "--gif/--no-gif", help="Also an animation of the stick figure."),
+) -> None:
+    """Draw the paper's Fig. 6 for a run (joint angles, activations, stance/swing, stick figure), PNG and SVG."""
+    from .plots import plot_trace
+
+    arrays = _load_trace(trace)
+    dest = output if output is not None else Path(trace).parent
+    try:
+        res = plot_trace(arrays, dest, stem=Path(trace).stem, settle=settle, window=window, gif=gif,
+                         title=Path(trace).stem)
+    except ValueError as e:
+        raise _user_error("E091", f"{trace}: {e}") from None
+    for f in res.files:
+        out.print(f"wrote {f}")
+    for n in res.notes:
+        err.print(f"note: {n}")
+
+
+# --------------------------------------------------------------------------
+# Entry point
+# --------------------------------------------------------------------------
+
+
+def main(argv: list[str] | None = None) -> int:
+    """The ``npgc`` entry point. Returns (and exits with) the exit code."""
+    from typer.exceptions import Abort, Exit, TyperException
+
+    from .errors import UserError
+
+    code = 0
+    try:
+        rv = app(args=argv, prog_name="npgc", standalone_mode=False)
+        code = rv if isinstance(rv, int) else 0
+    except Exit as e:
+        code = e.exit_code
+    except TyperException as e:  # bad usage: exit 1 (2 is reserved for internal errors)
+        _show_usage_error(e)
+        code = 0 if type(e).__name__ == "NoArgsIsHelpError" else 1
+    except Abort:
+        sys.stderr.write("aborted\n")
+        code = 1
+    except UserError as e:
+        _print_user_error(e)
+        code = 1
+    except KeyboardInterrupt:
+        sys.stderr.write("interrupted\n")
+        code = 130
+    except BrokenPipeError:
+        code = 0
+    except Exception as e:  # noqa: BLE001 - everything else is our bug
+        sys.stderr.write(f"error: internal error in npgdsl {__version__}: {type(e).__name__}: {e}\n")
+        if os.environ.get("NPGDSL_DEBUG"):
+            traceback.print_exc()
+        else:
+            sys.stderr.write("help: this is a bug in npgdsl; rerun with NPGDSL_DEBUG=1 for the traceback and report it\n")
+        code = 2
+    sys.stdout.flush()
+    return code
+
+
+def _show_usage_error(e) -> None:
+    try:
+        from typer import rich_utils
+
+        rich_utils.rich_format_error(e)
+    except Exception:  # noqa: BLE001 - plain text fallback
+        sys.stderr.write(f"error: {e.format_message()}\n")
+
+
+def _entry() -> None:  # pragma: no cover - console script
+    sys.exit(main())
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

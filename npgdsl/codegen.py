@@ -1,0 +1,429 @@
+"""Code generation: a :class:`~npgdsl.lower.Layout` to a readable Numba kernel module.
+
+The module (template ``codegen/kernel.py.tmpl``) has one loop per kind over its
+instances, with the kind's equations inlined and each line commented with its
+source; counts and offsets are literals, every number of the model is read
+from the arrays. See docs/internals.md for the step semantics and the ABI.
+"""
+from __future__ import annotations
+
+import keyword
+import math
+import string
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+from . import __version__
+from .lower import KindBlock, Layout, expr_refs
+from .model import Binary, Call, Expr, KindDef, Num, Ref, Span, Unary
+from .resources import circuits_dir, codegen_dir
+
+__all__ = ["KernelSource", "generate", "expr_source"]
+
+
+@dataclass(frozen=True)
+class KernelSource:
+    """The generated kernel module's text (its hash is taken by npgdsl.cache)."""
+
+    text: str
+    model_name: str
+    n_neurons: int
+
+
+# --------------------------------------------------------------------------
+# Expressions
+# --------------------------------------------------------------------------
+
+# precedence, loosest first (Python's, which the language follows)
+_PREC = {"or": 1, "and": 2, "not": 3, "<": 4, "<=": 4, ">": 4, ">=": 4, "==": 4, "!=": 4,
+         "+": 5, "-": 5, "*": 6, "/": 6, "neg": 7, "^": 8}
+_ATOM = 9
+_CMP = {"<", "<=", ">", ">=", "==", "!="}
+
+
+def _num_py(v: float) -> str:
+    if math.isnan(v):
+        return "math.nan"
+    if math.isinf(v):
+        return "math.inf" if v > 0 else "-math.inf"
+    return repr(float(v))
+
+
+def _num_src(v: float) -> str:
+    if math.isfinite(v) and v == int(v) and abs(v) < 1e15:
+        return str(int(v))
+    return repr(v)
+
+
+def _render(e: Expr, name, num, pow_as_call: bool) -> tuple[str, int]:
+    """(text, precedence) of an expression; ``name(ref)`` gives a Ref's text."""
+    if isinstance(e, Num):
+        t = num(e.value)
+        return t, (_PREC["neg"] if t.startswith("-") else _ATOM)
+    if isinstance(e, Ref):
+        return name(e), _ATOM
+    if isinstance(e, Unary):
+        p = _PREC[e.op]
+        a, ap = _render(e.arg, name, num, pow_as_call)
+        if ap < p or (e.op == "neg" and a.startswith("-")):
+            a = f"({a})"
+        return (f"-{a}" if e.op == "neg" else f"not {a}"), p
+    if isinstance(e, Binary):
+        if e.op == "^" and pow_as_call:
+            a, _ = _render(e.left, name, num, pow_as_call)
+            b, _ = _render(e.right, name, num, pow_as_call)
+            return f"math.pow({a}, {b})", _ATOM
+        p = _PREC[e.op]
+        a, ap = _render(e.left, name, num, pow_as_call)
+        b, bp = _render(e.right, name, num, pow_as_call)
+        # left-associative evaluation: a parenthesis on the left only when looser
+        # (or a comparison, which Python would chain); always on the right when
+        # not tighter, so that the float operations keep the tree's order
+        if ap < p or (ap == p and (e.op in _CMP or e.op == "^")):
+            a = f"({a})"
+        if bp <= p:
+            b = f"({b})"
+        return f"{a} {e.op} {b}", p
+    if isinstance(e, Call):
+        args = ", ".join(_render(a, name, num, pow_as_call)[0] for a in e.args)
+        return f"{e.fn}({args})", _ATOM
+    raise TypeError(f"not an expression: {e!r}")  # pragma: no cover
+
+
+def expr_source(e: Expr) -> str:
+    """An expression in the language's own syntax (for comments)."""
+
+    def name(r: Ref) -> str:
+        return f"d({r.name})/dt" if r.role == "signal_rate" else r.name
+
+    return _render(e, name, _num_src, pow_as_call=False)[0]
+
+
+_PY_FUNCS = {"exp": "math.exp", "log": "math.log", "sqrt": "math.sqrt", "tanh": "math.tanh",
+             "abs": "abs", "min": "min", "max": "max"}
+
+
+def _py(e: Expr, names: dict[tuple[str, str], str]) -> str:
+    """An expression as numba-compatible Python over the kind's local names."""
+
+    def name(r: Ref) -> str:
+        return names[(r.role, r.name)]
+
+    def render(x: Expr) -> tuple[str, int]:
+        if isinstance(x, Call):
+            args = [render(a)[0] for a in x.args]
+            if x.fn in _PY_FUNCS:
+                fn = _PY_FUNCS[x.fn]
+                if x.fn in ("min", "max") and len(args) == 1:
+                    return args[0], _ATOM
+                return f"{fn}({', '.join(args)})", _ATOM
+            if x.fn == "clip":
+                if len(args) != 3:
+                    raise ValueError("clip takes 3 arguments")
+                return f"min(max({args[0]}, {args[1]}), {args[2]})", _ATOM
+            if x.fn == "select":
+                if len(args) != 3:
+                    raise ValueError("select takes 3 arguments")
+                return f"({args[1]} if {args[0]} else {args[2]})", _ATOM
+            raise ValueError(f"unknown function {x.fn!r}")
+        if isinstance(x, Unary):
+            p = _PREC[x.op]
+            a, ap = render(x.arg)
+            if ap < p or (x.op == "neg" and a.startswith("-")):
+                a = f"({a})"
+            return (f"-{a}" if x.op == "neg" else f"not {a}"), p
+        if isinstance(x, Binary):
+            if x.op == "^":
+                return f"math.pow({render(x.left)[0]}, {render(x.right)[0]})", _ATOM
+            p = _PREC[x.op]
+            a, ap = render(x.left)
+            b, bp = render(x.right)
+            if ap < p or (ap == p and x.op in _CMP):
+                a = f"({a})"
+            if bp <= p:
+                b = f"({b})"
+            return f"{a} {x.op} {b}", p
+        if isinstance(x, Num):
+            t = _num_py(x.value)
+            return t, (_PREC["neg"] if t.startswith("-") else _ATOM)
+        if isinstance(x, Ref):
+            return name(x), _ATOM
+        raise TypeError(f"not an expression: {x!r}")  # pragma: no cover
+
+    return render(e)[0]
+
+
+# --------------------------------------------------------------------------
+# Per-kind code
+# --------------------------------------------------------------------------
+
+_RESERVED = set(keyword.kwlist) | set(keyword.softkwlist) | {
+    "X", "P", "I", "D", "sig", "dt", "math", "njit", "i", "n", "j", "k", "b", "E", "F",
+    "c", "ch", "m", "r", "rows", "bound", "sigtab", "rec", "rec_every", "q", "dq", "B", "BI", "BS", "tau",
+    "contact", "grf",
+    "min", "max", "abs", "range", "True", "False", "None", "int", "float", "bool",
+    "prepare", "step", "run", "init_outputs", "coupled_step", "body_sense", "body_actuate",
+}
+
+
+def _where(span: Span) -> str:
+    p = Path(span.path)
+    try:
+        p = p.resolve().relative_to(circuits_dir().resolve())
+        shown = p.as_posix()
+    except (ValueError, OSError):
+        shown = p.name
+    return f"{shown}:{span.line}"
+
+
+class _Names:
+    def __init__(self, kd: KindDef):
+        self.taken = set(_RESERVED)
+        self.map: dict[tuple[str, str], str] = {}
+        for prm in kd.params:
+            self.map[("param", prm.name)] = self._new(prm.name)
+        for inp in kd.inputs:
+            self.map[("input", inp.name)] = self._new(inp.name)
+        for sg in kd.signals:
+            self.map[("signal", sg.name)] = self._new(sg.name)
+        for st in kd.states:
+            self.map[("state", st.name)] = self._new(st.name)
+        for sg in kd.signals:
+            self.map[("signal_rate", sg.name)] = self._new(f"d_{sg.name}")
+        self.next = {st.name: self._new(f"{self.map[('state', st.name)]}_next") for st in kd.states}
+        self.sigidx = {sg.name: self._new(f"js__{sg.name}", internal=True) for sg in kd.signals}  # int locals
+
+    def _new(self, base: str, internal: bool = False) -> str:
+        if base.startswith("js__") and not internal:
+            base = "v_" + base
+        cand = base if base.isidentifier() else "v_" + "".join(c if c.isalnum() else "_" for c in base)
+        while cand in self.taken:
+            cand += "_"
+        self.taken.add(cand)
+        return cand
+
+
+def _uses(kd: KindDef, exprs) -> set[tuple[str, str]]:
+    out: set[tuple[str, str]] = set()
+    for e in exprs:
+        out |= {(r, n) for n, r in expr_refs(e)}
+    return out
+
+
+def _kind_exprs(kd: KindDef, with_dynamics: bool):
+    exprs = [kd.output]
+    if with_dynamics:
+        for o in kd.odes:
+            exprs.append(o.rhs)
+            if o.affine is not None:
+                exprs += [o.affine.a, o.affine.b]
+        for c in kd.clamps:
+            exprs.append(c.bound)
+        for r in kd.resets:
+            exprs.append(r.cond)
+            exprs += [a for _, a in r.assigns]
+    return exprs
+
+
+def _loads(b: KindBlock, nm: _Names, used: set, ind: str, channels_zero: bool) -> list[str]:
+    kd = b.kind
+    lines: list[str] = []
+    for prm in kd.params:
+        if ("param", prm.name) in used:
+            lines.append(f"{ind}{nm.map[('param', prm.name)]} = P[{b.param_base[prm.name]} + i]")
+    for inp in kd.inputs:
+        if ("input", inp.name) in used:
+            v = nm.map[("input", inp.name)]
+            if channels_zero:
+                lines.append(f"{ind}{v} = 0.0  # input {inp.name}: all channels are 0 at t = 0")
+            else:
+                lines.append(f"{ind}{v} = X[{b.input_base[inp.name]} + i]  # input {inp.name} ({inp.mode})")
+    for sg in kd.signals:
+        val = ("signal", sg.name) in used
+        rate = ("signal_rate", sg.name) in used
+        if val or rate:
+            j = nm.sigidx[sg.name]
+            lines.append(f"{ind}{j} = 2 * I[{b.signal_base[sg.name]} + i]  # signal {sg.name}")
+            if val:
+                lines.append(f"{ind}{nm.map[('signal', sg.name)]} = sig[{j}]")
+            if rate:
+                lines.append(f"{ind}{nm.map[('signal_rate', sg.name)]} = sig[{j} + 1]")
+    return lines
+
+
+def _state_loads(b: KindBlock, nm: _Names, ind: str) -> list[str]:
+    return [f"{ind}{nm.map[('state', st.name)]} = X[{b.state_base[st.name]} + i]" for st in b.kind.states]
+
+
+def _header(b: KindBlock, what: str) -> str:
+    last = b.first + b.count - 1
+    return (f"    # ---- {b.name}: neurons {b.first}..{last} ({b.count}) -- {what}  "
+            f"[kind at {_where(b.kind.span)}]")
+
+
+def _prepare_block(b: KindBlock) -> list[str]:
+    kd = b.kind
+    odes = [o for o in kd.odes if o.state in b.derived_base]
+    if not odes:
+        return []
+    nm = _Names(kd)
+    used = _uses(kd, [o.affine.b for o in odes])
+    ind = "        "
+    out = [_header(b, "E = exp(b*dt), F = (E - 1)/b"), f"    for i in range({b.count}):"]
+    out += _loads(b, nm, used, ind, channels_zero=False)
+    for o in odes:
+        e_off, f_off = b.derived_base[o.state]
+        out.append(f"{ind}# d({o.state})/dt = {expr_source(o.rhs)} = a + b*{o.state}, "
+                   f"b = {expr_source(o.affine.b)}  {_where(o.span)}")
+        out.append(f"{ind}b = {_py(o.affine.b, nm.map)}")
+        out.append(f"{ind}E = math.exp(b * dt)")
+        out.append(f"{ind}D[{e_off} + i] = E")
+        out.append(f"{ind}if b == 0.0:")
+        out.append(f"{ind}    D[{f_off} + i] = dt")
+        out.append(f"{ind}else:")
+        out.append(f"{ind}    D[{f_off} + i] = (E - 1.0) / b")
+    return out
+
+
+def _init_block(b: KindBlock) -> list[str]:
+    kd = b.kind
+    nm = _Names(kd)
+    used = _uses(kd, [kd.output])
+    ind = "        "
+    out = [_header(b, "u(0)"), f"    for i in range({b.count}):"]
+    out += _loads(b, nm, used, ind, channels_zero=True)
+    out += [f"{ind}{nm.map[('state', st.name)]} = X[{b.state_base[st.name]} + i]"
+            for st in kd.states if ("state", st.name) in used]
+    out.append(f"{ind}# output {expr_source(kd.output)}  {_where(kd.span)}")
+    out.append(f"{ind}X[{b.first} + i] = {_py(kd.output, nm.map)}")
+    return out
+
+
+def _step_block(b: KindBlock) -> list[str]:
+    kd = b.kind
+    nm = _Names(kd)
+    used = _uses(kd, _kind_exprs(kd, True))
+    ind = "        "
+    out = [_header(b, "steps 2-6"), f"    for i in range({b.count}):"]
+    out += _loads(b, nm, used, ind, channels_zero=False)
+    out += _state_loads(b, nm, ind)
+    st = nm.map
+    if kd.odes:
+        out.append(f"{ind}# 3. ODEs, all right-hand sides on the states at time t")
+    for o in kd.odes:
+        x = st[("state", o.state)]
+        xn = nm.next[o.state]
+        src = f"d({o.state})/dt = {expr_source(o.rhs)}"
+        if o.affine is None:
+            out.append(f"{ind}# {src}  [forward Euler]  {_where(o.span)}")
+            out.append(f"{ind}{xn} = {x} + dt * ({_py(o.rhs, st)})")
+        elif o.state in b.derived_base:
+            e_off, f_off = b.derived_base[o.state]
+            out.append(f"{ind}# {src}  [exponential Euler; a = {expr_source(o.affine.a)}, "
+                       f"E and F = (E - 1)/b from prepare]  {_where(o.span)}")
+            out.append(f"{ind}{xn} = {x} * D[{e_off} + i] + ({_py(o.affine.a, st)}) * D[{f_off} + i]")
+        else:
+            out.append(f"{ind}# {src}  [exponential Euler; a = {expr_source(o.affine.a)}, "
+                       f"b = {expr_source(o.affine.b)}]  {_where(o.span)}")
+            out.append(f"{ind}b = {_py(o.affine.b, st)}")
+            out.append(f"{ind}if b == 0.0:")
+            out.append(f"{ind}    {xn} = {x} + ({_py(o.affine.a, st)}) * dt")
+            out.append(f"{ind}else:")
+            out.append(f"{ind}    E = math.exp(b * dt)")
+            out.append(f"{ind}    {xn} = {x} * E + ({_py(o.affine.a, st)}) * (E - 1.0) / b")
+    for o in kd.odes:
+        out.append(f"{ind}{st[('state', o.state)]} = {nm.next[o.state]}")
+    if kd.clamps:
+        out.append(f"{ind}# 4. clamps")
+    for c in kd.clamps:
+        x = st[("state", c.state)]
+        bound = _py(c.bound, st)
+        out.append(f"{ind}# clamp {c.state} {c.op} {expr_source(c.bound)}  {_where(c.span)}")
+        cmp = ">" if c.op == "<=" else "<"
+        if isinstance(c.bound, Num):
+            out.append(f"{ind}if {x} {cmp} {bound}:")
+            out.append(f"{ind}    {x} = {bound}")
+        else:
+            out.append(f"{ind}bound = {bound}")
+            out.append(f"{ind}if {x} {cmp} bound:")
+            out.append(f"{ind}    {x} = bound")
+    if kd.resets:
+        out.append(f"{ind}# 5. resets")
+    for r in kd.resets:
+        assigns = "  ".join(f"{s} = {expr_source(v)}" for s, v in r.assigns)
+        out.append(f"{ind}# when {expr_source(r.cond)} {{ {assigns} }}  {_where(r.span)}")
+        out.append(f"{ind}if {_py(r.cond, st)}:")
+        for s, v in r.assigns:
+            out.append(f"{ind}    {st[('state', s)]} = {_py(v, st)}")
+        if not r.assigns:
+            out.append(f"{ind}    pass")
+    changed = {o.state for o in kd.odes} | {c.state for c in kd.clamps} | {s for r in kd.resets for s, _ in r.assigns}
+    for s in kd.states:
+        if s.name in changed:
+            out.append(f"{ind}X[{b.state_base[s.name]} + i] = {st[('state', s.name)]}")
+    out.append(f"{ind}# 6. output {expr_source(kd.output)}  {_where(kd.span)}")
+    out.append(f"{ind}X[{b.first} + i] = {_py(kd.output, st)}")
+    return out
+
+
+# --------------------------------------------------------------------------
+# The module
+# --------------------------------------------------------------------------
+
+
+@lru_cache(maxsize=None)
+def _template() -> string.Template:
+    return string.Template((codegen_dir() / "kernel.py.tmpl").read_text(encoding="utf-8"))
+
+
+def _layout_table(layout: Layout) -> str:
+    rows = ["# Layout per kind (blocks of `count` entries, one per instance):"]
+    for b in layout.blocks:
+        rows.append(f"#   {b.name} x{b.count}, neurons {b.first}..{b.first + b.count - 1}")
+        for name, off in b.param_base.items():
+            rows.append(f"#     P[{off}:{off + b.count}]  param {name}")
+        for name, off in b.state_base.items():
+            rows.append(f"#     X[{off}:{off + b.count}]  state {name}")
+        for name, off in b.input_base.items():
+            rows.append(f"#     X[{off}:{off + b.count}]  input {name}")
+        for name, off in b.signal_base.items():
+            rows.append(f"#     I[{off}:{off + b.count}]  signal slot {name} (signal index)")
+        for name, (e, f) in b.derived_base.items():
+            rows.append(f"#     D[{e}:{e + b.count}], D[{f}:{f + b.count}]  E, F of d({name})/dt")
+    S = layout.n_synapses
+    rows.append(f"#   synapses x{S}: I[0:{S}] pre, I[{S}:{2 * S}] channel slot in X, "
+                f"I[{2 * S}:{3 * S}] sign; P[{layout.w_base}:{layout.w_base + S}] weights")
+    return "\n".join(rows)
+
+
+def generate(layout: Layout) -> KernelSource:
+    """The kernel module's source for ``layout`` (deterministic: same layout, same text)."""
+    neuron_rows = [f"#   {i:5d}  {k:<16s} {p}" for i, (p, k) in enumerate(zip(layout.neurons, layout.neuron_kinds))]
+    sig_rows = ["#", "# Signals (sig[2k] value, sig[2k+1] rate):"] if layout.signals else []
+    sig_rows += [f"#   {k:5d}  {s}" for k, s in enumerate(layout.signals)]
+    sources = "\n".join(f"#   {p}  sha256 {h[:16]}" for p, h in layout.sources) or "#   (no source files)"
+
+    prep, init, stp = [], [], []
+    for b in layout.blocks:
+        prep += _prepare_block(b)
+        init += _init_block(b)
+        stp += _step_block(b)
+    text = _template().substitute(
+        model_name=layout.model_name,
+        npgdsl_version=__version__,
+        sources=sources,
+        n_x=layout.n_x, n_p=layout.n_p, n_i=layout.n_i, n_d=layout.n_d,
+        n_sig2=2 * layout.n_signals, n_signals=layout.n_signals,
+        n_neurons=layout.n_neurons, n_synapses=layout.n_synapses,
+        layout_table=_layout_table(layout),
+        neuron_table="\n".join(neuron_rows) or "#   (none)",
+        signal_table="\n".join(sig_rows),
+        prepare_body="\n".join(prep),
+        init_body="\n".join(init) or "    pass",
+        step_body="\n".join(stp),
+        channel_base=layout.channel_base,
+        channel_end=layout.channel_base + layout.channel_count,
+        i_slot=layout.i_slot, i_sgn=layout.i_sgn, w_base=layout.w_base,
+    )
+    return KernelSource(text=text, model_name=layout.model_name, n_neurons=layout.n_neurons)

@@ -1,0 +1,131 @@
+"""Diagnostics: what the compiler tells a user about their source.
+
+Every diagnostic has a stable code (the table below, also in
+docs/language.md), a message that says what was expected, a place
+(``PATH:LINE:COL``) and, where one exists, a suggestion. ``render`` prints
+
+    circuits/x.circuit:12:5: error[E010]: unknown name 'T3'
+       12 |     T3 -> H 4.0
+          |     ^^
+    help: did you mean 'T2'?
+"""
+from __future__ import annotations
+
+import difflib
+from dataclasses import dataclass, field
+from typing import Iterable, Mapping
+
+from .model import Span
+
+# code -> short title (the documentation of each code is in docs/language.md)
+CODES: dict[str, str] = {
+    "E001": "syntax error: unexpected token",
+    "E002": "syntax error: unexpected character",
+    "E010": "unknown name",
+    "E011": "unknown kind or module",
+    "E012": "unknown member of an instance",
+    "E013": "not a neuron",
+    "E014": "unknown unit",
+    "E015": "unknown function",
+    "E016": "unknown signal quantity",
+    "E017": "unknown muscle",
+    "E018": "unknown foot",
+    "E019": "unknown input channel",
+    "E020": "duplicate definition",
+    "E021": "argument given twice",
+    "E022": "duplicate synapse",
+    "E030": "too many arguments",
+    "E031": "missing argument",
+    "E032": "unknown keyword argument",
+    "E033": "slot never defined",
+    "E034": "not a slot",
+    "E035": "wrong kind of argument",
+    "E040": "unit mismatch",
+    "E041": "dimension mismatch in an expression",
+    "E042": "argument of a function must be dimensionless",
+    "E043": "ODE right-hand side has the wrong dimension",
+    "E044": "bad dimension",
+    "E045": "output must be dimensionless",
+    "E046": "condition expected",
+    "E050": "recursive template",
+    "E051": "import not found",
+    "E052": "no circuit",
+    "E060": "weight sign not accepted by the target",
+    "E061": "ambiguous input channel",
+    "E062": "kind needs a signal / signal where a number is expected",
+    "E070": "ODE for an undeclared state",
+    "E071": "assignment to something that is not a state",
+    "E072": "kind has no output",
+    "E073": "two ODEs for one state",
+    "E074": "synergy module declares no phase or gate",
+    "E075": "synergy without a moss declaration",
+    "E076": "muscle has no motor neuron",
+    "E077": "synergy parts incomplete",
+    "E078": "unknown state",
+    "E080": "unknown body name (binding)",
+    "E090": "bad --set",
+    "E091": "bad input file",
+    "E092": "file not found",
+}
+
+
+@dataclass(frozen=True)
+class Diagnostic:
+    code: str
+    message: str
+    span: Span | None
+    hint: str | None = None
+    notes: tuple[tuple[str, Span | None], ...] = field(default_factory=tuple)
+    severity: str = "error"
+
+    def headline(self) -> str:
+        where = f"{self.span.path}:{self.span.line}:{self.span.col}: " if self.span else ""
+        return f"{where}{self.severity}[{self.code}]: {self.message}"
+
+
+def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:
+    cands = sorted(set(candidates))
+    best = difflib.get_close_matches(name, cands, n=1, cutoff=0.6)
+    if not best:
+        lower = {c.lower(): c for c in cands}
+        if name.lower() in lower:
+            best = [lower[name.lower()]]
+    return f"did you mean '{best[0]}'?" if best else None
+
+
+def _caret_lines(span: Span, source: str | None) -> list[str]:
+    if source is None:
+        return []
+    lines = source.splitlines()
+    if not (1 <= span.line <= len(lines)):
+        return []
+    text = lines[span.line - 1].expandtabs(4) if "\t" in lines[span.line - 1] else lines[span.line - 1]
+    width = 1
+    if span.end_line == span.line and span.end_col and span.end_col > span.col:
+        width = span.end_col - span.col
+    gutter = f"{span.line:>5} | "
+    pad = " " * (len(gutter) - 2) + "| "
+    return [gutter + text, pad + " " * (span.col - 1) + "^" * max(1, width)]
+
+
+def render(diag: Diagnostic, sources: Mapping[str, str] | None = None) -> str:
+    """The full text of a diagnostic: headline, source line with caret, help."""
+    sources = sources or {}
+    out = [diag.headline()]
+    if diag.span is not None:
+        src = sources.get(diag.span.path)
+        if src is None:
+            try:
+                with open(diag.span.path, encoding="utf-8") as f:
+                    src = f.read()
+            except OSError:
+                src = None
+        out.extend(_caret_lines(diag.span, src))
+    for note, span in diag.notes:
+        if span is not None:
+            out.append(f"note: {note} ({span.path}:{span.line}:{span.col})")
+        else:
+            out.append(f"note: {note}")
+    if diag.hint:
+        out.append(f"help: {diag.hint}")
+    return "\n".join(out)

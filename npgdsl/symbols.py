@@ -1,0 +1,225 @@
+"""Symbols: evaluate the overridable scalars of a checked model to SI floats.
+
+Every number of a model that a user may change is a :class:`~npgdsl.model.Symbol`
+whose default is an expression over other symbols (``SExpr``). Evaluation
+
+* takes the overrides (``--set``) first: an overridden symbol's default is not
+  evaluated at all, and everything that depends on it sees the new value;
+* evaluates the remaining defaults in dependency (topological) order;
+* reports a cycle or an unknown reference as :class:`~npgdsl.errors.UserError`
+  ``E093`` (the front end normally rejects those first).
+
+:class:`Overrides` parses ``NAME=VALUE`` strings against a model: the name must
+exist (with a did-you-mean) and the value's unit must have the symbol's
+dimension.
+"""
+from __future__ import annotations
+
+import difflib
+import math
+from collections.abc import Iterable, Iterator, Mapping
+
+from .errors import UserError
+from .model import CheckedModel, Dim, SBinary, SCall, SExpr, SNum, SRef, Symbol, SUnary
+from .units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity
+
+__all__ = ["evaluate_symbols", "Overrides", "parse_override", "symbol_table", "sexpr_refs"]
+
+
+# --------------------------------------------------------------------------
+# Evaluation
+# --------------------------------------------------------------------------
+
+
+def _clip(x: float, lo: float, hi: float) -> float:
+    return min(max(x, lo), hi)
+
+
+_FUNCS = {
+    "exp": (1, math.exp),
+    "log": (1, math.log),
+    "sqrt": (1, math.sqrt),
+    "abs": (1, abs),
+    "tanh": (1, math.tanh),
+    "min": (None, min),
+    "max": (None, max),
+    "clip": (3, _clip),
+}
+
+
+def sexpr_refs(e: SExpr) -> Iterator[str]:
+    """The symbol names an SExpr refers to."""
+    if isinstance(e, SRef):
+        yield e.name
+    elif isinstance(e, SUnary):
+        yield from sexpr_refs(e.arg)
+    elif isinstance(e, SBinary):
+        yield from sexpr_refs(e.left)
+        yield from sexpr_refs(e.right)
+    elif isinstance(e, SCall):
+        for a in e.args:
+            yield from sexpr_refs(a)
+
+
+def _eval(e: SExpr, env: Mapping[str, float], owner: str) -> float:
+    if isinstance(e, SNum):
+        return float(e.value)
+    if isinstance(e, SRef):
+        return env[e.name]
+    if isinstance(e, SUnary):
+        return -_eval(e.arg, env, owner)
+    if isinstance(e, SBinary):
+        a = _eval(e.left, env, owner)
+        b = _eval(e.right, env, owner)
+        op = e.op
+        if op == "+":
+            return a + b
+        if op == "-":
+            return a - b
+        if op == "*":
+            return a * b
+        if op == "/":
+            if b == 0.0:
+                raise UserError("E093", f"symbol {owner}: division by zero in its default")
+            return a / b
+        if op == "^":
+            try:
+                return math.pow(a, b)
+            except (ValueError, OverflowError) as exc:
+                raise UserError("E093", f"symbol {owner}: {a!r} ^ {b!r} is not defined ({exc})") from None
+    if isinstance(e, SCall):
+        if e.fn not in _FUNCS:
+            raise UserError("E093", f"symbol {owner}: unknown function {e.fn!r} in its default")
+        arity, fn = _FUNCS[e.fn]
+        args = [_eval(a, env, owner) for a in e.args]
+        if arity is not None and len(args) != arity:
+            raise UserError("E093", f"symbol {owner}: {e.fn} takes {arity} arguments, got {len(args)}")
+        try:
+            return float(fn(*args))
+        except (ValueError, OverflowError) as exc:
+            raise UserError("E093", f"symbol {owner}: {e.fn}{tuple(args)} is not defined ({exc})") from None
+    raise TypeError(f"not a symbol expression: {e!r}")  # pragma: no cover
+
+
+def symbol_table(model: CheckedModel) -> dict[str, Symbol]:
+    return {s.name: s for s in model.symbols}
+
+
+def evaluate_symbols(model: CheckedModel, overrides: Mapping[str, float] | None = None) -> dict[str, float]:
+    """All symbols of ``model`` as SI floats, with ``overrides`` (name -> SI value) applied.
+
+    The result is ordered like ``model.symbols``.
+    """
+    table = symbol_table(model)
+    overrides = dict(overrides or {})
+    for name in overrides:
+        if name not in table:
+            raise _unknown(name, table)
+    values: dict[str, float] = {n: float(v) for n, v in overrides.items()}
+    state: dict[str, int] = {}  # 1 = on the stack, 2 = done
+
+    def visit(name: str, path: list[str]) -> None:
+        if name in values:
+            return
+        mark = state.get(name)
+        if mark == 1:
+            cycle = path[path.index(name):] + [name]
+            raise UserError("E093", "symbol defaults form a cycle: " + " -> ".join(cycle),
+                            "override one of them with --set, or fix the circuit")
+        state[name] = 1
+        sym = table[name]
+        # iterative over the refs, recursive over depth (defaults are shallow)
+        for ref in sexpr_refs(sym.default):
+            if ref not in table:
+                raise UserError("E093", f"symbol {name}: its default refers to unknown symbol {ref!r}")
+            visit(ref, path + [name])
+        values[name] = _eval(sym.default, values, name)
+        state[name] = 2
+
+    for sym in model.symbols:
+        visit(sym.name, [])
+    return {s.name: values[s.name] for s in model.symbols}
+
+
+# --------------------------------------------------------------------------
+# --set NAME=VALUE
+# --------------------------------------------------------------------------
+
+
+def _unknown(name: str, table: Mapping[str, Symbol]) -> UserError:
+    close = difflib.get_close_matches(name, list(table), n=3, cutoff=0.6)
+    if close:
+        hint = "did you mean " + " or ".join(repr(c) for c in close) + "?"
+    else:
+        hint = "`npgc sim --list-params` (or the compiled model's JSON) lists the symbols"
+    return UserError("E090", f"--set: no parameter named {name!r}", hint)
+
+
+def _example(dim: Dim) -> str:
+    ex = {"s": "120ms", "N": "5N", "1/N": "0.01/N", "m": "2cm", "m/s": "0.1m/s"}
+    return ex.get(format_dim(dim), f"1 {format_dim(dim)}")
+
+
+def parse_override(model: CheckedModel | Mapping[str, Symbol], text: str) -> tuple[str, float]:
+    """Parse one ``NAME=VALUE`` into (symbol name, SI value), checking name and unit."""
+    table = model if isinstance(model, Mapping) else symbol_table(model)
+    if "=" not in text:
+        raise UserError("E090", f"--set {text!r}: expected NAME=VALUE", "e.g. --set LH.npg.extensor.T1.tau=120ms")
+    name, _, value = text.partition("=")
+    name, value = name.strip(), value.strip()
+    if not name:
+        raise UserError("E090", f"--set {text!r}: the name is empty", "e.g. --set moss_gate=-2")
+    if name not in table:
+        raise _unknown(name, table)
+    sym = table[name]
+    m = QUANTITY_RE.match(value)
+    if not value or not m:
+        raise UserError("E090", f"--set {name}: {value!r} is not a number with an optional unit",
+                        f"{name} is {describe_dim(sym.dim)}; e.g. --set {name}={_example(sym.dim) if not is_dimensionless(sym.dim) else '0.5'}")
+    try:
+        si, dim = parse_quantity(value)
+    except KeyError as exc:
+        raise UserError("E090", f"--set {name}: unknown unit {exc.args[0]!r} in {value!r}",
+                        f"{name} is {describe_dim(sym.dim)}") from None
+    except ValueError:
+        raise UserError("E090", f"--set {name}: bad unit in {value!r}", f"{name} is {describe_dim(sym.dim)}") from None
+    has_unit = bool(m.group("unit"))
+    if not has_unit:
+        if not is_dimensionless(sym.dim) and si != 0.0:
+            raise UserError("E090", f"--set {name}={value}: a bare number, but {name} is {describe_dim(sym.dim)}",
+                            f"give the unit, e.g. --set {name}={value}{format_dim(sym.dim) if format_dim(sym.dim) in ('s', 'N', 'm') else ' ' + format_dim(sym.dim)}")
+    elif dim != sym.dim:
+        raise UserError("E090", f"--set {name}={value}: {describe_dim(dim)} given, but {name} is {describe_dim(sym.dim)}",
+                        f"e.g. --set {name}={_example(sym.dim) if not is_dimensionless(sym.dim) else '0.5'}")
+    return name, float(si)
+
+
+class Overrides(Mapping[str, float]):
+    """A checked set of symbol overrides: name -> SI value (later ``--set`` wins)."""
+
+    def __init__(self, values: Mapping[str, float] | None = None, texts: Mapping[str, str] | None = None):
+        self._values = dict(values or {})
+        self.texts = dict(texts or {})  # name -> the text the user wrote
+
+    @classmethod
+    def parse(cls, model: CheckedModel, items: Iterable[str]) -> "Overrides":
+        table = symbol_table(model)
+        values: dict[str, float] = {}
+        texts: dict[str, str] = {}
+        for text in items:
+            name, value = parse_override(table, text)
+            values[name] = value
+            texts[name] = text.partition("=")[2].strip()
+        return cls(values, texts)
+
+    def __getitem__(self, key: str) -> float:
+        return self._values[key]
+
+    def __iter__(self):
+        return iter(self._values)
+
+    def __len__(self) -> int:
+        return len(self._values)
+
+    def __repr__(self) -> str:
+        return f"Overrides({self._values!r})"

@@ -1,0 +1,819 @@
+"""Pass ``parse``: source text -> syntax tree.
+
+The grammar lives in ``grammar/npgdsl.lark`` (one source of truth). The tree
+is made of frozen dataclasses; every node carries the :class:`Span` of its
+source text. Syntax errors become :class:`Diagnostic` values with the tokens
+the parser expected.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from functools import lru_cache
+from typing import Union
+
+import lark
+from lark import Lark, Token, Transformer, v_args
+
+from .diagnostics import Diagnostic
+from .model import Span
+from .resources import grammar_path
+from .units import parse_unit
+
+# ----------------------------------------------------------------------------
+# Syntax tree
+# ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Node:
+    span: Span
+
+
+# expressions
+@dataclass(frozen=True)
+class ENum(Node):
+    value: float  # SI
+    unit: str | None  # the unit as written, None for a bare number
+    scale_dim: tuple | None = None  # (m, kg, s) exponents of the unit
+
+
+@dataclass(frozen=True)
+class EPath(Node):
+    parts: tuple[str, ...]
+
+    @property
+    def text(self) -> str:
+        return ".".join(self.parts)
+
+
+@dataclass(frozen=True)
+class EArg(Node):
+    name: str | None
+    value: "Expr"
+
+
+@dataclass(frozen=True)
+class ECall(Node):
+    fn: str
+    fn_span: Span
+    args: tuple[EArg, ...]
+
+
+@dataclass(frozen=True)
+class EDeriv(Node):
+    name: str
+
+
+@dataclass(frozen=True)
+class EUnary(Node):
+    op: str  # "neg" | "not"
+    arg: "Expr"
+
+
+@dataclass(frozen=True)
+class EBinary(Node):
+    op: str
+    left: "Expr"
+    right: "Expr"
+    op_span: Span | None = None
+
+
+Expr = Union[ENum, EPath, ECall, EDeriv, EUnary, EBinary]
+
+
+# dimensions as written
+@dataclass(frozen=True)
+class DName(Node):
+    name: str
+
+
+@dataclass(frozen=True)
+class DOne(Node):
+    pass
+
+
+@dataclass(frozen=True)
+class DOf(Node):
+    name: str
+
+
+@dataclass(frozen=True)
+class DBin(Node):
+    op: str  # "*" | "/"
+    left: "DimT"
+    right: "DimT"
+
+
+@dataclass(frozen=True)
+class DPow(Node):
+    base: "DimT"
+    power: int
+
+
+@dataclass(frozen=True)
+class DSignal(Node):
+    dim: "DimT | None" = None  # signal(force): the signal must have this dimension
+
+
+DimT = Union[DName, DOne, DOf, DBin, DPow, DSignal]
+
+
+# kinds
+@dataclass(frozen=True)
+class KParam(Node):
+    name: str
+    type: DimT | None
+    default: Expr | None
+
+
+@dataclass(frozen=True)
+class SInput(Node):
+    name: str
+    mode: str
+
+
+@dataclass(frozen=True)
+class SState(Node):
+    name: str
+    dim: DimT | None
+    init: Expr
+
+
+@dataclass(frozen=True)
+class SODE(Node):
+    state: str
+    rhs: Expr
+
+
+@dataclass(frozen=True)
+class SClamp(Node):
+    state: str
+    op: str
+    bound: Expr
+
+
+@dataclass(frozen=True)
+class SAssign(Node):
+    name: str
+    value: Expr
+
+
+@dataclass(frozen=True)
+class SWhen(Node):
+    cond: Expr
+    assigns: tuple[SAssign, ...]
+
+
+@dataclass(frozen=True)
+class SOutput(Node):
+    expr: Expr
+
+
+@dataclass(frozen=True)
+class KindDecl(Node):
+    name: str
+    params: tuple[KParam, ...]
+    inputs: tuple[SInput, ...]
+    states: tuple[SState, ...]
+    odes: tuple[SODE, ...]
+    clamps: tuple[SClamp, ...]
+    whens: tuple[SWhen, ...]
+    outputs: tuple[SOutput, ...]
+    doc: str = ""
+
+
+# modules
+@dataclass(frozen=True)
+class MParam(Node):
+    name: str
+    type: DimT | None
+    default: Expr | None
+
+
+@dataclass(frozen=True)
+class MInstance(Node):
+    target: EPath
+    call: ECall
+
+
+@dataclass(frozen=True)
+class MFamily(Node):
+    name: str
+    members: tuple[tuple[str, Span], ...]
+    call: ECall
+
+
+@dataclass(frozen=True)
+class MSlot(Node):
+    names: tuple[tuple[str, Span], ...]
+
+
+@dataclass(frozen=True)
+class MSynapse(Node):
+    pre: EPath
+    post: EPath
+    weight: Expr
+
+
+@dataclass(frozen=True)
+class MParamDecl(Node):
+    name: str
+    dim: DimT | None
+    value: Expr
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class MNames(Node):
+    what: str  # "muscles" | "feet"
+    names: tuple[tuple[str, Span], ...]
+
+
+@dataclass(frozen=True)
+class MRole(Node):
+    what: str  # "phase" | "gate"
+    target: EPath
+
+
+@dataclass(frozen=True)
+class MMoss(Node):
+    parts: str
+    parts_span: Span
+    drive: EPath
+    motors: str
+    motors_span: Span
+    gate: Expr
+
+
+@dataclass(frozen=True)
+class MInit(Node):
+    target: EPath
+    value: Expr
+
+
+@dataclass(frozen=True)
+class SynStart(Node):
+    offset: Expr | None  # None: at onset (or event only)
+    event: EPath | None
+
+
+@dataclass(frozen=True)
+class SynEnd(Node):
+    offset: Expr | None  # None with event None: end of phase
+    event: EPath | None
+
+
+@dataclass(frozen=True)
+class FFItem(Node):
+    muscle: str
+    weight: Expr
+
+
+@dataclass(frozen=True)
+class FBRow(Node):
+    cells: tuple[Expr, ...]
+    muscle: str
+    muscle_span: Span
+    weight: Expr
+
+
+@dataclass(frozen=True)
+class FBBlock(Node):
+    kwargs: tuple[EArg, ...]
+    rows: tuple[FBRow, ...]
+
+
+@dataclass(frozen=True)
+class MSynergy(Node):
+    name: str
+    module: EPath
+    start: SynStart
+    end: SynEnd
+    feedforward: tuple[FFItem, ...]
+    feedback: tuple[FBBlock, ...]
+
+
+MStmt = Union[MInstance, MFamily, MSlot, MSynapse, MParamDecl, MNames, MRole, MMoss, MInit, MSynergy]
+
+
+@dataclass(frozen=True)
+class ModuleDecl(Node):
+    name: str
+    params: tuple[MParam, ...]
+    body: tuple[MStmt, ...]
+    is_circuit: bool
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class ParamDecl(Node):
+    name: str
+    dim: DimT | None
+    value: Expr
+    doc: str = ""
+
+
+@dataclass(frozen=True)
+class PartsDecl(Node):
+    name: str
+    roles: tuple[tuple[str, str, Span], ...]  # role, kind, span
+
+
+@dataclass(frozen=True)
+class ImportDecl(Node):
+    target: str
+
+
+Item = Union[ImportDecl, ParamDecl, KindDecl, ModuleDecl, PartsDecl]
+
+
+@dataclass(frozen=True)
+class SourceFileTree:
+    path: str
+    text: str
+    items: tuple[Item, ...] = field(default_factory=tuple)
+
+
+# ----------------------------------------------------------------------------
+# Parser
+# ----------------------------------------------------------------------------
+
+
+@lru_cache(maxsize=1)
+def _parser() -> Lark:
+    return Lark(
+        grammar_path().read_text(),
+        parser="lalr",
+        lexer="contextual",
+        propagate_positions=True,
+        maybe_placeholders=True,
+    )
+
+
+def _comment_after(text_lines: list[str], line: int) -> str:
+    """The ``# ...`` comment on a source line (used as a doc string)."""
+    if 1 <= line <= len(text_lines):
+        src = text_lines[line - 1]
+        i = src.find("#")
+        if i >= 0:
+            return src[i + 1 :].strip()
+    return ""
+
+
+def _comments_before(text_lines: list[str], line: int) -> str:
+    out = []
+    i = line - 2
+    while i >= 0 and text_lines[i].strip().startswith("#"):
+        out.append(text_lines[i].strip().lstrip("#").strip())
+        i -= 1
+    return "\n".join(reversed(out))
+
+
+class _Build(Transformer):
+    def __init__(self, path: str, text: str):
+        super().__init__(visit_tokens=False)
+        self._file = path
+        self.lines = text.splitlines()
+
+    # -- helpers
+    def _span(self, meta) -> Span:
+        if getattr(meta, "empty", False) or not hasattr(meta, "line"):
+            return Span(path=self._file, line=1, col=1)
+        return Span(path=self._file, line=meta.line, col=meta.column,
+                    end_line=meta.end_line, end_col=meta.end_column)
+
+    def _tspan(self, tok: Token) -> Span:
+        return Span(path=self._file, line=tok.line, col=tok.column,
+                    end_line=tok.end_line, end_col=tok.end_column)
+
+    # -- file
+    def start(self, items):
+        return tuple(i for i in items if isinstance(i, Node))
+
+    @v_args(meta=True)
+    def import_stmt(self, meta, ch):
+        return ImportDecl(self._span(meta), ch[0][1:-1])
+
+    @v_args(meta=True)
+    def param_decl(self, meta, ch):
+        name, dim, value = ch
+        return ParamDecl(self._tspan(name), str(name), dim, value,
+                         _comment_after(self.lines, meta.line) or _comments_before(self.lines, meta.line))
+
+    # -- kinds
+    @v_args(meta=True)
+    def kind_def(self, meta, ch):
+        name, *rest = ch
+        params = tuple(p for p in rest if isinstance(p, KParam))
+        stmts = [s for s in rest if isinstance(s, (list, Node)) and not isinstance(s, KParam)]
+        flat: list = []
+        for s in stmts:
+            flat.extend(s if isinstance(s, list) else [s])
+        return KindDecl(
+            self._tspan(name), str(name), params,
+            tuple(s for s in flat if isinstance(s, SInput)),
+            tuple(s for s in flat if isinstance(s, SState)),
+            tuple(s for s in flat if isinstance(s, SODE)),
+            tuple(s for s in flat if isinstance(s, SClamp)),
+            tuple(s for s in flat if isinstance(s, SWhen)),
+            tuple(s for s in flat if isinstance(s, SOutput)),
+            _comments_before(self.lines, meta.line),
+        )
+
+    def kparam(self, ch):
+        name, typ, default = ch
+        return KParam(self._tspan(name), str(name), typ, default)
+
+    @v_args(meta=True)
+    def signal_type(self, meta, ch):
+        return DSignal(self._tspan(ch[0]), ch[1])
+
+    def input_decl(self, ch):
+        return list(ch)
+
+    def input_item(self, ch):
+        name, mode = ch
+        return SInput(self._tspan(name), str(name), str(mode) if mode is not None else "all")
+
+    def state_decl(self, ch):
+        return list(ch)
+
+    def state_item(self, ch):
+        name, dim, init = ch
+        return SState(self._tspan(name), str(name), dim, init)
+
+    def ode(self, ch):
+        tok, rhs = ch
+        inner = str(tok)
+        state = inner[inner.index("(") + 1 : inner.index(")")].strip()
+        return SODE(self._tspan(tok), state, rhs)
+
+    def clamp(self, ch):
+        name, op, bound = ch
+        return SClamp(self._tspan(name), str(name), str(op), bound)
+
+    @v_args(meta=True)
+    def when(self, meta, ch):
+        cond, *assigns = ch
+        return SWhen(self._span(meta), cond, tuple(a for a in assigns if isinstance(a, SAssign)))
+
+    def assign(self, ch):
+        name, value = ch[0], ch[1]
+        return SAssign(self._tspan(name), str(name), value)
+
+    @v_args(meta=True)
+    def output(self, meta, ch):
+        return SOutput(self._span(meta), ch[0])
+
+    def empty(self, ch):
+        return []
+
+    # -- dims
+    @v_args(meta=True)
+    def dim_name(self, meta, ch):
+        return DName(self._tspan(ch[0]), str(ch[0]))
+
+    @v_args(meta=True)
+    def dim_one(self, meta, ch):
+        return DOne(self._tspan(ch[0])) if float(ch[0]) == 1.0 else DName(self._tspan(ch[0]), str(ch[0]))
+
+    @v_args(meta=True)
+    def dim_of(self, meta, ch):
+        return DOf(self._span(meta), str(ch[0]))
+
+    @v_args(meta=True)
+    def dim_pow(self, meta, ch):
+        return DPow(self._span(meta), ch[0], int(ch[1]))
+
+    @v_args(meta=True)
+    def dim_mul(self, meta, ch):
+        return DBin(self._span(meta), "*", ch[0], ch[1])
+
+    @v_args(meta=True)
+    def dim_div(self, meta, ch):
+        return DBin(self._span(meta), "/", ch[0], ch[1])
+
+    # -- modules
+    @v_args(meta=True)
+    def module_def(self, meta, ch):
+        name, *rest = ch
+        params = tuple(p for p in rest if isinstance(p, MParam))
+        body = self._flat(r for r in rest if not isinstance(r, MParam))
+        return ModuleDecl(self._tspan(name), str(name), params, body, False,
+                          _comments_before(self.lines, meta.line))
+
+    @v_args(meta=True)
+    def circuit_def(self, meta, ch):
+        name, *rest = ch
+        return ModuleDecl(self._tspan(name), str(name), (), self._flat(rest), True,
+                          _comments_before(self.lines, meta.line))
+
+    def _flat(self, items) -> tuple:
+        out = []
+        for r in items:
+            if r is None:
+                continue
+            if isinstance(r, list):
+                out.extend(r)
+            else:
+                out.append(r)
+        return tuple(x for x in out if isinstance(x, Node))
+
+    def mparam(self, ch):
+        name, dim, default = ch
+        return MParam(self._tspan(name), str(name), dim, default)
+
+    @v_args(meta=True)
+    def instance(self, meta, ch):
+        return MInstance(self._span(meta), ch[0], ch[1])
+
+    @v_args(meta=True)
+    def family(self, meta, ch):
+        name, *members, call = ch
+        return MFamily(self._tspan(name), str(name),
+                       tuple((str(m), self._tspan(m)) for m in members), call)
+
+    @v_args(meta=True)
+    def slot_decl(self, meta, ch):
+        return MSlot(self._span(meta), tuple((str(n), self._tspan(n)) for n in ch))
+
+    @v_args(meta=True)
+    def synapse(self, meta, ch):
+        return MSynapse(self._span(meta), ch[0], ch[1], ch[2])
+
+    @v_args(meta=True)
+    def local_param(self, meta, ch):
+        name, dim, value = ch
+        return MParamDecl(self._tspan(name), str(name), dim, value, _comment_after(self.lines, meta.line))
+
+    @v_args(meta=True)
+    def muscles(self, meta, ch):
+        return MNames(self._span(meta), "muscles", tuple((str(n), self._tspan(n)) for n in ch))
+
+    @v_args(meta=True)
+    def feet(self, meta, ch):
+        return MNames(self._span(meta), "feet", tuple((str(n), self._tspan(n)) for n in ch))
+
+    @v_args(meta=True)
+    def phase_decl(self, meta, ch):
+        return MRole(self._span(meta), "phase", ch[0])
+
+    @v_args(meta=True)
+    def gate_decl(self, meta, ch):
+        return MRole(self._span(meta), "gate", ch[0])
+
+    @v_args(meta=True)
+    def moss_decl(self, meta, ch):
+        parts, drive, motors, gate = ch
+        return MMoss(self._span(meta), str(parts), self._tspan(parts), drive, str(motors),
+                     self._tspan(motors), gate)
+
+    @v_args(meta=True)
+    def init_stmt(self, meta, ch):
+        return MInit(self._span(meta), ch[0], ch[1])
+
+    @v_args(meta=True)
+    def parts_def(self, meta, ch):
+        name, *items = ch
+        return PartsDecl(self._tspan(name), str(name), tuple(items))
+
+    def part_item(self, ch):
+        return (str(ch[0]), str(ch[1]), self._tspan(ch[0]))
+
+    # -- synergies
+    @v_args(meta=True)
+    def synergy(self, meta, ch):
+        name, module, start, end, *stmts = ch
+        flat = self._flat(stmts)
+        ff = tuple(x for s in flat if isinstance(s, _FFList) for x in s.items)
+        fb = tuple(s for s in flat if isinstance(s, FBBlock))
+        return MSynergy(self._tspan(name), str(name), module, start, end, ff, fb)
+
+    @v_args(meta=True)
+    def start_time(self, meta, ch):
+        _onset, offset, event = ch
+        return SynStart(self._span(meta), offset, event)
+
+    @v_args(meta=True)
+    def start_event(self, meta, ch):
+        return SynStart(self._span(meta), None, ch[0])
+
+    @v_args(meta=True)
+    def end_time(self, meta, ch):
+        _onset, offset, event = ch
+        return SynEnd(self._span(meta), offset, event)
+
+    @v_args(meta=True)
+    def end_phase(self, meta, ch):
+        return SynEnd(self._span(meta), None, None)
+
+    @v_args(meta=True)
+    def end_event(self, meta, ch):
+        return SynEnd(self._span(meta), None, ch[0])
+
+    def offset_name(self, ch):
+        return EPath(self._tspan(ch[0]), (str(ch[0]),))
+
+    @v_args(meta=True)
+    def feedforward(self, meta, ch):
+        return _FFList(self._span(meta), tuple(ch))
+
+    def ff_item(self, ch):
+        name, weight = ch
+        return FFItem(self._tspan(name), str(name), weight)
+
+    @v_args(meta=True)
+    def feedback(self, meta, ch):
+        kwargs = tuple(a if isinstance(a, EArg) else EArg(a.span, None, a) for a in ch if isinstance(a, (EArg,)) )
+        # positional arguments are not meaningful here; keep them to report
+        others = tuple(EArg(a.span, None, a) for a in ch if isinstance(a, Node) and not isinstance(a, (EArg, FBRow)))
+        rows = tuple(r for r in ch if isinstance(r, FBRow))
+        return FBBlock(self._span(meta), kwargs + others, rows)
+
+    @v_args(meta=True)
+    def fb_row(self, meta, ch):
+        *cells, muscle, weight = ch
+        return FBRow(self._span(meta), tuple(cells), str(muscle), self._tspan(muscle), weight)
+
+    # -- expressions
+    @v_args(meta=True)
+    def num(self, meta, ch):
+        return ENum(self._tspan(ch[0]), float(ch[0]), None)
+
+    @v_args(meta=True)
+    def quantity(self, meta, ch):
+        tok = ch[0]
+        text = str(tok)
+        import re
+
+        m = re.match(r"([+-]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?)[ \t]*(.*)$", text)
+        number, unit = m.group(1), m.group(2)
+        scale, dim = parse_unit(unit)
+        return ENum(self._tspan(tok), float(number) * scale, unit, (dim.m, dim.kg, dim.s))
+
+    @v_args(meta=True)
+    def path(self, meta, ch):
+        return EPath(self._span(meta), tuple(str(c) for c in ch))
+
+    @v_args(meta=True)
+    def call(self, meta, ch):
+        name, *args = ch
+        out = []
+        for a in args:
+            if a is None:
+                continue
+            out.append(a if isinstance(a, EArg) else EArg(a.span, None, a))
+        return ECall(self._span(meta), str(name), self._tspan(name), tuple(out))
+
+    @v_args(meta=True)
+    def kwarg(self, meta, ch):
+        return EArg(self._span(meta), str(ch[0]), ch[1])
+
+    @v_args(meta=True)
+    def deriv(self, meta, ch):
+        inner = str(ch[0])
+        return EDeriv(self._tspan(ch[0]), inner[inner.index("(") + 1 : inner.index(")")].strip())
+
+    @v_args(meta=True)
+    def neg(self, meta, ch):
+        return EUnary(self._span(meta), "neg", ch[0])
+
+    @v_args(meta=True)
+    def not_op(self, meta, ch):
+        return EUnary(self._span(meta), "not", ch[0])
+
+    @v_args(meta=True)
+    def binop(self, meta, ch):
+        return EBinary(self._span(meta), str(ch[1]), ch[0], ch[2], self._tspan(ch[1]))
+
+    @v_args(meta=True)
+    def compare(self, meta, ch):
+        return EBinary(self._span(meta), str(ch[1]), ch[0], ch[2], self._tspan(ch[1]))
+
+    @v_args(meta=True)
+    def pow(self, meta, ch):
+        return EBinary(self._span(meta), "^", ch[0], ch[1])
+
+    @v_args(meta=True)
+    def and_op(self, meta, ch):
+        return EBinary(self._span(meta), "and", ch[0], ch[1])
+
+    @v_args(meta=True)
+    def or_op(self, meta, ch):
+        return EBinary(self._span(meta), "or", ch[0], ch[1])
+
+
+@dataclass(frozen=True)
+class _FFList(Node):
+    items: tuple[FFItem, ...]
+
+
+# Human names for the grammar's terminals, used in "expected ..." messages.
+_TOKEN_NAMES = {
+    "NAME": "a name", "NUMBER": "a number", "QUANTITY": "a number with a unit",
+    "STRING": 'a quoted path ("...")', "DERIV": "d(x)/dt", "LPAR": "'('", "RPAR": "')'",
+    "LBRACE": "'{'", "RBRACE": "'}'", "LSQB": "'['", "RSQB": "']'", "COMMA": "','",
+    "EQUAL": "'='", "COLON": "':'", "SEMICOLON": "';'", "DOT": "'.'", "__ANON_0": "'->'",
+    "CMP_OP": "a comparison", "ADD_OP": "'+' or '-'", "MUL_OP": "'*' or '/'",
+    "MINUS": "'-'", "PLUS": "'+'", "STAR": "'*'", "SLASH": "'/'", "CIRCUMFLEX": "'^'",
+    "SIGNED_INT": "an integer", "INPUT_MODE": "'excitatory' or 'inhibitory'",
+    "SIGNAL_T": "'signal'", "ONSET": "'onset'", "END": "'end'",
+}
+
+
+def _describe_expected(expected: set[str], parser: Lark) -> list[str]:
+    names = []
+    for t in sorted(expected):
+        if t in _TOKEN_NAMES:
+            names.append(_TOKEN_NAMES[t])
+            continue
+        try:
+            td = parser.get_terminal(t)
+            pat = td.pattern
+            if pat.type == "str":
+                names.append(f"'{pat.value}'")
+                continue
+        except Exception:  # pragma: no cover - defensive
+            pass
+        names.append(t.lower())
+    # de-duplicate, keep order
+    seen, out = set(), []
+    for n in names:
+        if n not in seen:
+            seen.add(n)
+            out.append(n)
+    return out
+
+
+def _token_text(tok) -> str:
+    if tok is None or getattr(tok, "type", None) == "$END":
+        return "the end of the file"
+    return f"'{tok}'"
+
+
+def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic, ...]]:
+    """Parse one file. Returns (tree, ()) or (None, diagnostics)."""
+    parser = _parser()
+    try:
+        tree = parser.parse(text)
+    except lark.exceptions.UnexpectedCharacters as e:
+        span = Span(path=path, line=e.line, col=e.column)
+        ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""
+        hint = None
+        if ch == '"':
+            hint = "strings are only used by `import \"file.circuit\"`"
+        expected = _describe_expected(set(e.allowed or ()), parser)
+        msg = f"unexpected character {ch!r}"
+        if expected:
+            msg += "; expected " + _join_or(expected)
+        return None, (Diagnostic("E002", msg, span, hint),)
+    except lark.exceptions.UnexpectedToken as e:
+        tok = e.token
+        if tok.type == "$END":
+            lines = text.splitlines() or [""]
+            span = Span(path=path, line=len(lines), col=len(lines[-1]) + 1)
+        else:
+            span = Span(path=path, line=tok.line, col=tok.column,
+                        end_line=tok.end_line, end_col=tok.end_column)
+        expected = _describe_expected(set(e.expected), parser)
+        msg = f"unexpected {_token_text(tok)}"
+        if expected:
+            msg += "; expected " + _join_or(expected[:8])
+        hint = _syntax_hint(tok, expected)
+        return None, (Diagnostic("E001", msg, span, hint),)
+    except lark.exceptions.UnexpectedEOF as e:  # pragma: no cover - lalr raises UnexpectedToken
+        lines = text.splitlines() or [""]
+        span = Span(path=path, line=len(lines), col=len(lines[-1]) + 1)
+        return None, (Diagnostic("E001", "unexpected end of file", span, None),)
+    try:
+        items = _Build(path, text).transform(tree)
+    except lark.exceptions.VisitError as e:
+        orig = e.orig_exc
+        if isinstance(orig, KeyError):
+            meta = getattr(e.obj, "meta", None)
+            span = Span(path=path, line=getattr(meta, "line", 1), col=getattr(meta, "column", 1))
+            return None, (Diagnostic("E014", f"unknown unit {orig.args[0]!r}", span, None),)
+        raise
+    return SourceFileTree(path=path, text=text, items=items), ()
+
+
+def _join_or(items: list[str]) -> str:
+    if len(items) == 1:
+        return items[0]
+    return ", ".join(items[:-1]) + " or " + items[-1]
+
+
+def _syntax_hint(tok, expected: list[str]) -> str | None:
+    if tok is None:
+        return None
+    value = str(tok)
+    if tok.type == "$END" and "'}'" in expected:
+        return "a '{' block is not closed"
+    if value in {"phase", "gate", "end", "onset", "in", "from", "to", "slot", "feet", "muscles",
+                 "drive", "motors", "moss", "init", "param", "kind", "module", "circuit",
+                 "synergy", "feedforward", "feedback", "parts", "signal", "dim", "input",
+                 "state", "output", "clamp", "when", "import", "and", "or", "not"}:
+        return f"'{value}' is a reserved word of the language; choose another name"
+    if value == "=" and "'->'" in expected:
+        return "a synapse is written `pre -> post weight`"
+    return None
