@@ -9,7 +9,7 @@ root: support
 support: rear
 start:
   LF: {solve: elbow, foot_still: true}   # stance leg at the AEP, paw on the ground, paw at rest [FF]
-  RF: {}                                  # swing leg at the PEP, posture as given [FF]
+  RF: {solve: elbow}                      # swing leg at the PEP [FF]; elbow solved for the paw 1 cm up
 parameters:
   dt: 0.5 ms
   duration: 12 s
@@ -36,3 +36,4 @@ parameters:
   RF.shoulder: 60 deg       # [FF] PEP
   RF.elbow: -70 deg         # [FF]
   RF.wrist: 10 deg          # [FF]
+  RF.foot_height: 1 cm      # [est] as the hind swing leg ([WR] rec. 7: the lift-off leg must start unloaded)

@@ -13,7 +13,7 @@ parameters:
   dt: 0.5 ms
   duration: 5 s
   record_dt: 1 ms
-  start_height: 0.245 m     # [est] trunk centre; hip height 0.20-0.24 m when walking [BM §5a]
+  start_height: 0.235 m     # [est] trunk centre (= hip height); hip height 0.20-0.24 m when walking [BM §5a]
   start_speed: 0 m/s
   start_pitch: 0 deg
   trunk_mass: 3.5 kg

@@ -20,7 +20,8 @@ parameters:
   support_damping: 1.25 N*s/m   # [WR]
   push: 0 N
   start_speed: 0.5 m/s      # [WR] nominal start speed
-  start_pitch: -4 deg       # [WR] (- = hips lower than the front pivot)
+  start_pitch: -6 deg       # [WR] gives -4 deg, but with our rig the [WR] stance posture then misses the
+                            # ground by 3 mm at any knee angle; -6 deg lowers the hips 1 cm (- = hips lower)
   trunk_mass: 1.83 kg       # [WR]/[WF] the hind half's share of the trunk
   trunk_com: -2 cm          # [WR] COM 0.12 m in front of the hips (hips at -14 cm)
   friction: 1.0
