@@ -90,6 +90,12 @@ def _require_file(path: str, what: str = "file") -> Path:
     return p
 
 
+def _umask() -> int:
+    m = os.umask(0)
+    os.umask(m)
+    return m
+
+
 def atomic_write_bytes(path: Path, data: bytes) -> Path:
     """Write ``data`` to ``path`` through a temporary file and a rename."""
     path = Path(path)
@@ -98,6 +104,7 @@ def atomic_write_bytes(path: Path, data: bytes) -> Path:
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(data)
+        os.chmod(tmp, 0o666 & ~_umask())
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -141,19 +148,18 @@ def _print_diagnostics(diagnostics) -> int:
 
 def _check(paths: list[str]):
     """Check circuit files; print diagnostics; raise Exit(1) on any error. Returns the models."""
+    return list(_check_result(paths).models)
+
+
+def _check_result(paths: list[str]):
     from .frontend import check_files
 
-    missing = [p for p in paths if not Path(p).exists()]
-    for p in missing:
-        sys.stderr.write(f"{p}: error[E092]: file not found\n")
-    present = [p for p in paths if Path(p).exists()]
-    res = check_files(present) if present else None
-    n_err = _print_diagnostics(res.diagnostics) if res is not None else 0
-    if missing or n_err:
-        total = n_err + len(missing)
-        sys.stderr.write(f"{total} error{'s' if total != 1 else ''}\n")
+    res = check_files(list(paths))
+    n_err = _print_diagnostics(res.diagnostics)
+    if n_err or not res.ok:
+        sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
         raise typer.Exit(1)
-    return list(res.models)
+    return res
 
 
 def _project_circuits() -> list[Path]:
@@ -254,21 +260,9 @@ def schema() -> None:
 
 
 def _passes() -> list[tuple[str, str]]:
-    from . import frontend
+    from .frontend import PASSES
 
-    passes = getattr(frontend, "PASSES", None)
-    rows: list[tuple[str, str]] = []
-    if passes:
-        items = passes.items() if isinstance(passes, dict) else passes
-        for item in items:
-            if isinstance(item, tuple):
-                name, fn = item[0], item[1]
-            else:
-                name, fn = getattr(item, "name", str(item)), getattr(item, "fn", item)
-            doc = item[2] if isinstance(item, tuple) and len(item) > 2 else (getattr(item, "doc", None)
-                                                                             or (fn.__doc__ or ""))
-            rows.append((str(name), str(doc).strip().splitlines()[0] if doc else ""))
-    return rows
+    return [(str(name), str(doc)) for name, doc in PASSES]
 
 
 @app.command()
@@ -328,25 +322,95 @@ def _weights(model) -> dict[str, float]:
 # --------------------------------------------------------------------------
 
 
-def _compile_one(model, dest: Path) -> dict[str, Any]:
-    """Write model.json, the kernel source and manifest.json for ``model`` into ``dest``."""
-    from .compiler import compile_model
+def _versions() -> dict[str, str]:
+    import platform
 
-    ck = compile_model(model)
+    import llvmlite
+    import numba
+    import numpy
+
+    return {"npgdsl": __version__, "numba": numba.__version__, "llvmlite": llvmlite.__version__,
+            "numpy": numpy.__version__, "python": platform.python_version()}
+
+
+def _compile_one(model, dest: Path, jit: bool) -> dict[str, Any]:
+    """Write model.json, the kernel source and manifest.json for ``model`` into ``dest``."""
+    import hashlib
+
+    from .cache import kernel_hash, kernel_name, load_kernel
+    from .codegen import generate
+    from .lower import lower
+
+    layout = lower(model)
+    src = generate(layout)
+    name = kernel_name(src)
+    model_json = model.model_dump_json(indent=2) + "\n"
     dest.mkdir(parents=True, exist_ok=True)
-    model_json = model.model_dump_json(indent=2)
-    atomic_write_text(dest / "model.json", model_json + "\n")
-    kernel_name = f"{ck.module_name}.py"
-    atomic_write_text(dest / kernel_name, ck.source)
-    manifest = dict(ck.manifest)
-    manifest.update({
+    atomic_write_text(dest / "model.json", model_json)
+    atomic_write_text(dest / f"{name}.py", src.text)
+    manifest: dict[str, Any] = {
         "circuit": model.name,
+        "schema_version": model.schema_version,
         "model": "model.json",
-        "kernel": kernel_name,
+        "model_sha256": hashlib.sha256(model_json.encode()).hexdigest(),
+        "kernel": f"{name}.py",
+        "kernel_module": name,
+        "kernel_hash": kernel_hash(src),
+        "kernel_source_sha256": hashlib.sha256(src.text.encode()).hexdigest(),
+        "versions": _versions(),
         "sources": [{"path": s.path, "sha256": s.sha256} for s in model.sources],
-    })
+        "counts": {"neurons": layout.n_neurons, "synapses": layout.n_synapses, "signals": layout.n_signals,
+                   "symbols": len(model.symbols), "state": layout.n_x, "params": layout.n_p},
+    }
+    if jit:
+        k = load_kernel(src)
+        manifest["cache"] = str(k.path)
     atomic_write_text(dest / "manifest.json", _dumps(manifest))
     return manifest
+
+
+def _dump_value(v: Any) -> tuple[str, str]:
+    """(file extension, text) of a pass's value."""
+    import dataclasses
+    import pprint
+
+    from pydantic import BaseModel
+
+    if isinstance(v, BaseModel):
+        return "json", v.model_dump_json(indent=2) + "\n"
+    if hasattr(v, "text") and isinstance(getattr(v, "text"), str):  # KernelSource
+        return "py", v.text
+    if dataclasses.is_dataclass(v) and not isinstance(v, type):
+        try:
+            return "json", json.dumps(dataclasses.asdict(v), indent=2, default=str) + "\n"
+        except (TypeError, ValueError, RecursionError):
+            pass
+    return "txt", pprint.pformat(v, width=110, compact=True) + "\n"
+
+
+def _pass_value(res, model, name: str):
+    from .codegen import generate
+    from .lower import lower
+
+    names = [n for n, _ in _passes()]
+    if name not in names:
+        from .diagnostics import did_you_mean
+
+        raise _user_error("E090", f"no pass named {name!r}", did_you_mean(name, names) or "see `npgc passes`")
+    if name == "assemble":
+        return model
+    if name == "lower":
+        return lower(model)
+    if name == "codegen":
+        return generate(lower(model))
+    v = res.stages.get(name)
+    if isinstance(v, dict) and model.name in v:
+        v = v[model.name]
+    if v is None:
+        raise _user_error("E090", f"pass {name!r} keeps no value to dump (it only produces diagnostics)",
+                          "dump one of: " + ", ".join(n for n in names if n in res.stages or n in
+                                                      ("assemble", "lower", "codegen")))
+    return v
 
 
 @app.command("compile")
@@ -356,26 +420,21 @@ def compile_(
     output: Path = typer.Option(Path("build"), "-o", "--output", help="Output folder; one sub-folder per circuit."),
     dump: Optional[list[str]] = typer.Option(None, "--dump", metavar="PASS",
                                              help="Also write the value a pass produced (see `npgc passes`)."),
+    jit: bool = typer.Option(False, "--jit/--no-jit", help="Also JIT the kernel into the cache (no JIT at sim)."),
 ) -> None:
     """Compile circuits: checked model JSON, generated kernel source, manifest (hashes, versions)."""
     paths = list(files) if files else [str(p) for p in _project_circuits()]
     if not paths:
         raise _user_error("E052", "no circuit to compile", "give FILE arguments, or run inside the repository")
-    models = _check(paths)
-    for m in models:
+    res = _check_result(paths)
+    for m in res.models:
         dest = output / m.name
-        manifest = _compile_one(m, dest)
+        manifest = _compile_one(m, dest, jit)
+        out.print(f"{m.name}: {dest}/ (model.json, {manifest['kernel']}, manifest.json)")
         for name in dump or ():
-            _dump_pass(m, name, dest)
-        out.print(f"{m.name}: {dest}/ (kernel {manifest['kernel']})")
-
-
-def _dump_pass(model, name: str, dest: Path) -> None:
-    from .compiler import dump_pass
-
-    path, text = dump_pass(model, name)
-    atomic_write_text(dest / path, text)
-    out.print(f"  dumped pass {name}: {dest / path}")
+            ext, text = _dump_value(_pass_value(res, m, name))
+            path = atomic_write_text(dest / f"pass_{name}.{ext}", text)
+            out.print(f"  pass {name}: {path}")
 
 
 # --------------------------------------------------------------------------
@@ -401,16 +460,11 @@ def _find_bodyless_circuit(filename: str) -> Path | None:
     return next((c for c in candidates if c.is_file()), None)
 
 
-def _body_scenarios() -> dict[str, Any]:
-    """name -> scenario description object from the body package, when it has scenarios."""
-    try:
-        from .body import scenario as sc
-    except ImportError:
-        return {}
-    lister = getattr(sc, "list_scenarios", None)
-    if lister is None:
-        return {}
-    return dict(lister())
+def _body_scenarios() -> dict[str, str]:
+    """name -> description of the body's scenario files (circuits/scenarios/*.yaml)."""
+    from .body import scenario as sc
+
+    return {name: doc for name, doc in sc.list_scenarios()}
 
 
 def scenarios() -> dict[str, str]:
@@ -419,8 +473,7 @@ def scenarios() -> dict[str, str]:
     for n, (fname, desc) in BODYLESS_SCENARIOS.items():
         if _find_bodyless_circuit(fname) is not None:
             names[n] = desc
-    for n, s in _body_scenarios().items():
-        names[n] = getattr(s, "description", "") or ""
+    names.update(_body_scenarios())
     return dict(sorted(names.items()))
 
 
@@ -444,8 +497,7 @@ def _resolve_target(target: str) -> Target:
         return Target(name=p.stem, kind="circuit", model=models[0])
     body = _body_scenarios()
     if target in body:
-        return Target(name=target, kind="scenario", scenario=body[target],
-                      description=getattr(body[target], "description", ""))
+        return Target(name=target, kind="scenario", scenario=target, description=body[target])
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
         path = _find_bodyless_circuit(fname)

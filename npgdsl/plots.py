@@ -44,6 +44,9 @@ CHAIN_ORDER = ("girdle", "pelvis", "scapula", "hip", "shoulder", "knee", "elbow"
                "mtp", "mcp", "foot", "hand", "toe", "paw", "tip")
 NPG_NEURONS = ("H", "Q", "T1", "T2", "IP", "PF", "NF")
 MAX_OTHER = 14
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+_FILE_MODE = 0o666 & ~_UMASK
 
 
 @dataclass
@@ -67,6 +70,7 @@ def _atomic_savefig(fig, path: Path, **kw) -> Path:
     os.close(fd)
     try:
         fig.savefig(tmp, format=path.suffix.lstrip("."), **kw)
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     except BaseException:
         if os.path.exists(tmp):
@@ -402,6 +406,7 @@ def _stick_gif(trace, time, t0, t1, path: Path, notes) -> Path | None:
     try:
         dt = float(np.median(np.diff(time[frames]))) if frames.size > 1 else 0.04
         anim.save(tmp, writer=PillowWriter(fps=max(1, min(50, round(1.0 / max(dt, 1e-3))))))
+        os.chmod(tmp, _FILE_MODE)
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
