@@ -160,8 +160,7 @@ def _py(e: Expr, names: dict[tuple[str, str], str]) -> str:
 
 _RESERVED = set(keyword.kwlist) | set(keyword.softkwlist) | {
     "X", "P", "I", "D", "sig", "dt", "math", "njit", "i", "n", "j", "k", "b", "E", "F",
-    "c", "ch", "m", "r", "rows", "bound", "sigtab", "rec", "rec_every", "q", "dq", "B", "BI", "BS", "tau",
-    "contact", "grf",
+    "ch", "bound",
     "min", "max", "abs", "range", "True", "False", "None", "int", "float", "bool",
     "prepare", "step", "run", "init_outputs", "coupled_step", "body_sense", "body_actuate",
 }

@@ -1,0 +1,206 @@
+"""Bodyless runs: fictive (signals 0) or scripted from a CSV, one kernel call per run.
+
+    simulate(model, duration, dt, overrides, inputs=None) -> Trace
+
+``inputs`` is a CSV path (a ``time`` column in seconds and one column per
+signal name; signals not in the file are 0) or already-read
+:class:`ScriptedInputs`. Between rows a signal is interpolated linearly and its
+rate is the slope of the current segment ``[t_i, t_i+1)``; before the first row
+and from the last row on it holds its value with rate 0. Step k (from
+``t = k*dt``) sees the signals at ``t``.
+"""
+from __future__ import annotations
+
+import csv
+import difflib
+import math
+import time as _time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+
+from . import __version__
+from .cache import Kernel, load_kernel
+from .codegen import KernelSource, generate
+from .errors import UserError, missing_file
+from .lower import Layout, fill_params, lower
+from .model import CheckedModel
+from .symbols import evaluate_symbols
+from .trace import Trace
+
+__all__ = ["Compiled", "compile_model", "ScriptedInputs", "read_inputs", "signal_table", "simulate"]
+
+
+@dataclass
+class Compiled:
+    """A checked model with its layout and loaded kernel."""
+
+    model: CheckedModel
+    layout: Layout
+    source: KernelSource
+    kernel: Kernel
+    lower_generate_seconds: float
+
+    def arrays(self, overrides: Mapping[str, float] | None = None, dt: float = 0.5e-3):
+        """(values, P, X0, I, D) for one run; D is prepared for ``dt``."""
+        values = evaluate_symbols(self.model, overrides)
+        P, X, I = fill_params(self.layout, values)
+        D = np.zeros(self.layout.n_d)
+        self.kernel.prepare(P, float(dt), D)
+        return values, P, X, I, D
+
+
+def compile_model(model: CheckedModel, warm: bool = True) -> Compiled:
+    t0 = _time.perf_counter()
+    layout = lower(model)
+    source = generate(layout)
+    t1 = _time.perf_counter()
+    kernel = load_kernel(source, warm=warm)
+    return Compiled(model=model, layout=layout, source=source, kernel=kernel, lower_generate_seconds=t1 - t0)
+
+
+# --------------------------------------------------------------------------
+# Scripted inputs
+# --------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class ScriptedInputs:
+    time: np.ndarray  # strictly increasing, s
+    columns: dict[str, np.ndarray]  # signal name -> values at ``time``
+    path: str = ""
+
+
+def _csv_error(path, line, msg, hint=None) -> UserError:
+    where = f"{path}:{line}: " if line else f"{path}: "
+    return UserError("E091", where + msg, hint)
+
+
+def read_inputs(path: str | Path, signals: Sequence[str]) -> ScriptedInputs:
+    """Read and check a CSV of scripted signals against the model's signal names."""
+    path = Path(path)
+    if not path.exists():
+        raise missing_file(path, "inputs file")
+    try:
+        text = path.read_text(encoding="utf-8-sig")
+    except UnicodeDecodeError:
+        raise _csv_error(path, 0, "not a text (UTF-8) file") from None
+    rows = [(i + 1, r) for i, r in enumerate(csv.reader(text.splitlines()))]
+    rows = [(n, [c.strip() for c in r]) for n, r in rows if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
+    if not rows:
+        raise _csv_error(path, 0, "the file is empty", "the first line names the columns: time,<signal>,...")
+    hline, header = rows[0]
+    if "time" not in header:
+        close = difflib.get_close_matches("time", header, n=1)
+        raise _csv_error(path, hline, "no `time` column in the header",
+                         f"did you mean {close[0]!r}? the column must be called `time` (seconds)" if close
+                         else "the first line names the columns: time,<signal>,... (time in seconds)")
+    seen = set()
+    for c in header:
+        if c in seen:
+            raise _csv_error(path, hline, f"column {c!r} appears twice")
+        seen.add(c)
+        if c != "time" and c not in signals:
+            close = difflib.get_close_matches(c, list(signals), n=3, cutoff=0.6)
+            hint = ("did you mean " + " or ".join(repr(x) for x in close) + "?") if close else (
+                "the circuit's signals are: " + ", ".join(signals[:12]) + (" ..." if len(signals) > 12 else "")
+                if signals else "this circuit reads no signals")
+            raise _csv_error(path, hline, f"unknown signal column {c!r}", hint)
+    data = []
+    for line, r in rows[1:]:
+        if len(r) != len(header):
+            raise _csv_error(path, line, f"{len(r)} cells, but the header has {len(header)} columns")
+        vals = []
+        for c, cell in zip(header, r):
+            try:
+                v = float(cell)
+            except ValueError:
+                raise _csv_error(path, line, f"column {c!r}: {cell!r} is not a number") from None
+            if not math.isfinite(v):
+                raise _csv_error(path, line, f"column {c!r}: {cell!r} is not a finite number")
+            vals.append(v)
+        data.append((line, vals))
+    if not data:
+        raise _csv_error(path, hline, "no data rows after the header")
+    ti = header.index("time")
+    prev = None
+    for line, vals in data:
+        if prev is not None and not vals[ti] > prev:
+            raise _csv_error(path, line, f"time {vals[ti]:g} does not increase (previous row: {prev:g})",
+                             "rows must be in strictly increasing time")
+        prev = vals[ti]
+    arr = np.array([v for _, v in data], dtype=np.float64)
+    cols = {c: arr[:, j].copy() for j, c in enumerate(header) if c != "time"}
+    return ScriptedInputs(time=arr[:, ti].copy(), columns=cols, path=str(path))
+
+
+def signal_table(signals: Sequence[str], inputs: ScriptedInputs | None, n: int, dt: float) -> np.ndarray:
+    """The kernel's ``sigtab``: n rows of (value, rate) per signal, or one row of zeros."""
+    ns = len(signals)
+    if inputs is None or not inputs.columns:
+        return np.zeros((1, 2 * ns))
+    tab = np.zeros((n, 2 * ns))
+    tk = np.arange(n, dtype=np.float64) * dt
+    T = inputs.time
+    seg = np.searchsorted(T, tk, side="right") - 1  # t_i <= t < t_i+1
+    inside = (seg >= 0) & (seg < len(T) - 1)
+    segc = np.clip(seg, 0, max(len(T) - 2, 0))
+    for k, name in enumerate(signals):
+        col = inputs.columns.get(name)
+        if col is None:
+            continue
+        if len(T) == 1:
+            tab[:, 2 * k] = col[0]
+            continue
+        slope = (col[segc + 1] - col[segc]) / (T[segc + 1] - T[segc])
+        value = col[segc] + slope * (tk - T[segc])
+        tab[:, 2 * k] = np.where(inside, value, np.where(seg < 0, col[0], col[-1]))
+        tab[:, 2 * k + 1] = np.where(inside, slope, 0.0)
+    return tab
+
+
+# --------------------------------------------------------------------------
+# simulate
+# --------------------------------------------------------------------------
+
+
+def _steps(duration: float, dt: float) -> int:
+    if not (dt > 0 and math.isfinite(dt)):
+        raise UserError("E095", f"--dt must be a positive time, got {dt!r}")
+    if not (duration >= 0 and math.isfinite(duration)):
+        raise UserError("E095", f"--duration must be a non-negative time, got {duration!r}")
+    n = int(round(duration / dt))
+    return n
+
+
+def simulate(model: CheckedModel | Compiled, duration: float, dt: float,
+             overrides: Mapping[str, float] | None = None,
+             inputs: str | Path | ScriptedInputs | None = None, record_every: int = 1) -> Trace:
+    """Run the model without a body for ``duration`` seconds; returns the trace of every output."""
+    comp = model if isinstance(model, Compiled) else compile_model(model)
+    layout = comp.layout
+    n = _steps(duration, dt)
+    if isinstance(inputs, (str, Path)):
+        inputs = read_inputs(inputs, layout.signals)
+    values, P, X, I, D = comp.arrays(overrides, dt)
+    sigtab = signal_table(layout.signals, inputs, n, dt)
+    k = comp.kernel
+    k.init_outputs(X, P, I, D, np.ascontiguousarray(sigtab[0]))
+    every = max(1, int(record_every))
+    rec = np.empty((n // every + 1, layout.n_neurons))
+    rec[0] = X[: layout.n_neurons]
+    t0 = _time.perf_counter()
+    rows = k.run(n, X, P, I, D, sigtab, every, rec[1:])
+    wall = _time.perf_counter() - t0
+    times = np.arange(rows + 1, dtype=np.float64) * (every * dt)
+    outputs = {p: rec[: rows + 1, j].copy() for j, p in enumerate(layout.neurons)}
+    meta = {
+        "circuit": layout.model_name, "dt": dt, "duration": n * dt, "n_steps": n, "record_every": every,
+        "kernel": comp.kernel.name, "overrides": {k_: float(v) for k_, v in (overrides or {}).items()},
+        "inputs": getattr(inputs, "path", None) if inputs is not None else None,
+        "npgdsl": __version__, "run_seconds": wall,
+        "sources": [{"path": p, "sha256": h} for p, h in layout.sources],
+    }
+    return Trace(time=times, outputs=outputs, meta=meta)

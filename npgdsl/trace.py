@@ -1,0 +1,90 @@
+"""Traces: the outputs of a run, and their NPZ files.
+
+An NPZ trace holds ``time`` (s), one array per neuron output keyed by the
+neuron's dotted path (``LH.npg.extensor.H``), and ``__meta__``, a JSON string
+(circuit, dt, overrides, versions, ...). Plain ``numpy.load`` reads it (no
+pickles). Files are written to a temporary file in the same directory and
+renamed into place, so a reader never sees half a trace.
+"""
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from .errors import missing_file
+
+__all__ = ["Trace", "write_npz", "read_npz", "META_KEY"]
+
+META_KEY = "__meta__"
+
+
+@dataclass
+class Trace:
+    time: np.ndarray
+    outputs: dict[str, np.ndarray]  # dotted neuron path -> u at each time
+    meta: dict = field(default_factory=dict)
+
+    def __getitem__(self, path: str) -> np.ndarray:
+        if path == "time":
+            return self.time
+        return self.outputs[path]
+
+    def __contains__(self, path: str) -> bool:
+        return path == "time" or path in self.outputs
+
+    def keys(self):
+        return ["time", *self.outputs]
+
+    @property
+    def paths(self) -> list[str]:
+        return list(self.outputs)
+
+    def summary(self) -> dict:
+        """A JSON-able summary: per neuron min / max / mean / final output."""
+        out = {}
+        for p, a in self.outputs.items():
+            out[p] = {"min": float(np.min(a)), "max": float(np.max(a)), "mean": float(np.mean(a)), "final": float(a[-1])}
+        return {"circuit": self.meta.get("circuit"), "steps": int(self.meta.get("n_steps", len(self.time) - 1)),
+                "duration": float(self.time[-1] - self.time[0]) if len(self.time) else 0.0,
+                "dt": self.meta.get("dt"), "neurons": out}
+
+
+def write_npz(path: str | os.PathLike, trace: Trace, compress: bool = True) -> Path:
+    """Write ``trace`` atomically (temp file in the same directory + os.replace)."""
+    path = Path(path)
+    if path.suffix != ".npz":
+        path = path.with_name(path.name + ".npz")
+    path.parent.mkdir(parents=True, exist_ok=True)
+    arrays = {"time": np.asarray(trace.time, dtype=np.float64)}
+    for k, v in trace.outputs.items():
+        if k in ("time", META_KEY):
+            raise ValueError(f"a neuron may not be called {k!r} in a trace")
+        arrays[k] = np.asarray(v, dtype=np.float64)
+    arrays[META_KEY] = np.array(json.dumps(trace.meta, sort_keys=True, default=str))
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            (np.savez_compressed if compress else np.savez)(f, **arrays)
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except FileNotFoundError:
+            pass
+        raise
+    return path
+
+
+def read_npz(path: str | os.PathLike) -> Trace:
+    path = Path(path)
+    if not path.exists():
+        raise missing_file(path, "trace")
+    with np.load(path, allow_pickle=False) as z:
+        meta = json.loads(str(z[META_KEY])) if META_KEY in z.files else {}
+        outputs = {k: z[k] for k in z.files if k not in ("time", META_KEY)}
+        return Trace(time=z["time"], outputs=outputs, meta=meta)
