@@ -167,12 +167,14 @@ _RESERVED = set(keyword.kwlist) | set(keyword.softkwlist) | {
 
 
 def _where(span: Span) -> str:
+    # deterministic for a given model (the text is hashed): no lookups relative to the cwd
     p = Path(span.path)
-    try:
-        p = p.resolve().relative_to(circuits_dir().resolve())
-        shown = p.as_posix()
-    except (ValueError, OSError):
-        shown = p.name
+    shown = p.as_posix()
+    if p.is_absolute():
+        try:
+            shown = p.relative_to(circuits_dir()).as_posix()
+        except ValueError:
+            shown = p.name
     return f"{shown}:{span.line}"
 
 
@@ -180,8 +182,10 @@ class _Names:
     def __init__(self, kd: KindDef):
         self.taken = set(_RESERVED)
         self.map: dict[tuple[str, str], str] = {}
+        slots = {sg.name for sg in kd.signals}
         for prm in kd.params:
-            self.map[("param", prm.name)] = self._new(prm.name)
+            if prm.name not in slots:
+                self.map[("param", prm.name)] = self._new(prm.name)
         for inp in kd.inputs:
             self.map[("input", inp.name)] = self._new(inp.name)
         for sg in kd.signals:
@@ -228,9 +232,9 @@ def _kind_exprs(kd: KindDef, with_dynamics: bool):
 def _loads(b: KindBlock, nm: _Names, used: set, ind: str, channels_zero: bool) -> list[str]:
     kd = b.kind
     lines: list[str] = []
-    for prm in kd.params:
-        if ("param", prm.name) in used:
-            lines.append(f"{ind}{nm.map[('param', prm.name)]} = P[{b.param_base[prm.name]} + i]")
+    for prm, off in b.param_base.items():
+        if ("param", prm) in used:
+            lines.append(f"{ind}{nm.map[('param', prm)]} = P[{off} + i]")
     for inp in kd.inputs:
         if ("input", inp.name) in used:
             v = nm.map[("input", inp.name)]

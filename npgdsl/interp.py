@@ -171,7 +171,8 @@ class Interpreter:
         self.by_path: dict[str, _Unit] = {}
         for n in model.neurons:
             kd = model.kinds[n.kind]
-            params = {p.name: float(values[n.params[p.name]]) for p in kd.params}
+            slots = {sg.name for sg in kd.signals}  # a signal slot is not a number
+            params = {p.name: float(values[n.params[p.name]]) for p in kd.params if p.name not in slots}
             states = {s.name: float(values[n.inits[s.name]]) for s in kd.states}
             unit = _Unit(n.path, kd, params, states, {b.slot: b.signal for b in n.signals})
             self.units.append(unit)

@@ -42,7 +42,7 @@ import numpy as np
 from .errors import UserError
 from .model import Call, CheckedModel, Expr, KindDef, Ref, Unary, Binary
 
-__all__ = ["Layout", "KindBlock", "SynapseSlots", "lower", "fill_params", "expr_refs"]
+__all__ = ["Layout", "KindBlock", "SynapseSlots", "lower", "fill_params", "expr_refs", "value_params"]
 
 
 def expr_refs(e: Expr):
@@ -156,6 +156,12 @@ class Layout:
         return self.neurons
 
 
+def value_params(kd: KindDef):
+    """The kind's parameters that are numbers (a signal slot may also be listed as a param)."""
+    slots = {sg.name for sg in kd.signals}
+    return tuple(p for p in kd.params if p.name not in slots)
+
+
 def _where(span) -> str:
     return f"{span.path}:{span.line}"
 
@@ -202,7 +208,7 @@ def lower(model: CheckedModel) -> Layout:
         ns = members[k]
         cnt = len(ns)
         pb: dict[str, int] = {}
-        for prm in kd.params:
+        for prm in value_params(kd):
             pb[prm.name] = p_off
             for n in ns:
                 if prm.name not in n.params:
@@ -222,7 +228,7 @@ def lower(model: CheckedModel) -> Layout:
             gb[sg.name] = i_sig_off
             i_sig_off += cnt
         db: dict[str, tuple[int, int]] = {}
-        params = {p.name for p in kd.params}
+        params = {p.name for p in value_params(kd)}
         for ode in kd.odes:
             if ode.affine is not None and ode.affine.b_is_parametric:
                 bad = [(nm, r) for nm, r in expr_refs(ode.affine.b) if r != "param" or nm not in params]

@@ -27,7 +27,7 @@ from .codegen import KernelSource, generate
 from .errors import UserError, missing_file
 from .lower import Layout, fill_params, lower
 from .model import CheckedModel
-from .symbols import evaluate_symbols
+from .symbols import Overrides, evaluate_symbols
 from .trace import Trace
 
 __all__ = ["Compiled", "compile_model", "ScriptedInputs", "read_inputs", "signal_table", "simulate"]
@@ -175,12 +175,32 @@ def _steps(duration: float, dt: float) -> int:
     return n
 
 
-def simulate(model: CheckedModel | Compiled, duration: float, dt: float,
-             overrides: Mapping[str, float] | None = None,
+DEFAULT_DT = 0.5e-3
+
+
+def _overrides(model: CheckedModel, overrides) -> Mapping[str, float]:
+    """Overrides as name -> SI value; a sequence of ``NAME=VALUE`` strings is parsed (--set)."""
+    if overrides is None:
+        return {}
+    if isinstance(overrides, Mapping):
+        return overrides
+    if isinstance(overrides, str):
+        overrides = [overrides]
+    return Overrides.parse(model, list(overrides))
+
+
+def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None = DEFAULT_DT,
+             overrides: Mapping[str, float] | Sequence[str] | None = None,
              inputs: str | Path | ScriptedInputs | None = None, record_every: int = 1) -> Trace:
-    """Run the model without a body for ``duration`` seconds; returns the trace of every output."""
+    """Run the model without a body for ``duration`` seconds; returns the trace of every output.
+
+    ``overrides``: name -> SI value, or ``--set`` strings (``"NAME=VALUE"``).
+    ``dt`` None means the default step, 0.5 ms.
+    """
     comp = model if isinstance(model, Compiled) else compile_model(model)
     layout = comp.layout
+    dt = DEFAULT_DT if dt is None else float(dt)
+    overrides = _overrides(comp.model, overrides)
     n = _steps(duration, dt)
     if isinstance(inputs, (str, Path)):
         inputs = read_inputs(inputs, layout.signals)

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -44,6 +45,14 @@ class Trace:
     def paths(self) -> list[str]:
         return list(self.outputs)
 
+    @property
+    def arrays(self) -> dict[str, np.ndarray]:
+        """``time`` and every output, as in the NPZ file."""
+        return {"time": self.time, **self.outputs}
+
+    def as_dict(self) -> dict[str, np.ndarray]:
+        return self.arrays
+
     def summary(self) -> dict:
         """A JSON-able summary: per neuron min / max / mean / final output."""
         out = {}
@@ -55,7 +64,17 @@ class Trace:
 
 
 def write_npz(path: str | os.PathLike, trace: Trace, compress: bool = True) -> Path:
-    """Write ``trace`` atomically (temp file in the same directory + os.replace)."""
+    """Write ``trace`` atomically (temp file in the same directory + os.replace).
+
+    ``write_npz(trace, path)`` is accepted too. A mapping of arrays (with
+    ``time``) may stand in for a Trace.
+    """
+    if isinstance(path, (Trace, Mapping)) and not isinstance(trace, (Trace, Mapping)):
+        path, trace = trace, path
+    if not isinstance(trace, Trace):
+        d = dict(trace)
+        meta = d.pop(META_KEY, {})
+        trace = Trace(time=np.asarray(d.pop("time")), outputs=d, meta=meta if isinstance(meta, dict) else {})
     path = Path(path)
     if path.suffix != ".npz":
         path = path.with_name(path.name + ".npz")
