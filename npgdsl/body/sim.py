@@ -1,0 +1,325 @@
+"""The coupling loop: DART <-> muscles <-> controller, one compiled call per physics step.
+
+Per step (docs/body.md, "The coupling loop"):
+
+    q, dq   = skel.getPositions(), skel.getVelocities()
+    contact = [result.inCollision(foot) for each foot]        (and the per-foot normal force
+                                                               on sampled steps, or every step
+                                                               when a circuit binds 'grf')
+    coupled_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)   # one compiled call
+    skel.setForces(tau); world.step()
+    _post(...)                         # one compiled call: divergence check + trace sample
+
+``coupled_step`` is the generated kernel's (the product path, see docs/internals.md); for
+open-loop runs (tests, benchmarks, standing with tonic excitations) :func:`open_loop_step`
+has the same signature and runs the muscles with ``X`` as the excitations.
+"""
+from __future__ import annotations
+
+import math
+import os
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from numba import njit
+
+from . import muscles as MK
+from .bind import Binding, bind
+from .muscles import body_actuate, body_init_fibres, body_sense
+from .scenario import Scenario, load_scenario
+from .world import BodyWorld, build_world
+
+
+@njit(cache=True)
+def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
+    """The kernel ABI's ``coupled_step`` without a controller: ``X`` are the excitations."""
+    body_sense(q, dq, contact, grf, B, BI, BS, sig)
+    body_actuate(X, B, BI, BS, tau, dt)
+
+
+# columns of the raw sample row
+@njit(cache=True)
+def _post(i, stride, t, q, dq, contact, grf, sig, BS, BI, bound, leg_dof0, R):
+    """Check the state at time t (NaN, |dq| of a leg dof past ``bound``, NaN signal) and,
+    every ``stride`` steps, write one trace row. Returns -1, or the index of the first bad
+    value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal values."""
+    nd = q.shape[0]
+    for d in range(nd):
+        if not math.isfinite(q[d]):
+            return d
+    for d in range(nd):
+        v = dq[d]
+        if not math.isfinite(v) or (d >= leg_dof0 and abs(v) > bound):
+            return nd + d
+    ns = sig.shape[0] // 2
+    for k in range(ns):
+        if not math.isfinite(sig[2 * k]):
+            return 2 * nd + k
+    if i % stride == 0:
+        j = i // stride
+        if j < R.shape[0]:
+            c = 0
+            R[j, c] = t
+            c += 1
+            for d in range(nd):
+                R[j, c] = q[d]
+                c += 1
+            for d in range(nd):
+                R[j, c] = dq[d]
+                c += 1
+            for k in range(contact.shape[0]):
+                R[j, c] = contact[k]
+                c += 1
+            for k in range(grf.shape[0]):
+                R[j, c] = grf[k]
+                c += 1
+            nm = BI[MK.H_NM]
+            oms = BI[MK.H_OMS]
+            for m in range(nm):
+                o = oms + m * MK.MS
+                R[j, c] = BS[o + MK.MS_ACT]
+                R[j, c + 1] = BS[o + MK.MS_F]
+                R[j, c + 2] = BS[o + MK.MS_X]
+                R[j, c + 3] = BS[o + MK.MS_V]
+                c += 4
+    return -1
+
+
+@dataclass
+class SimResult:
+    trace: dict  # key -> 1D array (docs/body.md, "Trace keys")
+    status: str  # "ok" or "diverged"
+    message: str | None
+    t_end: float
+    steps: int
+    wall: float  # s of wall time in the loop
+    meta: dict = field(default_factory=dict)
+
+    @property
+    def realtime_factor(self) -> float:
+        return self.t_end / self.wall if self.wall > 0 else float("inf")
+
+
+def _foot_grf(result, shape_to_foot, out):
+    out[:] = 0.0
+    for c in result.getContacts():
+        k = shape_to_foot.get(c.collisionObject1.getShapeFrame())
+        if k is None:
+            k = shape_to_foot.get(c.collisionObject2.getShapeFrame())
+            if k is None:
+                continue
+            out[k] -= c.force[2]
+        else:
+            out[k] += c.force[2]
+
+
+def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=None, I=None, D=None,
+             sig=None, duration: float | None = None, grf_every_step: bool | None = None) -> SimResult:
+    """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
+
+    ``step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)`` is the generated
+    kernel's ``coupled_step`` (or :func:`open_loop_step`). A diverging run stops at the
+    first bad step with ``status == "diverged"`` and a message; the trace keeps every sample
+    up to that point."""
+    sc = bw.scenario
+    Pm = sc.params
+    dt = bw.dt
+    T = Pm["duration"] if duration is None else duration
+    n = int(round(T / dt))
+    stride = max(1, int(round(Pm["record_dt"] / dt)))
+    nf = len(bw.feet)
+    nm = len(binding.muscles)
+    nd = bw.ndofs
+    ns = len(binding.signals)
+    E = np.empty(0)
+    X = np.zeros(nm) if X is None else X
+    P = E if P is None else P
+    I = np.empty(0, dtype=np.int64) if I is None else I
+    D = E if D is None else D
+    if sig is None:
+        sig = np.zeros(2 * max(binding.n_signals, 1))
+    B, BI, BS = binding.B, binding.BI, binding.BS
+    tau = np.zeros(nd)
+    contact = np.zeros(nf)
+    grf = np.zeros(nf)
+    ncol = 1 + 2 * nd + 2 * nf + 4 * nm
+    R = np.full((n // stride + 1, ncol), np.nan)
+    world, skel = bw.world, bw.skel
+    feet_bn = [bn for _, bn in bw.feet]
+    shape_to_foot = {bn.getShapeNode(0): k for k, bn in enumerate(feet_bn)}
+    bound = Pm.get("max_joint_speed", 200.0)
+    leg_dof0 = max(bw.root_dofs) + 1 if bw.root_dofs else 0
+    if grf_every_step is None:
+        grf_every_step = binding.uses_grf
+    # initial sense (tendon fibres to equilibrium, signals at time 0)
+    q0 = skel.getPositions()
+    body_sense(q0, skel.getVelocities(), contact, grf, B, BI, BS, sig)
+    body_init_fibres(B, BI, BS)
+    getP, getV, setF, wstep = skel.getPositions, skel.getVelocities, skel.setForces, world.step
+    lastres = world.getLastCollisionResult
+    status, message, bad = "ok", None, -1
+    i = 0
+    t0 = time.perf_counter()
+    for i in range(n):
+        q = getP()
+        dq = getV()
+        r = lastres()
+        for k in range(nf):
+            contact[k] = r.inCollision(feet_bn[k])
+        if grf_every_step or i % stride == 0:
+            _foot_grf(r, shape_to_foot, grf)
+        step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)
+        bad = _post(i, stride, i * dt, q, dq, contact, grf, sig, BS, BI, bound, leg_dof0, R)
+        if bad >= 0:
+            status = "diverged"
+            message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
+            break
+        setF(tau)
+        wstep()
+    wall = time.perf_counter() - t0
+    steps = i + 1 if status == "ok" else i
+    nrows = min(R.shape[0], (steps - 1) // stride + 1 if steps > 0 else 0)
+    if status != "ok":
+        nrows = min(R.shape[0], i // stride + (1 if i % stride == 0 else 0))
+        # the failing row was checked before recording: keep rows strictly before it
+        nrows = min(nrows, (i - 1) // stride + 1) if i > 0 else 0
+    trace = _trace(bw, binding, R[:nrows])
+    meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm), "steps": steps,
+            "status": status, "message": message or "", "wall_s": wall}
+    return SimResult(trace, status, message, steps * dt, steps, wall, meta)
+
+
+def _divergence_message(bad, t, q, dq, sig, bw, binding, bound):
+    nd = bw.ndofs
+    names = {v: k for k, v in bw.dof.items()}
+    names.update({d: f"root dof {d}" for d in bw.root_dofs})
+    if bw.root == "support":
+        names[0], names[1] = "support.x", "support.pitch"
+    if bad < nd:
+        return f"simulation diverged at t = {t:.4f} s: {names.get(bad, bad)} angle is {q[bad]} (not finite)"
+    if bad < 2 * nd:
+        d = bad - nd
+        return (f"simulation diverged at t = {t:.4f} s: {names.get(d, d)} speed is {dq[d]:.4g} rad/s "
+                f"(bound max_joint_speed = {bound:g} rad/s)")
+    k = bad - 2 * nd
+    sname = next((s[0] for s in binding.signals if s[1] == k), f"signal {k}")
+    return f"simulation diverged at t = {t:.4f} s: signal {sname} is {sig[2 * k]} (not finite)"
+
+
+def _rodrigues(rv):
+    th = np.linalg.norm(rv, axis=1)
+    R = np.tile(np.eye(3), (len(rv), 1, 1))
+    nz = th > 1e-12
+    k = np.zeros_like(rv)
+    k[nz] = rv[nz] / th[nz, None]
+    K = np.zeros((len(rv), 3, 3))
+    K[:, 0, 1], K[:, 0, 2], K[:, 1, 2] = -k[:, 2], k[:, 1], -k[:, 0]
+    K[:, 1, 0], K[:, 2, 0], K[:, 2, 1] = k[:, 2], -k[:, 1], k[:, 0]
+    s, c = np.sin(th)[:, None, None], np.cos(th)[:, None, None]
+    return R + s * K + (1 - c) * (K @ K)
+
+
+def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
+    nd, nf, nm = bw.ndofs, len(bw.feet), len(binding.muscles)
+    t = R[:, 0]
+    q = R[:, 1:1 + nd]
+    dq = R[:, 1 + nd:1 + 2 * nd]
+    c0 = 1 + 2 * nd
+    cont = R[:, c0:c0 + nf]
+    grf = R[:, c0 + nf:c0 + 2 * nf]
+    mus = R[:, c0 + 2 * nf:].reshape(len(R), nm, 4)
+    tr = {"time": t}
+    body = bw.scenario.body
+    if bw.root == "support":
+        px = bw.pivot[0]
+        h = bw.scenario.params["support_height"]
+        p, dp = q[:, 1], dq[:, 1]
+        xo = q[:, 0] - px * np.cos(p)
+        zo = h + px * np.sin(p)
+        vx = dq[:, 0] + px * np.sin(p) * dp
+        Rm = np.zeros((len(R), 3, 3))
+        Rm[:, 0, 0], Rm[:, 0, 2], Rm[:, 1, 1], Rm[:, 2, 0], Rm[:, 2, 2] = np.cos(p), np.sin(p), 1, -np.sin(p), np.cos(p)
+        tr["support.x"] = q[:, 0]
+        tr["support.vx"] = dq[:, 0]
+        tr["support.force"] = bw.support_damping * dq[:, 0]
+        pitch = p
+    else:
+        Rm = _rodrigues(q[:, 0:3])
+        xo, zo = q[:, 3], q[:, 5]
+        vx = np.einsum("nij,nj->ni", Rm, dq[:, 3:6])[:, 0]
+        fwd = Rm[:, :, 0]
+        pitch = np.arctan2(-fwd[:, 2], fwd[:, 0])
+        tr["trunk.roll"] = np.arctan2(Rm[:, 2, 1], Rm[:, 2, 2])
+        tr["trunk.yaw"] = np.arctan2(fwd[:, 1], fwd[:, 0])
+    tr["trunk.x"], tr["trunk.z"], tr["trunk.vx"], tr["trunk.pitch"] = xo, zo, vx, pitch
+    for gname, g in body.girdles.items():
+        if any(leg.girdle == gname for leg in bw.legs):
+            pt = np.array([g.x, 0.0, g.z])
+            tr[f"{gname}.z"] = zo + (Rm @ pt)[:, 2]
+            tr[f"{gname}.x"] = xo + (Rm @ pt)[:, 0]
+    for name, d in bw.dof.items():
+        tr[f"{name}.angle"] = q[:, d]
+        tr[f"{name}.speed"] = dq[:, d]
+    for k, (f, _) in enumerate(bw.feet):
+        tr[f"{f.leg}.contact"] = cont[:, k]
+        tr[f"{f.leg}.grf"] = grf[:, k]
+    for m, ms in enumerate(binding.muscles):
+        tr[f"{ms.name}.activation"] = mus[:, m, 0]
+        tr[f"{ms.name}.force"] = mus[:, m, 1]
+        tr[f"{ms.name}.length"] = mus[:, m, 2]
+        tr[f"{ms.name}.velocity"] = mus[:, m, 3]
+    return tr
+
+
+def write_trace(path: str | Path, result: SimResult) -> Path:
+    """Write the trace as NPZ, whole or not at all (temporary file in the same folder, then
+    ``os.replace``). Uses ``npgdsl.trace`` when it provides ``write_npz``."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        from ..trace import write_npz  # the kernel engineer's trace writer, if present
+
+        write_npz(path, result.trace, result.meta)
+        return path
+    except ImportError:
+        pass
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "wb") as f:
+            meta = {f"meta.{k}": np.asarray(str(v)) for k, v in result.meta.items()}
+            np.savez(f, **result.trace, **meta)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+    return path
+
+
+def steady_support_force(trace: dict, t0: float = 2.0) -> float:
+    """Mean support reaction force (N) after ``t0`` s: the forelegs' push by the paper's rule."""
+    t = trace["time"]
+    return float(np.mean(trace["support.force"][t >= t0]))
+
+
+def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, sets=None,
+                  duration: float | None = None) -> SimResult:
+    """A run with constant excitations per muscle (``{"LH.Sol": 0.2, ...}``; names may use
+    ``*`` for the leg: ``{"*.Sol": 0.2}``) and no controller."""
+    sc = load_scenario(scenario, sets) if isinstance(scenario, str) else scenario.with_overrides(sets)
+    bw = build_world(sc)
+    b = bind(bw)
+    X = np.zeros(len(b.muscles))
+    for k, v in (excitations or {}).items():
+        leg, mu = k.split(".", 1)
+        hit = False
+        for i, m in enumerate(b.muscles):
+            if m.short == mu and (leg == "*" or m.leg == leg):
+                X[i] = v
+                hit = True
+        if not hit:
+            raise KeyError(f"no muscle {k} in scenario {sc.name}")
+    return simulate(bw, b, open_loop_step, X, duration=duration)
