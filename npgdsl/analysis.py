@@ -19,8 +19,9 @@ Keys it reads (issue 3 documents them; units SI):
 ``<P>.flexor.H``            H outputs give the rhythm of each NPG ``P``
 ==========================  ================================================
 
-Run metadata (``steps``, ``realtime_factor``, ``wall_time``) is read from the
-optional ``meta`` argument, or from keys ``meta.<name>`` (0-d or 1-element
+Run metadata (``steps`` or ``n_steps``, ``realtime_factor``, ``wall_time`` or
+``run_seconds``; the real-time factor is computed from the simulated span and
+the wall time when absent) is read from the optional ``meta`` argument, or from keys ``meta.<name>`` (0-d or 1-element
 arrays) when the trace carries them, or from a ``__meta__`` key holding a
 JSON string.
 
@@ -114,7 +115,7 @@ class GaitSummary(_Out):
     settle: float = Field(description="s of settling skipped before the analysis window")
     t_start: float | None = None
     t_end: float | None = None
-    duration: float = Field(0.0, description="length of the analysed window, s")
+    window: float = Field(0.0, description="length of the analysed window (t_end - t_start), s")
     has_body: bool = False
     speed_mean: float | None = Field(None, description="m/s")
     fell: bool | None = None
@@ -362,8 +363,14 @@ def analyze(
             return None
         return v if not (isinstance(v, float) and not math.isfinite(v)) else None
 
+    if md.get("steps") is None and md.get("n_steps") is not None:
+        md["steps"] = md["n_steps"]
+    if md.get("wall_time") is None and md.get("run_seconds") is not None:
+        md["wall_time"] = md["run_seconds"]
     base = dict(settle=float(settle), steps=meta_val("steps", lambda x: int(float(x))),
                 realtime_factor=meta_val("realtime_factor", float), wall_time=meta_val("wall_time", float))
+    if base["realtime_factor"] is None and base["wall_time"] and time.size > 1:
+        base["realtime_factor"] = float(time[-1] - time[0]) / base["wall_time"]
     if time.size < 2:
         return GaitSummary(**base, notes=("trace has fewer than two samples",))
 
@@ -373,7 +380,7 @@ def analyze(
         return GaitSummary(**base, notes=tuple(notes))
     tw = time[w]
     t0, t1 = float(tw[0]), float(tw[-1])
-    out: dict[str, Any] = dict(base, t_start=t0, t_end=t1, duration=t1 - t0)
+    out: dict[str, Any] = dict(base, t_start=t0, t_end=t1, window=t1 - t0)
 
     def arr(key):
         return np.asarray(trace[key], dtype=float).reshape(-1)

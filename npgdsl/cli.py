@@ -40,14 +40,14 @@ from . import __version__
 DEFAULT_TARGET = "fictive"
 
 # Scenarios that need no body: name -> (circuit file, description). The
-# circuit is looked up in the package's circuits folder, then in examples/ of a
-# source checkout.
+# circuit is looked up in circuits/, then in examples/ (both ship in the wheel).
 BODYLESS_SCENARIOS: dict[str, tuple[str, str]] = {
     "fictive": ("fictive.circuit",
                 "fictive locomotion: one NPG without sensory input (H -> T1 strong enough to oscillate)"),
 }
 
-DEFAULT_DURATION = 5.0
+DEFAULT_DURATION = 5.0  # s, bodyless runs (a scenario file gives its own)
+DEFAULT_DT = 0.5e-3  # s, bodyless runs
 DEFAULT_OUT = "runs"
 
 out = Console(highlight=False, soft_wrap=True)
@@ -453,10 +453,13 @@ class Target:
 
 
 def _find_bodyless_circuit(filename: str) -> Path | None:
-    from .resources import circuits_dir
+    from .resources import circuits_dir, data_dir
 
-    candidates = [circuits_dir() / filename, circuits_dir() / "examples" / filename,
-                  Path(__file__).resolve().parent.parent / "examples" / filename]
+    candidates = [circuits_dir() / filename]
+    try:
+        candidates.append(data_dir("examples") / filename)
+    except FileNotFoundError:
+        pass
     return next((c for c in candidates if c.is_file()), None)
 
 
@@ -520,53 +523,47 @@ def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
     return o / f"{name}.npz", o / f"{name}.summary.json"
 
 
-def _simulate(t: Target, duration: float, dt: Optional[float], sets: list[str], inputs: Optional[str]):
-    """Run the target; returns (trace mapping, meta dict)."""
-    from . import run as run_mod
-
-    kwargs: dict[str, Any] = {}
-    if inputs is not None:
-        _require_file(inputs, "inputs file")
-        kwargs["inputs"] = inputs
+def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str]):
+    """Run the target; returns the Trace (its ``meta`` completed with steps and timings)."""
     t0 = _time.perf_counter()
     if t.scenario is not None:
         from .body import sim as body_sim
 
-        trace = body_sim.simulate_scenario(t.scenario, duration=duration, dt=dt, overrides=sets, **kwargs)
+        if inputs is not None:
+            raise _user_error("E091", "--inputs scripts the signals of a bodyless run; a body scenario "
+                                      "computes its signals", "drop --inputs, or give a .circuit file")
+        trace = body_sim.simulate_scenario(t.scenario, duration=duration, dt=dt, sets=sets)
     else:
-        trace = run_mod.simulate(t.model, duration, dt, sets, **kwargs)
+        from .run import simulate
+        from .symbols import Overrides
+
+        overrides = Overrides.parse(t.model, sets)
+        trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration,
+                         DEFAULT_DT if dt is None else dt, overrides, inputs=inputs)
     wall = _time.perf_counter() - t0
-    return trace, wall
+    meta = trace.meta
+    meta.setdefault("steps", meta.get("n_steps", max(0, len(trace.time) - 1)))
+    meta.setdefault("wall_time", wall)
+    run_s = meta.get("run_seconds") or wall
+    sim_s = float(trace.time[-1] - trace.time[0]) if len(trace.time) else 0.0
+    meta.setdefault("realtime_factor", sim_s / run_s if run_s > 0 else None)
+    return trace
 
 
-def _trace_arrays(trace) -> dict[str, Any]:
-    """The arrays of a Trace object (or of a mapping)."""
-    if hasattr(trace, "arrays"):
-        a = trace.arrays
-        return dict(a() if callable(a) else a)
-    if hasattr(trace, "as_dict"):
-        return dict(trace.as_dict())
-    return dict(trace)
-
-
-def _trace_meta(trace) -> dict[str, Any]:
-    m = getattr(trace, "meta", None)
-    return dict(m) if isinstance(m, dict) else {}
-
-
-def _write_trace(trace, path: Path) -> None:
+def _write_trace(trace, path: Path) -> Path:
     from .trace import write_npz
 
-    path.parent.mkdir(parents=True, exist_ok=True)
-    write_npz(trace, path)
+    return write_npz(path, trace)
 
 
 @app.command()
 def sim(
     target: Optional[str] = typer.Argument(None, help=f"A scenario name (see --list), a .circuit file, or a "
                                                       f"compiled output folder. Default: {DEFAULT_TARGET}."),
-    duration: float = typer.Option(DEFAULT_DURATION, "--duration", "-t", min=0.0, help="Simulated time, s."),
-    dt: Optional[float] = typer.Option(None, "--dt", min=0.0, help="Time step, s (default: the scenario's)."),
+    duration: Optional[float] = typer.Option(None, "--duration", "-t", min=0.0,
+                                             help=f"Simulated time, s (default: the scenario's, else {DEFAULT_DURATION:g})."),
+    dt: Optional[float] = typer.Option(None, "--dt", min=0.0,
+                                       help=f"Time step, s (default: the scenario's, else {DEFAULT_DT:g})."),
     sets: Optional[list[str]] = typer.Option(None, "--set", metavar="NAME=VALUE",
                                              help="Override a parameter (repeatable), e.g. --set fb_tau=10ms."),
     inputs: Optional[str] = typer.Option(None, "--inputs", metavar="CSV",
@@ -575,7 +572,9 @@ def sim(
                                            help=f"Trace file (.npz) or folder (default {DEFAULT_OUT}/)."),
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON on stdout."),
     list_: bool = typer.Option(False, "--list", help="List the named scenarios and exit."),
-    plot: bool = typer.Option(False, "--plot", help="Also draw the figures beside the trace."),
+    list_params: bool = typer.Option(False, "--list-params",
+                                     help="List the parameters of TARGET that --set overrides, and exit."),
+    plot: bool = typer.Option(False, "--plot", help="Also draw the figures (Fig. 6) beside the trace."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the gait analysis."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
@@ -594,42 +593,73 @@ def sim(
     for s in sets or ():
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
+    if list_params:
+        _list_params(_resolve_target(target or DEFAULT_TARGET), as_json)
+        return
+    if inputs is not None:
+        _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
-    with err.status(f"simulating {tgt.name} for {duration:g} s ...", spinner="dots") if not as_json and err.is_terminal \
-            else _nullcontext():
-        trace, wall = _simulate(tgt, duration, dt, list(sets or ()), inputs)
-    arrays = _trace_arrays(trace)
-    meta = _trace_meta(trace)
-    steps = meta.get("steps")
-    if steps is None and "time" in arrays:
-        steps = max(0, len(arrays["time"]) - 1)
-    sim_time = float(arrays["time"][-1]) if "time" in arrays and len(arrays["time"]) else duration
-    meta.setdefault("wall_time", wall)
-    meta.setdefault("realtime_factor", sim_time / wall if wall > 0 else None)
-    meta.setdefault("steps", steps)
-    _write_trace(trace, trace_path)
+    status = err.status(f"simulating {tgt.name} ...", spinner="dots") if err.is_terminal and not as_json \
+        else _nullcontext()
+    with status:
+        trace = _simulate(tgt, duration, dt, list(sets or ()), inputs)
+    meta = trace.meta
+    trace_path = _write_trace(trace, trace_path)
 
     from .analysis import analyze
 
-    summary = analyze(arrays, settle=settle, meta=meta)
-    record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind, "circuit": getattr(tgt.model, "name", None),
-              "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt), "overrides": list(sets or ()),
-              **json.loads(summary.model_dump_json())}
-    figures: list[str] = []
+    summary = analyze(trace, settle=settle, meta=meta)
+    sim_time = float(trace.time[-1]) if len(trace.time) else 0.0
+    record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind,
+              "circuit": meta.get("circuit") or getattr(tgt.model, "name", None),
+              "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
+              "overrides": list(sets or ()), **json.loads(summary.model_dump_json())}
     if plot:
         from .plots import plot_trace
 
-        res = plot_trace(arrays, trace_path.parent, stem=trace_path.stem, settle=settle, gif=True,
-                         title=f"{tgt.name} ({sim_time:g} s)")
-        figures = [str(p) for p in res.files]
-        record["figures"] = figures
+        with (err.status("drawing figures ...", spinner="dots") if err.is_terminal and not as_json
+              else _nullcontext()):
+            res = plot_trace(trace, trace_path.parent, stem=trace_path.stem, settle=settle, gif=True,
+                             title=f"{tgt.name} ({sim_time:g} s)")
+        record["figures"] = [str(p) for p in res.files]
         record["figure_notes"] = list(res.notes)
     atomic_write_text(summary_path, _dumps(record))
     if as_json:
         sys.stdout.write(_dumps(record))
         return
     _print_summary(record, summary, summary_path)
+
+
+def _list_params(tgt: Target, as_json: bool) -> None:
+    """The overridable parameters of a target: its circuit's symbols (and its scenario's)."""
+    from .symbols import evaluate_symbols
+    from .units import format_dim
+
+    rows: list[dict[str, Any]] = []
+    if tgt.scenario is not None:
+        from .body.scenario import load_scenario
+
+        sc = load_scenario(tgt.scenario)
+        for k, v in sc.params.items():
+            d = sc.param_dims.get(k)
+            rows.append({"name": k, "value": v, "unit": format_dim(d) if d is not None else "",
+                         "origin": "scenario", "doc": ""})
+    if tgt.model is not None:
+        values = evaluate_symbols(tgt.model)
+        for sym in tgt.model.symbols:
+            rows.append({"name": sym.name, "value": values.get(sym.name), "unit": format_dim(sym.dim),
+                         "origin": sym.origin, "doc": (sym.doc.strip().splitlines() or [""])[0]})
+    if as_json:
+        sys.stdout.write(_dumps(rows))
+        return
+    t = Table(show_header=True, box=None)
+    for c in ("name", "value (SI)", "unit", "origin", "doc"):
+        t.add_column(c)
+    for r in rows:
+        v = r["value"]
+        t.add_row(r["name"], f"{v:g}" if isinstance(v, (int, float)) else str(v), r["unit"], r["origin"], r["doc"])
+    out.print(t)
 
 
 class _nullcontext:

@@ -331,7 +331,7 @@ def _neuron_figure(trace, time, t0, t1, title, notes):
                     ax.plot(time[w], _arr(trace, key)[w], lw=1.1 if n in ("H", "IP") else 0.8, label=n)
             ax.set_ylabel("output")
             ax.set_title(f"{p}.{mod}" if p else mod, fontsize=9, loc="left")
-            ax.legend(fontsize=7, ncol=len(NPG_NEURONS), loc="upper right", framealpha=0.8)
+            ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.0, 1.0), frameon=False)
         elif kind == "phase":
             e = _arr(trace, f"{p}.extensor.H")
             f = _arr(trace, f"{p}.flexor.H")
@@ -353,6 +353,7 @@ def _neuron_figure(trace, time, t0, t1, title, notes):
                 ax.plot(time[w], base + (a - lo) / scale, lw=0.9, color=f"C{k % 10}")
             ax.set_yticks([(n - 1 - k) * 1.2 + 0.5 for k in range(n)])
             ax.set_yticklabels([f"{k}" for k in other], fontsize=7)
+            ax.set_ylim(-0.1, n * 1.2)
             ax.set_title("other outputs (each scaled to its own range)", fontsize=9, loc="left")
         else:
             _note(ax, "the trace holds no arrays to draw")
