@@ -414,7 +414,7 @@ class _KindResolver:
             signals=tuple(M.SignalDecl(name=s, dim=self.signal_dims[s].base() if self.signal_dims.get(s) else None)
                           for s in self.signals),
             states=tuple(states), odes=tuple(odes), clamps=tuple(clamps), resets=tuple(resets),
-            output=output, span=d.span, doc=d.doc,
+            output=output, span=d.span, output_span=d.outputs[0].span if d.outputs else None, doc=d.doc,
         )
 
 
@@ -1753,10 +1753,11 @@ class _KindDims:
                 got = self.dim(val, r.span)
                 if got not in (self.st[name], ZERO_DIM):
                     self.err("E041", f"{name} is {_desc(self.st[name])}; the value assigned is {_desc(got)}", r.span)
-        got = self.dim(k.output, k.span)
+        ospan = k.output_span or k.span
+        got = self.dim(k.output, ospan)
         if got not in (ONE, ZERO_DIM):
             self.err("E045", f"the output of kind {k.name} must be dimensionless (a rate between 0 and 1); "
-                     f"it is {_desc(got)}", k.span)
+                     f"it is {_desc(got)}", ospan)
 
 
 def _desc(d) -> str:

@@ -28,7 +28,7 @@ SCHEMA_VERSION = 1
 
 
 class Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid")
+    model_config = ConfigDict(frozen=True, extra="forbid", ser_json_inf_nan="strings")
 
 
 class Span(Frozen):
@@ -174,6 +174,7 @@ class KindDef(Frozen):
     resets: tuple[Reset, ...]
     output: Expr
     span: Span
+    output_span: Span | None = None
     doc: str = ""
 
 

@@ -14,7 +14,7 @@ from typing import Union
 import lark
 from lark import Lark, Token, Transformer, v_args
 
-from .diagnostics import Diagnostic
+from .diagnostics import Diagnostic, did_you_mean
 from .model import Span
 from .resources import grammar_path
 from .units import parse_unit
@@ -776,6 +776,12 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
             span = Span(path=path, line=tok.line, col=tok.column,
                         end_line=tok.end_line, end_col=tok.end_column)
         expected = _describe_expected(set(e.expected), parser)
+        unit = _unknown_unit(text, tok)
+        if unit is not None:
+            from .units import UNITS
+
+            return None, (Diagnostic("E014", f"unknown unit '{tok}'", span,
+                                     did_you_mean(str(tok), UNITS) or f"the units are {', '.join(UNITS)}"),)
         msg = f"unexpected {_token_text(tok)}"
         if expected:
             msg += "; expected " + _join_or(expected[:8])
@@ -795,6 +801,19 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
             return None, (Diagnostic("E014", f"unknown unit {orig.args[0]!r}", span, None),)
         raise
     return SourceFileTree(path=path, text=text, items=items), ()
+
+
+def _unknown_unit(text: str, tok) -> str | None:
+    """A name right after a number on the same line reads as a unit the language lacks."""
+    if tok is None or tok.type != "NAME" or tok.start_pos is None:
+        return None
+    before = text[: tok.start_pos].rstrip(" \t")
+    import re
+
+    if re.search(r"(?<![A-Za-z_0-9.])[+-]?(\d+\.\d*|\.\d+|\d+)([eE][+-]?\d+)?$", before) and \
+            text[len(before):tok.start_pos].strip(" \t") == "" and "\n" not in text[len(before):tok.start_pos]:
+        return str(tok)
+    return None
 
 
 def _join_or(items: list[str]) -> str:
