@@ -238,3 +238,16 @@ def bind(bw, model=None, output_index: Callable[[str], int] | None = None,
                 any(q == MK.Q_GRF for _, _, q, _ in sigs))
     b._bs0 = BS.copy()
     return b
+
+
+def body_checker(body: BodySpec | str, legs_present=None):
+    """A ``frontend.BodyChecker``: ``check_files(..., body_checker=body_checker(body))``."""
+    if not isinstance(body, BodySpec):
+        from .schema import load_body
+
+        body = load_body(body)
+
+    def check(model):
+        return check_binding(model, body, legs_present)
+
+    return check

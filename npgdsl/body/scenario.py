@@ -38,6 +38,7 @@ PARAMS: dict[str, tuple[Dim, str]] = {
     "fmax_scale": (DIMENSIONLESS, "factor on every muscle's maximal force"),
     "max_joint_speed": (ANGULAR_SPEED, "divergence bound on |dq| of the leg joints"),
     "activation_init": (DIMENSIONLESS, "initial activation of every muscle"),
+    "solve_feet": (DIMENSIONLESS, "1: adjust each leg's 'solve' joint to put its foot at <leg>.foot_height; 0: angles as given"),
 }
 LEG_PARAM_RE = re.compile(r"^(?P<leg>[A-Za-z0-9_]+)\.(?P<joint>[A-Za-z0-9_]+)(?:\.(?P<what>speed))?$")
 
@@ -89,13 +90,16 @@ class Scenario:
                 d[k.strip()] = v.strip()
             sets = d
         params = dict(self.params)
+        dims = dict(self.param_dims)
         for k, v in sets.items():
-            if k not in params:
-                raise UserError("B054", f"--set {k}: unknown scenario parameter of '{self.name}'",
-                                suggest(k, params))
-            params[k] = _convert(v, self.param_dims[k], f"--set {k}")
+            dim = dims.get(k) or _param_dim(k, self.body, self.legs)
+            if dim is None:
+                names = set(params) | set(PARAMS)
+                raise UserError("B054", f"--set {k}: unknown scenario parameter of '{self.name}'", suggest(k, names))
+            params[k] = _convert(v, dim, f"--set {k}")
+            dims[k] = dim
         return Scenario(self.name, self.doc, self.path, self.body, self.legs, self.root, self.support,
-                        self.start, params, dict(self.param_dims), self.source)
+                        self.start, params, dims, self.source)
 
 
 def _convert(v, dim: Dim, where: str) -> float:

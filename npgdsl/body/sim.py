@@ -149,7 +149,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     R = np.full((n // stride + 1, ncol), np.nan)
     world, skel = bw.world, bw.skel
     feet_bn = [bn for _, bn in bw.feet]
-    shape_to_foot = {bn.getShapeNode(0): k for k, bn in enumerate(feet_bn)}
+    shape_to_foot = {bn.getShapeNode(1): k for k, bn in enumerate(feet_bn)}  # the toe sphere
     bound = Pm.get("max_joint_speed", 200.0)
     leg_dof0 = max(bw.root_dofs) + 1 if bw.root_dofs else 0
     if grf_every_step is None:
@@ -323,3 +323,26 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
         if not hit:
             raise KeyError(f"no muscle {k} in scenario {sc.name}")
     return simulate(bw, b, open_loop_step, X, duration=duration)
+
+
+def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
+                duration: float | None = None) -> tuple[SimResult, object]:
+    """The product path: compile ``model`` (a CheckedModel), bind it to the scenario's body and
+    run the generated kernel's ``coupled_step`` in the loop. Returns (result, compiled); the
+    result's trace also holds every neuron output at the sampled steps under its path."""
+    from ..run import compile_model
+
+    sc = load_scenario(scenario, sets) if isinstance(scenario, str) else scenario.with_overrides(sets)
+    c = compiled or compile_model(model)
+    bw = build_world(sc)
+    values, P, X, I, D = c.arrays(overrides, dt=bw.dt)
+    lay = c.layout
+    b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
+    sig = np.zeros(2 * max(lay.n_signals, 1))
+    # signals at time 0, then u(0) from them (docs/internals.md)
+    body_sense(bw.skel.getPositions(), bw.skel.getVelocities(), np.zeros(len(bw.feet)), np.zeros(len(bw.feet)),
+               b.B, b.BI, b.BS, sig)
+    body_init_fibres(b.B, b.BI, b.BS)
+    c.kernel.init_outputs(X, P, I, D, sig)
+    res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=duration)
+    return res, c

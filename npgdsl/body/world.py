@@ -73,7 +73,7 @@ class BodyWorld:
             if p1 is None:
                 R = T.rotation()
                 p1 = p0 + R @ np.array([0.0, 0.0, -L])
-            out.append(min(p0[2], p1[2]) - r)
+            out.append(p1[2] - r)
         return out
 
     def toe_point(self, i):
@@ -156,8 +156,12 @@ def build_world(sc: Scenario) -> BodyWorld:
             cap.setRelativeTranslation(np.array([0.0, 0.0, -seg.length / 2.0]))
             cap.createVisualAspect()
             if seg.collide:
-                cap.createCollisionAspect()
-                dyn = cap.createDynamicsAspect()
+                # digitigrade paw: the foot touches the ground only at its distal end, a
+                # sphere of the capsule's radius at the toe (one contact per foot)
+                toe = bn.createShapeNode(D.SphereShape(seg.radius))
+                toe.setRelativeTranslation(np.array([0.0, 0.0, -seg.length]))
+                toe.createCollisionAspect()
+                dyn = toe.createDynamicsAspect()
                 dyn.setFrictionCoeff(P.get("friction", body.ground.friction))
                 dyn.setRestitutionCoeff(body.ground.restitution)
             joint.setPositionLowerLimit(0, j.lower)
@@ -204,7 +208,7 @@ def _lowest(bn, L, r):
     p0 = np.asarray(T.translation())
     R = np.asarray(T.rotation())
     p1 = p0 + R @ np.array([0.0, 0.0, -L])
-    return min(p0[2], p1[2]) - r
+    return p1[2] - r  # the toe sphere (the only colliding shape of a foot)
 
 
 def set_start(bw: BodyWorld) -> None:
@@ -233,7 +237,7 @@ def set_start(bw: BodyWorld) -> None:
     skel.setPositions(q)
     for k, (fs, bn) in enumerate(bw.feet):
         st = sc.start.get(fs.leg)
-        if st is None or st.solve is None:
+        if st is None or st.solve is None or not P.get("solve_feet", 1.0):
             continue
         target = P.get(f"{fs.leg}.foot_height", 0.0)
         jname = f"{fs.leg}.{st.solve}"
