@@ -1912,3 +1912,48 @@ def check_files(paths: Sequence[str], sources: dict[str, str] | None = None,
     diags.sort(key=lambda d: (d.span.path if d.span else "", d.span.line if d.span else 0,
                               d.span.col if d.span else 0))
     return CheckResult(tuple(models) if not diags else tuple(), tuple(diags), srcs, stages)
+
+
+def _jsonable(x: Any) -> Any:
+    import dataclasses
+
+    if isinstance(x, M.Frozen):
+        return x.model_dump(mode="json")
+    if dataclasses.is_dataclass(x) and not isinstance(x, type):
+        out = {"node": type(x).__name__}
+        for f in dataclasses.fields(x):
+            if f.name == "text":
+                continue
+            out[f.name] = _jsonable(getattr(x, f.name))
+        return out
+    if isinstance(x, dict):
+        return {str(k): _jsonable(v) for k, v in x.items()}
+    if isinstance(x, (list, tuple)):
+        return [_jsonable(v) for v in x]
+    if isinstance(x, float) and not math.isfinite(x):
+        return str(x)
+    return x
+
+
+def dump_stage(result: CheckResult, stage: str) -> str:
+    """The value a front-end pass produced, as JSON (``npgc compile --dump STAGE``)."""
+    import json
+
+    if stage == "assemble":
+        value: Any = [m.model_dump(mode="json") for m in result.models]
+    elif stage == "parse":
+        value = [_jsonable(f) for f in result.stages["parse"].files]
+    elif stage == "resolve":
+        prog: Program = result.stages["resolve"]
+        value = {"kinds": _jsonable(prog.kinds), "modules": sorted(prog.modules), "params": sorted(prog.params),
+                 "parts": sorted(prog.parts), "circuits": list(prog.circuits)}
+    elif stage == "elaborate":
+        value = {name: {"neurons": _jsonable(n.neurons), "synapses": _jsonable(n.synapses),
+                        "symbols": _jsonable(n.symbols), "signals": _jsonable(n.signals),
+                        "legs": _jsonable(n.legs), "actuators": _jsonable(n.actuators)}
+                 for name, n in result.stages.get("elaborate", {}).items()}
+    elif stage in ("units", "bindings"):
+        value = [{"code": d.code, "message": d.message, "at": _jsonable(d.span)} for d in result.diagnostics]
+    else:
+        raise KeyError(stage)
+    return json.dumps(value, indent=1)
