@@ -254,7 +254,10 @@ class Builder:
         params = params or {}
         inits = inits or {}
         psyms = {}
+        slots = {sg.name for sg in kd.signals}
         for p in kd.params:
+            if p.name in slots:
+                continue
             psyms[p.name] = self.sym(f"{path}.{p.name}", p.dim, params[p.name], "neuron_param")
         isyms = {}
         for st in kd.states:
@@ -399,3 +402,93 @@ def legs_model(legs=("LH", "RH", "LF", "RF")) -> CheckedModel:
     for k, leg in enumerate(legs):
         add_hindleg(b, leg, start_extensor=(k % 2 == 0))
     return b.build()
+
+
+# --------------------------------------------------------------------------
+# Session helpers: one cache directory per test process, compiled kernels memoised
+# --------------------------------------------------------------------------
+
+import os
+import sys
+import tempfile
+
+import numpy as np
+
+REPO = Path(__file__).resolve().parent.parent
+_CACHE_DIR = None
+_COMPILED = {}
+_CHECKED = {}
+
+
+def use_session_cache() -> str:
+    """Point NPGDSL_CACHE at a fresh directory, once per test process."""
+    global _CACHE_DIR
+    if _CACHE_DIR is None:
+        _CACHE_DIR = tempfile.mkdtemp(prefix="npgdsl-test-cache-")
+        os.environ["NPGDSL_CACHE"] = _CACHE_DIR
+    return _CACHE_DIR
+
+
+def compiled(model, key=None):
+    """compile_model(model), memoised per key (default: the model's name)."""
+    from npgdsl.run import compile_model
+
+    use_session_cache()
+    key = key or model.name
+    if key not in _COMPILED:
+        _COMPILED[key] = compile_model(model)
+    return _COMPILED[key]
+
+
+def have_frontend() -> bool:
+    try:
+        from npgdsl.frontend import check_files  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def checked(relpath: str):
+    """The checked model of a project circuit file (front end), memoised."""
+    if relpath not in _CHECKED:
+        from npgdsl.frontend import check_files
+
+        res = check_files([str(REPO / relpath)])
+        errors = [d for d in res.diagnostics if getattr(d, "severity", "error") == "error"]
+        assert res.models and not errors, [str(d) for d in res.diagnostics]
+        _CHECKED[relpath] = res.models[0]
+    return _CHECKED[relpath]
+
+
+def std_kinds() -> dict:
+    """The standard library's kinds as the front end checks them (hand-made ones without it)."""
+    if have_frontend():
+        try:
+            return dict(checked("circuits/hindlegs.circuit").kinds)
+        except Exception:  # noqa: BLE001 - fall back to the hand-made kinds
+            pass
+    return dict(STD_KINDS)
+
+
+def states_run(comp, n, dt, sigtab=None, overrides=None):
+    """Step the compiled kernel n times from Python; returns X after each step (n+1 rows)."""
+    values, P, X, I, D = comp.arrays(overrides, dt)
+    ns = comp.layout.n_signals
+    if sigtab is None:
+        sigtab = np.zeros((1, 2 * ns))
+    k = comp.kernel
+    k.init_outputs(X, P, I, D, np.ascontiguousarray(sigtab[0]))
+    rows = [X.copy()]
+    for j in range(n):
+        sig = np.ascontiguousarray(sigtab[0] if sigtab.shape[0] == 1 else sigtab[j])
+        k.step(X, P, I, D, sig, dt)
+        rows.append(X.copy())
+    return np.array(rows), values
+
+
+def state_col(comp, path, state):
+    """Index in X of a neuron's state."""
+    for b in comp.layout.blocks:
+        if path in b.paths:
+            return b.state_base[state] + b.paths.index(path)
+    raise KeyError(path)
