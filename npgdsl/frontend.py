@@ -142,7 +142,7 @@ def resolve_import(target: str, importer: str) -> str | None:
     cands = [Path(importer).parent / target, circuits_dir() / target]
     for c in cands:
         if c.is_file():
-            return os.path.normpath(str(c))
+            return display_path(str(c))
     return None
 
 
@@ -154,11 +154,12 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
     roots = []
 
     def load(path: str, span: M.Span | None):
-        key = os.path.normpath(path)
+        key = os.path.realpath(path)
         if key in seen:
             return
         seen.add(key)
-        text = sources.get(path, sources.get(key))
+        text = sources.get(path, sources.get(os.path.normpath(path)))
+        path = display_path(path) if text is None else path
         if text is None:
             text = _read(path)
         if text is None:
@@ -184,7 +185,7 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
                     load(found, item.span)
 
     for p in paths:
-        roots.append(os.path.normpath(p))
+        roots.append(os.path.realpath(p))
         load(p, None)
     return Parsed(tuple(files), tuple(roots)), tuple(diags)
 
@@ -545,7 +546,7 @@ def resolve(parsed: Parsed) -> tuple[Program, tuple[Diagnostic, ...]]:
                 kinds[name] = _KindResolver(item, diags).resolve()
             elif isinstance(item, S.ModuleDecl):
                 modules[name] = item
-                if item.is_circuit and os.path.normpath(f.path) in parsed.roots:
+                if item.is_circuit and os.path.realpath(f.path) in parsed.roots:
                     circuits.append(name)
             elif isinstance(item, S.ParamDecl):
                 params[name] = item
@@ -1864,16 +1865,46 @@ def _dedupe(diags: Iterable[Diagnostic]) -> tuple[Diagnostic, ...]:
     return tuple(out)
 
 
+def display_path(path: str) -> str:
+    """One name per file: relative to the working directory when inside it."""
+    real = os.path.realpath(path)
+    try:
+        rel = os.path.relpath(real)
+    except ValueError:  # pragma: no cover - other drive on Windows
+        return real
+    return real if rel.startswith("..") else rel
+
+
 def check_files(paths: Sequence[str], sources: dict[str, str] | None = None,
                 body_checker: BodyChecker | None = None, circuit: str | None = None,
                 require_circuit: bool = False) -> CheckResult:
-    """Run every front-end pass on ``paths`` (and their imports).
+    """Run every front-end pass on each of ``paths`` (with its imports).
 
-    Files without a ``circuit`` are checked as libraries (their kinds and
-    modules). ``body_checker``, if given, adds the diagnostics of binding the
-    model to a body (issue 3). Never raises for a user's mistake.
+    Each file named is checked as a program of its own (so two files may both
+    declare ``circuit C``); files without a ``circuit`` are checked as
+    libraries (their kinds and modules). ``body_checker``, if given, adds the
+    diagnostics of binding each model to a body (issue 3). Never raises for a
+    user's mistake.
     """
-    parsed, d0 = parse_pass(paths, sources)
+    models: list[M.CheckedModel] = []
+    diags: list[Diagnostic] = []
+    srcs: dict[str, str] = {}
+    stages: dict[str, Any] = {}
+    for p in paths:
+        r = _check_one(p, sources, body_checker, circuit, require_circuit)
+        models.extend(r.models)
+        diags.extend(r.diagnostics)
+        srcs.update(r.sources)
+        if not stages:
+            stages = dict(r.stages)
+        else:
+            stages.setdefault("elaborate", {}).update(r.stages.get("elaborate", {}))
+    diags = list(_dedupe(diags))
+    return CheckResult(tuple(models) if not diags else tuple(), tuple(diags), srcs, stages)
+
+
+def _check_one(path: str, sources, body_checker, circuit, require_circuit) -> CheckResult:
+    parsed, d0 = parse_pass([path], sources)
     srcs = {f.path: f.text for f in parsed.files}
     stages: dict[str, Any] = {"parse": parsed}
     diags = list(d0)
@@ -1881,11 +1912,11 @@ def check_files(paths: Sequence[str], sources: dict[str, str] | None = None,
     stages["resolve"] = prog
     diags.extend(d1)
     circuits = [c for c in prog.circuits if circuit is None or c == circuit]
-    if circuit is not None and not circuits:
-        diags.append(Diagnostic("E052", f"no circuit named '{circuit}'", None,
+    if circuit is not None and not circuits and not d0:
+        diags.append(Diagnostic("E052", f"no circuit named '{circuit}' in {path}", None,
                                 did_you_mean(circuit, prog.circuits)))
     if require_circuit and not prog.circuits and not d0:
-        diags.append(Diagnostic("E052", f"no circuit in {', '.join(paths)}", None,
+        diags.append(Diagnostic("E052", f"no circuit in {path}", None,
                                 "a file to simulate needs `circuit NAME { ... }`"))
     models = []
     nets = {}

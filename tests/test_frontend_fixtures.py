@@ -3,6 +3,7 @@ must report) and a valid twin that differs only where the mistake is."""
 from __future__ import annotations
 
 import importlib.util
+import os
 import re
 from pathlib import Path
 
@@ -44,12 +45,14 @@ def test_invalid_fixture_reports_code_line_and_column(path: Path):
     assert code in CODES
     res = check_files([str(path)])
     assert not res.ok and not res.models
-    got = [(d.code, d.span.line, d.span.col) for d in res.diagnostics if d.span and d.span.path == str(path)]
+    here = os.path.realpath(path)
+    got = [(d.code, d.span.line, d.span.col) for d in res.diagnostics
+           if d.span and os.path.realpath(d.span.path) == here]
     assert (code, line, col) in got, f"expected {code} at {line}:{col}, got {got}"
     for d in res.diagnostics:
         text = render(d, res.sources)
         assert text.startswith(d.headline())
-        if d.span is not None and d.span.path == str(path):
+        if d.span is not None and os.path.realpath(d.span.path) == here:
             assert "^" in text, text
 
 

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import os
 import math
 from pathlib import Path
 
@@ -150,3 +151,20 @@ def test_imports_resolve_beside_the_file_then_in_the_library(tmp_path):
     (tmp_path / "mine.circuit").write_text('import "std/neurons.circuit"\nkind Mine() { output 1 }\n')
     m = model_of(tmp_path, 'import "mine.circuit"\ncircuit C { x = Mine()  t = Tonic(1) }\n')
     assert {n.kind for n in m.neurons} == {"Mine", "Tonic"}
+
+
+def test_several_files_are_checked_each_on_its_own(tmp_path):
+    a = tmp_path / "a.circuit"
+    b = tmp_path / "b.circuit"
+    a.write_text('import "std/neurons.circuit"\ncircuit C { t = Tonic(1) }\n')
+    b.write_text('import "std/neurons.circuit"\ncircuit C { t = Tonic(2) }\n')
+    res = check_files([str(a), str(b)])
+    assert res.ok and [m.name for m in res.models] == ["C", "C"]
+
+
+def test_the_library_is_loaded_once_whatever_the_path(tmp_path):
+    (tmp_path / "std").mkdir()
+    res = check_files([str(ROOT / "circuits/cat.circuit")])
+    assert res.ok
+    paths = [s.path for s in res.models[0].sources]
+    assert len(paths) == len({os.path.realpath(p) for p in paths})
