@@ -413,7 +413,7 @@ def fl_ref(x, beta, omega, rho):
     return np.exp(-np.abs((np.power(x, beta) - 1.0) / omega) ** rho)
 
 
-def fv_ref(x, v, vmax, cv0, cv1, av0, av1, av2, bv):
+def fv_ref(x, v, vmax, cv0, cv1, av0, av1, av2, bv, **_ignored):
     """Brown et al. FV; shortening branch clipped to [0, 1] (docs/body.md)."""
     x = np.asarray(x, float)
     v = np.asarray(v, float)
