@@ -42,10 +42,10 @@ def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
 
 # columns of the raw sample row
 @njit(cache=True)
-def _post(i, stride, t, q, dq, contact, grf, sig, BS, BI, bound, leg_dof0, R):
+def _post(i, stride, t, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R):
     """Check the state at time t (NaN, |dq| of a leg dof past ``bound``, NaN signal) and,
     every ``stride`` steps, write one trace row. Returns -1, or the index of the first bad
-    value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal values."""
+    value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal values, then [.., + nd) torques."""
     nd = q.shape[0]
     for d in range(nd):
         if not math.isfinite(q[d]):
@@ -58,6 +58,9 @@ def _post(i, stride, t, q, dq, contact, grf, sig, BS, BI, bound, leg_dof0, R):
     for k in range(ns):
         if not math.isfinite(sig[2 * k]):
             return 2 * nd + k
+    for d in range(nd):
+        if not math.isfinite(tau[d]):
+            return 2 * nd + ns + d
     if i % stride == 0:
         j = i // stride
         if j < R.shape[0]:
@@ -172,7 +175,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
         if grf_every_step or i % stride == 0:
             _foot_grf(r, shape_to_foot, grf)
         step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)
-        bad = _post(i, stride, i * dt, q, dq, contact, grf, sig, BS, BI, bound, leg_dof0, R)
+        bad = _post(i, stride, i * dt, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R)
         if bad >= 0:
             status = "diverged"
             message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
@@ -205,6 +208,13 @@ def _divergence_message(bad, t, q, dq, sig, bw, binding, bound):
         return (f"simulation diverged at t = {t:.4f} s: {names.get(d, d)} speed is {dq[d]:.4g} rad/s "
                 f"(bound max_joint_speed = {bound:g} rad/s)")
     k = bad - 2 * nd
+    nsig = len(sig) // 2
+    if k >= nsig:
+        d = k - nsig
+        bad_m = [m.name for m in binding.muscles if any(bw.dof[sp.joint] == d for sp in m.spans)
+                 and not np.isfinite(binding.BS[int(binding.BI[MK.H_OMS]) + binding.muscles.index(m) * MK.MS + MK.MS_F])]
+        who = f" (force of {', '.join(bad_m)} not finite)" if bad_m else ""
+        return f"simulation diverged at t = {t:.4f} s: the torque on {names.get(d, d)} is not finite{who}"
     sname = next((s[0] for s in binding.signals if s[1] == k), f"signal {k}")
     return f"simulation diverged at t = {t:.4f} s: signal {sname} is {sig[2 * k]} (not finite)"
 

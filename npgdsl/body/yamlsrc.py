@@ -122,7 +122,9 @@ def suggest(name: str, candidates: Iterable[str]) -> str | None:
 
 def raise_validation(src: Located, exc, model_cls, code_unknown: str, code_bad: str, prefix: tuple = ()) -> None:
     """Raise the first pydantic error of ``exc`` as a located ``UserError``."""
-    err = exc.errors()[0]
+    errs = exc.errors()
+    # an unknown key explains a 'missing' one next to it (a misspelling): report it first
+    err = next((e for e in errs if e["type"] == "extra_forbidden"), errs[0])
     loc = prefix + tuple(err["loc"])
     # pydantic puts tagged-union / function-validator names into loc: keep only data keys
     kp = _data_path(src.data, loc)
