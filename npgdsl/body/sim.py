@@ -120,7 +120,8 @@ def _foot_grf(result, shape_to_foot, out):
 
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=None, I=None, D=None,
-             sig=None, duration: float | None = None, grf_every_step: bool | None = None) -> SimResult:
+             sig=None, duration: float | None = None, grf_every_step: bool | None = None,
+             timing: bool = False) -> SimResult:
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
     ``step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)`` is the generated
@@ -165,6 +166,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     lastres = world.getLastCollisionResult
     status, message, bad = "ok", None, -1
     i = 0
+    t_step = 0.0
+    pc = time.perf_counter
     t0 = time.perf_counter()
     for i in range(n):
         q = getP()
@@ -181,7 +184,12 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
             message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
             break
         setF(tau)
-        wstep()
+        if timing:
+            ts = pc()
+            wstep()
+            t_step += pc() - ts
+        else:
+            wstep()
     wall = time.perf_counter() - t0
     steps = i + 1 if status == "ok" else i
     nrows = min(R.shape[0], (steps - 1) // stride + 1 if steps > 0 else 0)
@@ -192,6 +200,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     trace = _trace(bw, binding, R[:nrows])
     meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall}
+    if timing:
+        meta["world_step_s"] = t_step
     return SimResult(trace, status, message, steps * dt, steps, wall, meta)
 
 

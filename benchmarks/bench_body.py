@@ -1,0 +1,83 @@
+"""Body benchmark (issue 3): wall time per step, bare DART step vs the full coupled step, and
+real-time factors. Prints one table of figures from one run.
+
+    .venv/bin/python benchmarks/bench_body.py [--seconds 4]
+
+* coupled step: the whole loop per physics step (getPositions/getVelocities, contact flags,
+  the compiled coupled_step, setForces, world.step, the compiled check + trace sample).
+* bare step: the time inside world.step() during that same run (same states, same contacts),
+  so the ratio is the cost of everything that is not DART.
+* the controller: the generated kernel of circuits/hindlegs.circuit when the front end and
+  code generator are importable, otherwise constant excitations (open loop), and says which.
+"""
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+
+STAND = {"*.AB": 0.08, "*.VL": 0.3, "*.Sol": 0.1, "*.Gas": 0.0, "*.IP": 0.05, "*.TA": 0.1, "*.PB": 0.02}
+STAND_SETS = ["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=0cm", "RH.hip=-30deg", "LH.hip=-30deg",
+              "LH.ankle=-60deg", "RH.ankle=-60deg", "start_pitch=-4deg", "support_damping=5N*s/m"]
+
+
+def _row(name, res, dt):
+    per = res.wall / res.steps * 1e6
+    bare = res.meta["world_step_s"] / res.steps * 1e6
+    print(f"{name:<34} dt {dt * 1e3:.2f} ms  coupled {per:6.1f} us/step  bare world.step {bare:6.1f} us/step  "
+          f"ratio {per / bare:4.2f}  RTF {res.realtime_factor:5.1f}x")
+    return per, bare
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--seconds", type=float, default=4.0)
+    a = ap.parse_args()
+    from npgdsl.body.bind import bind
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.body.sim import open_loop_step, run_circuit, simulate
+    from npgdsl.body.world import build_world
+
+    def open_loop(name, exc, sets):
+        sc = load_scenario(name, sets)
+        bw = build_world(sc)
+        b = bind(bw)
+        X = np.zeros(len(b.muscles))
+        for k, v in exc.items():
+            for i, m in enumerate(b.muscles):
+                if m.short == k.split(".", 1)[1]:
+                    X[i] = v
+        return simulate(bw, b, open_loop_step, X, duration=a.seconds, timing=True), bw.dt
+
+    open_loop("hindlegs", STAND, STAND_SETS)  # JIT warm-up
+    print(f"npgdsl body benchmark, {a.seconds:g} s simulated per row (one process, one core)")
+    res, dt = open_loop("hindlegs", STAND, STAND_SETS)
+    _row("hindlegs, tonic standing (open loop)", res, dt)
+    try:
+        from npgdsl.body.bind import body_checker
+        from npgdsl.frontend import check_files
+
+        r = check_files([str(ROOT / "circuits/hindlegs.circuit")], body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+        model = r.models[0]
+        res0, comp = run_circuit(model, "hindlegs", duration=0.01)
+        from npgdsl.body.scenario import load_scenario as ls
+        sc = ls("hindlegs")
+        bw = build_world(sc)
+        values, P, X, I, D = comp.arrays(None, dt=bw.dt)
+        lay = comp.layout
+        b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
+        sig = np.zeros(2 * max(lay.n_signals, 1))
+        res = simulate(bw, b, comp.kernel.coupled_step, X, P, I, D, sig, duration=a.seconds, timing=True)
+        _row(f"hindlegs + generated controller ({res.status})", res, bw.dt)
+    except Exception as e:  # the front end / codegen not there yet
+        print(f"hindlegs + generated controller: not run ({type(e).__name__}: {e})")
+    res, dt = open_loop("free", {}, ["activation_init=0"])
+    _row("free, passive (open loop)", res, dt)
+
+
+if __name__ == "__main__":
+    main()
