@@ -29,6 +29,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
+import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -45,6 +46,9 @@ BODYLESS_SCENARIOS: dict[str, tuple[str, str]] = {
     "fictive": ("fictive.circuit",
                 "fictive locomotion: one NPG without sensory input (H -> T1 strong enough to oscillate)"),
 }
+
+# The circuit of a body scenario is circuits/<scenario>.circuit, except:
+SCENARIO_CIRCUITS: dict[str, str] = {"free": "cat.circuit"}
 
 DEFAULT_DURATION = 5.0  # s, bodyless runs (a scenario file gives its own)
 DEFAULT_DT = 0.5e-3  # s, bodyless runs
@@ -463,6 +467,20 @@ def _find_bodyless_circuit(filename: str) -> Path | None:
     return next((c for c in candidates if c.is_file()), None)
 
 
+def _scenario_circuit(sc) -> Path:
+    """The controller a body scenario runs: its file's ``circuit`` key if it has one, else
+    ``circuits/<scenario>.circuit`` (``SCENARIO_CIRCUITS`` maps the exceptions)."""
+    from .resources import circuits_dir
+
+    name = getattr(sc, "circuit", None) or SCENARIO_CIRCUITS.get(sc.name, f"{sc.name}.circuit")
+    p = Path(name)
+    if not p.is_absolute():
+        p = circuits_dir() / p
+    if not p.is_file():
+        raise _user_error("E092", f"the circuit of scenario {sc.name!r} is not installed: {p}")
+    return p
+
+
 def _body_scenarios() -> dict[str, str]:
     """name -> description of the body's scenario files (circuits/scenarios/*.yaml)."""
     from .body import scenario as sc
@@ -500,7 +518,12 @@ def _resolve_target(target: str) -> Target:
         return Target(name=p.stem, kind="circuit", model=models[0])
     body = _body_scenarios()
     if target in body:
-        return Target(name=target, kind="scenario", scenario=target, description=body[target])
+        from .body.scenario import load_scenario
+
+        sc = load_scenario(target)
+        circuit = _scenario_circuit(sc)
+        models = _check([str(circuit)])
+        return Target(name=target, kind="scenario", model=models[0], scenario=sc, description=body[target])
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
         path = _find_bodyless_circuit(fname)
@@ -523,16 +546,55 @@ def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
     return o / f"{name}.npz", o / f"{name}.summary.json"
 
 
-def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str]):
-    """Run the target; returns the Trace (its ``meta`` completed with steps and timings)."""
-    t0 = _time.perf_counter()
-    if t.scenario is not None:
-        from .body import sim as body_sim
+def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
+    """--set items for the scenario (body, support, start state, dt) and for the circuit."""
+    from .body.scenario import LEG_PARAM_RE, PARAMS
 
+    from .symbols import symbol_table
+
+    symbols = symbol_table(t.model) if t.model is not None else {}
+    scen, circ = [], []
+    for item in sets:
+        name = item.split("=", 1)[0].strip()
+        if name in symbols:
+            circ.append(item)
+        elif name in t.scenario.params or name in PARAMS or LEG_PARAM_RE.match(name):
+            scen.append(item)
+        else:
+            from .diagnostics import did_you_mean
+
+            hint = did_you_mean(name, list(symbols) + list(t.scenario.params) + list(PARAMS))
+            raise _user_error("E090", f"--set {name}: neither a parameter of circuit "
+                                      f"{t.model.name if t.model else '?'} nor of scenario {t.scenario.name}",
+                              hint or f"`npgc sim {t.name} --list-params` lists them")
+    return scen, circ
+
+
+def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str]):
+    """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
+    from .trace import Trace
+
+    t0 = _time.perf_counter()
+    status, message = "ok", None
+    if t.scenario is not None:
         if inputs is not None:
             raise _user_error("E091", "--inputs scripts the signals of a bodyless run; a body scenario "
                                       "computes its signals", "drop --inputs, or give a .circuit file")
-        trace = body_sim.simulate_scenario(t.scenario, duration=duration, dt=dt, sets=sets)
+        from .body.sim import run_circuit
+        from .symbols import Overrides
+
+        scen_sets, circ_sets = _split_sets(t, sets)
+        if dt is not None:
+            scen_sets.append(f"dt={dt!r} s")
+        res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=Overrides.parse(t.model, circ_sets),
+                             duration=duration)
+        arrays = dict(res.trace)
+        time_ = np.asarray(arrays.pop("time"))
+        meta = dict(res.meta)
+        meta.update({"circuit": t.model.name, "steps": res.steps, "wall_time": res.wall,
+                     "realtime_factor": res.realtime_factor if res.wall > 0 else None})
+        trace = Trace(time=time_, outputs=arrays, meta=meta)
+        status, message = res.status, res.message
     else:
         from .run import simulate
         from .symbols import Overrides
@@ -547,7 +609,10 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
     run_s = meta.get("run_seconds") or wall
     sim_s = float(trace.time[-1] - trace.time[0]) if len(trace.time) else 0.0
     meta.setdefault("realtime_factor", sim_s / run_s if run_s > 0 else None)
-    return trace
+    meta["status"] = status
+    if message:
+        meta["message"] = message
+    return trace, status, message
 
 
 def _write_trace(trace, path: Path) -> Path:
@@ -603,7 +668,7 @@ def sim(
     status = err.status(f"simulating {tgt.name} ...", spinner="dots") if err.is_terminal and not as_json \
         else _nullcontext()
     with status:
-        trace = _simulate(tgt, duration, dt, list(sets or ()), inputs)
+        trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
 
@@ -614,7 +679,8 @@ def sim(
     record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind,
               "circuit": meta.get("circuit") or getattr(tgt.model, "name", None),
               "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
-              "overrides": list(sets or ()), **json.loads(summary.model_dump_json())}
+              "overrides": list(sets or ()), "status": run_status, "message": message,
+              **json.loads(summary.model_dump_json())}
     if plot:
         from .plots import plot_trace
 
@@ -627,8 +693,11 @@ def sim(
     atomic_write_text(summary_path, _dumps(record))
     if as_json:
         sys.stdout.write(_dumps(record))
-        return
-    _print_summary(record, summary, summary_path)
+    else:
+        _print_summary(record, summary, summary_path)
+    if run_status != "ok":
+        raise _user_error("E096", message or f"the run stopped: {run_status}",
+                          f"the trace up to that point is in {trace_path}")
 
 
 def _list_params(tgt: Target, as_json: bool) -> None:

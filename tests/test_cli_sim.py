@@ -238,3 +238,44 @@ def test_plot_command(capsys, tmp_path):
     assert (tmp_path / "fig" / "walk.svg").exists()
     # no segment end points in this trace: the stick figure falls back with a note
     assert "stick figure" in err
+
+
+# --------------------------------------------------------------------------
+# body scenarios (short runs)
+# --------------------------------------------------------------------------
+
+
+def test_sim_body_scenario_short_run(capsys, tmp_path):
+    out = tmp_path / "hind.npz"
+    code, stdout, err = run(capsys, "sim", "hindlegs", "-t", "0.2", "-o", out, "--json",
+                            "--set", "support_height=0.234m", "--set", "moss_gate=-3")
+    assert code == 0, err
+    rec = json.loads(stdout)
+    assert rec["kind"] == "scenario" and rec["circuit"] == "HindLegs" and rec["has_body"] is True
+    assert rec["status"] == "ok" and rec["duration"] == pytest.approx(0.2, abs=0.002)
+    with np.load(out) as z:
+        for key in ("time", "trunk.x", "trunk.z", "LH.contact", "RH.grf", "LH.hip.angle", "LH.Sol.activation",
+                    "LH.npg.extensor.H"):
+            assert key in z.files, key
+        meta = json.loads(str(z["__meta__"]))
+    assert meta["params"]["support_height"] == pytest.approx(0.234)
+
+
+def test_sim_body_scenario_divergence_keeps_the_trace(capsys, tmp_path):
+    out = tmp_path / "div.npz"
+    code, stdout, err = run(capsys, "sim", "hindlegs", "-t", "0.2", "-o", out, "--json",
+                            "--set", "max_joint_speed=0.01rad/s")
+    assert code == 1
+    assert "error[E096]" in err and "diverged" in err and str(out) in err
+    assert json.loads(stdout)["status"] == "diverged"
+    assert json.loads(out.with_suffix(".summary.json").read_text())["status"] == "diverged"
+    with np.load(out) as z:
+        assert "time" in z.files
+
+
+def test_sim_body_scenario_unknown_set(capsys, tmp_path):
+    code, _, err = run(capsys, "sim", "hindlegs", "-t", "0.1", "-o", tmp_path / "x.npz",
+                       "--set", "suport_height=0.24m")
+    assert code == 1
+    assert "error[E090]" in err and "support_height" in err
+    assert not (tmp_path / "x.npz").exists()
