@@ -371,6 +371,8 @@ def analyze(
                 realtime_factor=meta_val("realtime_factor", float), wall_time=meta_val("wall_time", float))
     if base["realtime_factor"] is None and base["wall_time"] and time.size > 1:
         base["realtime_factor"] = float(time[-1] - time[0]) / base["wall_time"]
+    base["has_body"] = any(k in trace for k in ("trunk.x", "trunk.vx", "trunk.z")) or \
+        any(f"{leg}.contact" in trace for leg in LEGS)
     if time.size < 2:
         return GaitSummary(**base, notes=("trace has fewer than two samples",))
 
@@ -385,9 +387,6 @@ def analyze(
     def arr(key):
         return np.asarray(trace[key], dtype=float).reshape(-1)
 
-    body_keys = [k for k in ("trunk.x", "trunk.vx", "trunk.z") if k in trace] + \
-        [f"{leg}.contact" for leg in LEGS if f"{leg}.contact" in trace]
-    out["has_body"] = bool(body_keys)
 
     # speed
     if "trunk.x" in trace and t1 > t0:

@@ -210,3 +210,8 @@ def test_summary_is_json_round_trip_with_stable_names():
     assert GaitSummary.model_validate(d) == s
     assert all(isinstance(v, str) for _, v in s.table())
     assert not math.isnan(d["speed_mean"])
+
+
+def test_has_body_even_when_the_run_is_shorter_than_settling():
+    s = analyze(make_trace(duration=1.0), settle=2.0)
+    assert s.has_body is True and s.legs == {} and s.speed_mean is None
