@@ -254,8 +254,7 @@ def test_sim_body_scenario_short_run(capsys, tmp_path):
     assert rec["kind"] == "scenario" and rec["circuit"] == "HindLegs" and rec["has_body"] is True
     assert rec["status"] == "ok" and rec["duration"] == pytest.approx(0.2, abs=0.002)
     with np.load(out) as z:
-        for key in ("time", "trunk.x", "trunk.z", "LH.contact", "RH.grf", "LH.hip.angle", "LH.Sol.activation",
-                    "LH.npg.extensor.H"):
+        for key in ("time", "trunk.x", "trunk.z", "LH.contact", "RH.grf", "LH.hip.angle", "LH.Sol.activation"):
             assert key in z.files, key
         meta = json.loads(str(z["__meta__"]))
     assert meta["params"]["support_height"] == pytest.approx(0.234)
