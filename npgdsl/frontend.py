@@ -46,7 +46,9 @@ SIGNAL_QUANTITIES: dict[str, M.Dim] = {
     "velocity": FREQUENCY,  # natural lengths per second
     "force": FORCE,
     "contact": DIMENSIONLESS,  # 0 or 1
+    "grf": FORCE,  # the foot's vertical ground reaction force
 }
+FOOT_QUANTITIES = ("contact", "grf")
 
 BUILTIN_FUNCS = {"exp": 1, "log": 1, "sqrt": 1, "abs": 1, "tanh": 1, "min": -2, "max": -2,
                  "clip": 3, "select": 3}
@@ -1060,12 +1062,12 @@ class _Elaborator:
         q = e.fn
         if len(e.args) != 1 or e.args[0].name is not None or not isinstance(e.args[0].value, S.EPath) \
                 or len(e.args[0].value.parts) != 1:
-            what = "a foot" if q == "contact" else "a muscle"
+            what = "a foot" if q in FOOT_QUANTITIES else "a muscle"
             self.err("E030", f"{q}(...) takes one name, {what}", e.span)
             return None
         subj = e.args[0].value.parts[0]
         sspan = e.args[0].value.span
-        attr = "feet" if q == "contact" else "muscles"
+        attr = "feet" if q in FOOT_QUANTITIES else "muscles"
         owner = self._muscle_owner(inst, attr)
         if owner is None:
             self.err("E017" if attr == "muscles" else "E018",

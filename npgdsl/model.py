@@ -254,11 +254,11 @@ class Synapse(Frozen):
     span: Span
 
 
-Quantity = Literal["length", "velocity", "force", "contact"]
+Quantity = Literal["length", "velocity", "force", "contact", "grf"]
 
 
 class Signal(Frozen):
-    name: str  # "<leg>.<muscle>.<quantity>" or "<leg>.<foot>.contact"
+    name: str  # "<leg>.<muscle>.<quantity>", "<leg>.<foot>.contact" or "<leg>.<foot>.grf"
     leg: str  # dotted path of the module instance that declares the muscle or foot
     subject: str  # the muscle or foot name
     quantity: Quantity
