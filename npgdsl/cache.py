@@ -29,7 +29,6 @@ from pathlib import Path
 from types import ModuleType
 
 from . import __version__
-from .codegen import KernelSource
 
 __all__ = ["cache_dir", "kernel_hash", "kernel_name", "load_kernel", "Kernel", "warm_up", "body_source_hash"]
 
@@ -64,8 +63,9 @@ def _versions() -> str:
             f"numpy={numpy.__version__};python={sys.version_info[0]}.{sys.version_info[1]}")
 
 
-def kernel_hash(source: KernelSource | str) -> str:
-    text = source.text if isinstance(source, KernelSource) else source
+def kernel_hash(source) -> str:
+    """``source``: a KernelSource (npgdsl.codegen) or its text."""
+    text = _text(source)
     h = hashlib.sha256()
     for part in (text, _versions(), body_source_hash()):
         h.update(part.encode("utf-8"))
@@ -73,7 +73,11 @@ def kernel_hash(source: KernelSource | str) -> str:
     return h.hexdigest()
 
 
-def kernel_name(source: KernelSource | str) -> str:
+def _text(source) -> str:
+    return source if isinstance(source, str) else source.text
+
+
+def kernel_name(source) -> str:
     return PREFIX + kernel_hash(source)[:20]
 
 
@@ -108,9 +112,9 @@ class Kernel:
         return getattr(self.module, item)
 
 
-def write_kernel(source: KernelSource | str, directory: Path | None = None) -> tuple[str, Path, bool]:
+def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool]:
     """Write the kernel file if it is not there yet; returns (module name, path, written)."""
-    text = source.text if isinstance(source, KernelSource) else source
+    text = _text(source)
     directory = Path(directory) if directory is not None else cache_dir()
     directory.mkdir(parents=True, exist_ok=True)
     name = kernel_name(text)
@@ -133,20 +137,20 @@ def write_kernel(source: KernelSource | str, directory: Path | None = None) -> t
     return name, path, written
 
 
-def warm_up(module: ModuleType) -> None:
-    """Compile (or load from Numba's cache) the run-time functions for the standard signatures."""
+def kernel_signature():
+    """The one signature _kernel is compiled for (what the ABI wrappers pass)."""
     import numba.types as nt
 
-    f1 = nt.float64[::1]
-    i1 = nt.int64[::1]
-    f2 = nt.float64[:, ::1]
-    module.prepare.compile((f1, nt.float64, f1))
-    module.init_outputs.compile((f1, f1, i1, f1, f1))
-    module.step.compile((f1, f1, i1, f1, f1, nt.float64))
-    module.run.compile((nt.int64, f1, f1, i1, f1, f2, nt.int64, f2))
+    f1, i1, f2 = nt.float64[::1], nt.int64[::1], nt.float64[:, ::1]
+    return (nt.int64, nt.int64, f1, f1, i1, f1, f2, nt.int64, f2, nt.float64)
 
 
-def load_kernel(source: KernelSource | str, directory: Path | None = None, warm: bool = True) -> Kernel:
+def warm_up(module: ModuleType) -> None:
+    """Compile _kernel for its signature, or load it from Numba's cache."""
+    module._kernel.compile(kernel_signature())
+
+
+def load_kernel(source, directory: Path | None = None, warm: bool = True) -> Kernel:
     """Write (if needed) and import the kernel; with ``warm``, compile it or load it from the cache.
 
     The first JIT of a kernel happens under the kernel's lock so that a second
@@ -166,6 +170,6 @@ def load_kernel(source: KernelSource | str, directory: Path | None = None, warm:
             module = importlib.import_module(name)
             if warm:
                 warm_up(module)
-    if warm and name in sys.modules and module.run.signatures == []:  # imported elsewhere, unwarmed
+    if warm and not module._kernel.signatures:  # imported elsewhere without warming
         warm_up(module)
     return Kernel(module=module, name=name, path=path, written=written, load_seconds=time.perf_counter() - t0)

@@ -289,29 +289,17 @@ def _prepare_block(b: KindBlock) -> list[str]:
     return out
 
 
-def _init_block(b: KindBlock) -> list[str]:
-    kd = b.kind
-    nm = _Names(kd)
-    used = _uses(kd, [kd.output])
-    ind = "        "
-    out = [_header(b, "u(0)"), f"    for i in range({b.count}):"]
-    out += _loads(b, nm, used, ind, channels_zero=True)
-    out += [f"{ind}{nm.map[('state', st.name)]} = X[{b.state_base[st.name]} + i]"
-            for st in kd.states if ("state", st.name) in used]
-    out.append(f"{ind}# output {expr_source(kd.output)}  {_where(kd.span)}")
-    out.append(f"{ind}X[{b.first} + i] = {_py(kd.output, nm.map)}")
-    return out
-
-
 def _step_block(b: KindBlock) -> list[str]:
     kd = b.kind
     nm = _Names(kd)
     used = _uses(kd, _kind_exprs(kd, True))
     ind = "        "
-    out = [_header(b, "steps 2-6"), f"    for i in range({b.count}):"]
+    out = [_header(b, "steps 2-6 (mode 1: 6 only)"), f"    for i in range({b.count}):"]
     out += _loads(b, nm, used, ind, channels_zero=False)
     out += _state_loads(b, nm, ind)
     st = nm.map
+    dyn = bool(kd.odes or kd.clamps or kd.resets)
+    head = len(out)
     if kd.odes:
         out.append(f"{ind}# 3. ODEs, all right-hand sides on the states at time t")
     for o in kd.odes:
@@ -365,6 +353,8 @@ def _step_block(b: KindBlock) -> list[str]:
     for s in kd.states:
         if s.name in changed:
             out.append(f"{ind}X[{b.state_base[s.name]} + i] = {st[('state', s.name)]}")
+    if dyn:  # steps 3-5 only when stepping (mode 0), not for u(0)
+        out[head:] = [f"{ind}if mode == 0:"] + ["    " + line for line in out[head:]]
     out.append(f"{ind}# 6. output {expr_source(kd.output)}  {_where(kd.span)}")
     out.append(f"{ind}X[{b.first} + i] = {_py(kd.output, st)}")
     return out
@@ -395,8 +385,8 @@ def _layout_table(layout: Layout) -> str:
         for name, (e, f) in b.derived_base.items():
             rows.append(f"#     D[{e}:{e + b.count}], D[{f}:{f + b.count}]  E, F of d({name})/dt")
     S = layout.n_synapses
-    rows.append(f"#   synapses x{S}: I[0:{S}] pre, I[{S}:{2 * S}] channel slot in X, "
-                f"I[{2 * S}:{3 * S}] sign; P[{layout.w_base}:{layout.w_base + S}] weights")
+    rows.append(f"#   synapses x{S}: I[0:{S}] pre, I[{S}:{2 * S}] channel slot in X; "
+                f"P[{layout.w_base}:{layout.w_base + S}] weights (the first {layout.n_abs} add u*|w|)")
     return "\n".join(rows)
 
 
@@ -407,11 +397,10 @@ def generate(layout: Layout) -> KernelSource:
     sig_rows += [f"#   {k:5d}  {s}" for k, s in enumerate(layout.signals)]
     sources = "\n".join(f"#   {p}  sha256 {h[:16]}" for p, h in layout.sources) or "#   (no source files)"
 
-    prep, init, stp = [], [], []
+    prep, stp = [], []
     for b in layout.blocks:
-        prep += _prepare_block(b)
-        init += _init_block(b)
-        stp += _step_block(b)
+        prep += ["    " + line for line in _prepare_block(b)]
+        stp += ["    " + line for line in _step_block(b)]
     text = _template().substitute(
         model_name=layout.model_name,
         npgdsl_version=__version__,
@@ -423,10 +412,9 @@ def generate(layout: Layout) -> KernelSource:
         neuron_table="\n".join(neuron_rows) or "#   (none)",
         signal_table="\n".join(sig_rows),
         prepare_body="\n".join(prep),
-        init_body="\n".join(init) or "    pass",
         step_body="\n".join(stp),
         channel_base=layout.channel_base,
         channel_end=layout.channel_base + layout.channel_count,
-        i_slot=layout.i_slot, i_sgn=layout.i_sgn, w_base=layout.w_base,
+        i_slot=layout.i_slot, n_abs=layout.n_abs, w_base=layout.w_base, dw_base=layout.dw_base,
     )
     return KernelSource(text=text, model_name=layout.model_name, n_neurons=layout.n_neurons)

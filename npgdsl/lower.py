@@ -18,16 +18,24 @@ themselves come from :func:`fill_params` so that ``--set`` never recompiles.
 ``I`` (int64)::
 
     [0, S)                 synapse k: index in X of the presynaptic output
-    [S, 2S)                synapse k: index in X of the channel it feeds (sign resolved)
-    [2S, 3S)               synapse k: -1 when that channel is inhibitory and w < 0
-                           (it sums u*|w|), else +1
+    [S, 2S)                synapse k: index in X of the channel it feeds (picked by
+                           the sign of its weight, in fill_params)
     [signal blocks]        per kind, per signal slot: the model signal index of each instance
+
+Synapses are in model order, except that those whose negative weights go to an
+inhibitory channel come first (a stable partition, ``n_abs`` of them): such a
+synapse always adds ``u*|w|`` (its non-negative weights go to a channel where
+``w == |w|``), the others always ``u*w``. The kernel needs no per-synapse sign
+then. (Summation order within a channel stays the model's unless one channel
+receives synapses of both groups.)
 
 ``D`` (float64, derived by ``prepare(P, dt, D)`` once per run)::
 
     D[0] = dt
     per kind, per ODE whose affine b is parametric: a block of E = exp(b*dt)
     and then a block of F = (E - 1)/b (F = dt when b == 0)
+    [dw_base, dw_base + S)  the synapses' effective weights: |w| for the first
+                            n_abs synapses, w for the others
 
 Neurons are grouped by kind (one contiguous block of neuron indices per kind,
 kinds in order of first appearance, instances in model order).
@@ -111,7 +119,8 @@ class Layout:
     w_base: int  # P offset of the synapse weights
     i_pre: int
     i_slot: int
-    i_sgn: int
+    n_abs: int  # synapses [0, n_abs) add u*|w|, the rest u*w
+    dw_base: int  # D offset of the effective weights
     channel_base: int  # X offset of the first channel
     channel_count: int
     sources: tuple[tuple[str, str], ...] = field(default=())  # (path, sha256)
@@ -156,6 +165,14 @@ class Layout:
         return self.neurons
 
 
+def _neg_inhibitory(model: CheckedModel, post_kind: dict[str, str], s) -> bool:
+    """Does a negative weight of this synapse go to an inhibitory channel?"""
+    if s.channel_neg is None or s.post not in post_kind:
+        return False
+    kd = model.kinds[post_kind[s.post]]
+    return any(i.name == s.channel_neg and i.mode == "inhibitory" for i in kd.inputs)
+
+
 def value_params(kd: KindDef):
     """The kind's parameters that are numbers (a signal slot may also be listed as a param)."""
     slots = {sg.name for sg in kd.signals}
@@ -195,7 +212,7 @@ def lower(model: CheckedModel) -> Layout:
     # X: outputs, then states, then channels; P: params then weights; D: dt then derived
     x_off = N
     p_off = 0
-    i_sig_off = 3 * len(model.synapses)
+    i_sig_off = 2 * len(model.synapses)
     d_off = 1
     p_symbols: list[str] = []
     x0: list[tuple[int, str]] = []
@@ -268,7 +285,11 @@ def lower(model: CheckedModel) -> Layout:
 
     w_base = p_off
     syn: list[SynapseSlots] = []
-    for s in model.synapses:
+    post_kind = {n.path: n.kind for n in model.neurons}
+    absg = [_neg_inhibitory(model, post_kind, s) for s in model.synapses]
+    ordered = ([s for s, a in zip(model.synapses, absg) if a] + [s for s, a in zip(model.synapses, absg) if not a])
+    n_abs = sum(absg)
+    for s in ordered:
         if s.pre not in index:
             raise ValueError(f"synapse {s.pre} -> {s.post}: unknown presynaptic neuron")
         if s.post not in index:
@@ -290,6 +311,8 @@ def lower(model: CheckedModel) -> Layout:
                                 channel_pos=s.channel_pos, channel_neg=s.channel_neg, where=_where(s.span)))
         p_symbols.append(s.weight)
     n_p = len(p_symbols)
+    dw_base = d_off
+    d_off += len(syn)
 
     # signal bindings are structural: the I entries are fixed here
     signal_slots: list[tuple[int, int]] = []
@@ -306,7 +329,7 @@ def lower(model: CheckedModel) -> Layout:
         model_name=model.name, blocks=tuple(blocks), neurons=tuple(neurons), neuron_kinds=tuple(kinds_of),
         signals=signal_names, synapses=tuple(syn), n_x=x_off, n_p=n_p, n_i=i_sig_off, n_d=d_off,
         p_symbols=tuple(p_symbols), x0_symbols=tuple(x0), signal_slots=tuple(signal_slots), w_base=w_base,
-        i_pre=0, i_slot=len(syn), i_sgn=2 * len(syn), channel_base=channel_base, channel_count=channel_count,
+        i_pre=0, i_slot=len(syn), n_abs=n_abs, dw_base=dw_base, channel_base=channel_base, channel_count=channel_count,
         sources=tuple((sf.path, sf.sha256) for sf in model.sources))
 
 
@@ -340,7 +363,6 @@ def fill_params(layout: Layout, symbol_values) -> tuple[np.ndarray, np.ndarray, 
             bad.append((sy, w, sign))
             continue
         I[layout.i_slot + k] = slot
-        I[layout.i_sgn + k] = -1 if (inh and w < 0.0) else 1
     if bad:
         sy, w, sign = bad[0]
         more = f" (and {len(bad) - 1} more)" if len(bad) > 1 else ""
