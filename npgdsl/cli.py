@@ -665,9 +665,7 @@ def sim(
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
-    status = err.status(f"simulating {tgt.name} ...", spinner="dots") if err.is_terminal and not as_json \
-        else _nullcontext()
-    with status:
+    with _activity(f"simulating {tgt.name}", enabled=not as_json):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
@@ -684,8 +682,7 @@ def sim(
     if plot:
         from .plots import plot_trace
 
-        with (err.status("drawing figures ...", spinner="dots") if err.is_terminal and not as_json
-              else _nullcontext()):
+        with _activity("drawing figures", enabled=not as_json):
             res = plot_trace(trace, trace_path.parent, stem=trace_path.stem, settle=settle, gif=True,
                              title=f"{tgt.name} ({sim_time:g} s)")
         record["figures"] = [str(p) for p in res.files]
@@ -729,6 +726,30 @@ def _list_params(tgt: Target, as_json: bool) -> None:
         v = r["value"]
         t.add_row(r["name"], f"{v:g}" if isinstance(v, (int, float)) else str(v), r["unit"], r["origin"], r["doc"])
     out.print(t)
+
+
+def _activity(what: str, enabled: bool = True):
+    """A spinner with the elapsed time on stderr while a long step runs (terminals only).
+
+    The runs are single compiled calls (bodyless) or one loop in npgdsl.body.sim without
+    a progress hook, so the honest display is elapsed time, not a percentage."""
+    if not (enabled and err.is_terminal):
+        return _nullcontext()
+    from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
+
+    prog = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
+                    console=err, transient=True)
+
+    class _Ctx:
+        def __enter__(self):
+            prog.__enter__()
+            prog.add_task(what, total=None)
+            return self
+
+        def __exit__(self, *a):
+            return prog.__exit__(*a)
+
+    return _Ctx()
 
 
 class _nullcontext:
