@@ -1,0 +1,122 @@
+"""Symbols: defaults over other symbols, overrides, and the --set parser (E090, E093, E094)."""
+import sys
+from pathlib import Path
+
+import pytest
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+import kernel_models as km  # noqa: E402
+from npgdsl.errors import UserError  # noqa: E402
+from npgdsl.lower import fill_params, lower  # noqa: E402
+from npgdsl.model import SBinary, SCall, SNum, SRef, Symbol, SUnary  # noqa: E402
+from npgdsl.symbols import Overrides, evaluate_symbols, parse_override  # noqa: E402
+
+
+def _model(extra=()):
+    b = km.Builder("Syms")
+    b.param("base", 2.0)
+    b.param("tau_base", 0.01, km.T)
+    b.neuron("ti", "Tonic", {"level": "base"})
+    b.neuron("a", "Interneuron", {"theta": 0.1, "gain": 1.0, "tau": "tau_base"})
+    b.synapse("ti", "a", "base")
+    m = b.build()
+    sp = km.span(1, "model")
+    syms = list(m.symbols) + [Symbol(name=n, dim=d, default=e, origin="param", span=sp) for n, d, e in extra]
+    return m.model_copy(update={"symbols": tuple(syms)})
+
+
+def test_defaults_follow_their_dependencies_in_any_order():
+    # 'late' is declared before the symbols it depends on
+    extra = [("late", km.ONE, SBinary(op="*", left=SRef(name="mid"), right=SNum(value=3.0))),
+             ("mid", km.ONE, SBinary(op="+", left=SRef(name="base"), right=SUnary(op="neg", arg=SNum(value=0.5)))),
+             ("fn", km.ONE, SCall(fn="max", args=(SRef(name="mid"), SNum(value=10.0)))),
+             ("pw", km.ONE, SBinary(op="^", left=SRef(name="base"), right=SNum(value=3.0)))]
+    m = _model(extra)
+    m = m.model_copy(update={"symbols": (m.symbols[-4],) + m.symbols[:-4] + m.symbols[-3:]})
+    v = evaluate_symbols(m)
+    assert v["mid"] == 1.5 and v["late"] == 4.5 and v["fn"] == 10.0 and v["pw"] == 8.0
+    assert v["ti.level"] == 2.0 and v["ti->a"] == 2.0 and v["a.tau"] == 0.01
+    assert list(v) == [s.name for s in m.symbols]
+
+
+def test_an_override_reaches_everything_that_depends_on_it():
+    m = _model([("mid", km.ONE, SBinary(op="+", left=SRef(name="base"), right=SNum(value=1.0)))])
+    v = evaluate_symbols(m, {"base": 5.0})
+    assert v["base"] == 5.0 and v["ti.level"] == 5.0 and v["ti->a"] == 5.0 and v["mid"] == 6.0
+    v = evaluate_symbols(m, {"ti.level": 7.0})  # an overridden symbol's own default is not used
+    assert v["ti.level"] == 7.0 and v["base"] == 2.0
+
+
+def test_a_cycle_is_an_error_naming_it():
+    m = _model([("p", km.ONE, SRef(name="q")), ("q", km.ONE, SBinary(op="+", left=SRef(name="p"), right=SNum(value=1.0)))])
+    with pytest.raises(UserError) as e:
+        evaluate_symbols(m)
+    assert e.value.code == "E093" and "p -> q -> p" in e.value.message
+    assert evaluate_symbols(m, {"p": 1.0})["q"] == 2.0  # overriding one end breaks the cycle
+
+
+def test_unknown_reference_and_division_by_zero():
+    with pytest.raises(UserError, match="unknown symbol 'nope'"):
+        evaluate_symbols(_model([("p", km.ONE, SRef(name="nope"))]))
+    with pytest.raises(UserError, match="division by zero"):
+        evaluate_symbols(_model([("p", km.ONE, SBinary(op="/", left=SNum(value=1.0), right=SNum(value=0.0)))]))
+
+
+def test_set_parses_units_to_si():
+    m = _model()
+    assert parse_override(m, "tau_base=120ms") == ("tau_base", pytest.approx(0.12))
+    assert parse_override(m, "tau_base = 0.2 s") == ("tau_base", 0.2)
+    assert parse_override(m, "tau_base=0") == ("tau_base", 0.0)  # a bare 0 is fine for any dimension
+    assert parse_override(m, "base=-2.5") == ("base", -2.5)
+    assert parse_override(m, "base=50percent") == ("base", 0.5)
+    ov = Overrides.parse(m, ["base=1", "base=3", "a.tau=5ms"])
+    assert dict(ov) == {"base": 3.0, "a.tau": pytest.approx(0.005)}  # the last --set wins
+    assert evaluate_symbols(m, ov)["ti->a"] == 3.0
+
+
+@pytest.mark.parametrize("text,needle", [
+    ("bsae=1", "did you mean 'base'"),
+    ("tau_base=5", "a time (s)"),  # a bare non-zero number for a time
+    ("tau_base=5N", "a force (N) given"),
+    ("base=2ms", "a time (s) given"),
+    ("tau_base=fast", "not a number"),
+    ("tau_base=5 parsecs", "unknown unit"),
+    ("base", "expected NAME=VALUE"),
+    ("=3", "the name is empty"),
+])
+def test_bad_set_is_e090_with_a_helpful_message(text, needle):
+    with pytest.raises(UserError) as e:
+        Overrides.parse(_model(), [text])
+    assert e.value.code == "E090"
+    assert needle in e.value.message + " " + (e.value.hint or "")
+
+
+def test_set_unknown_name_in_a_mapping_is_e090():
+    with pytest.raises(UserError) as e:
+        evaluate_symbols(_model(), {"ti.levle": 1.0})
+    assert e.value.code == "E090" and "ti.level" in e.value.hint
+
+
+@pytest.mark.skipif(not km.have_frontend(), reason="front end not available")
+def test_set_on_the_real_circuit_checks_dimensions():
+    m = km.checked("circuits/hindlegs.circuit")
+    assert parse_override(m, "LH.npg.extensor.T1.tau=150ms")[1] == pytest.approx(0.15)
+    assert parse_override(m, "fb_tau=7ms")[1] == pytest.approx(0.007)
+    with pytest.raises(UserError, match="a time"):
+        parse_override(m, "fb_tau=7")
+    v = evaluate_symbols(m, Overrides.parse(m, ["LH.npg.extensor.t1_tau=80ms"]))
+    assert v["LH.npg.extensor.T1.tau"] == pytest.approx(0.08)  # module parameter -> neuron parameter
+    assert v["RH.npg.extensor.T1.tau"] == pytest.approx(0.1)
+
+
+def test_a_weight_of_a_sign_the_target_does_not_accept_is_e094():
+    b = km.Builder("Signs")
+    b.neuron("ti", "Tonic", {"level": 1.0})
+    b.neuron("w", "SynergyWindow", {"t_start": 0.0, "t_end": 1.0, "start_on_event": 0.0, "end_on_event": 0.0})
+    b.synapse("ti", "w", -2.0, "gate")  # gate is inhibitory: only negative weights
+    m = b.build()
+    lay = lower(m)
+    fill_params(lay, evaluate_symbols(m))
+    with pytest.raises(UserError) as e:
+        fill_params(lay, evaluate_symbols(m, {"ti->w": 0.5}))
+    assert e.value.code == "E094" and "ti -> w" in e.value.message and "negative" in e.value.message
