@@ -1,0 +1,152 @@
+"""Where runs execute: local worker processes, or a Dask distributed cluster.
+
+Both engines take *jobs* (lists of tasks: plain dicts of parameters, never
+worlds) and yield each job's results as it finishes, in completion order; the
+caller puts them in order. A failed run is a result with its error, and a
+worker process that dies does not stop the sweep:
+
+* :class:`LocalEngine` -- a ``ProcessPoolExecutor`` (``forkserver`` start method
+  where available, else ``spawn``; ``npgdsl.sweep.worker`` preloaded in the
+  fork server). Its initializer builds each worker's runtime once. When a
+  worker dies (a hard crash of the physics engine), the pool is rebuilt and
+  the unfinished jobs are retried one task at a time; a task that was in flight
+  in two crashes is recorded as ``crashed``.
+* :class:`DaskEngine` -- ``distributed.Client`` on ``ADDRESS``, or a
+  ``LocalCluster`` (``processes=True``, one thread per worker) for ``local``.
+  The target spec is scattered to every worker once; each worker process builds
+  its runtime on its first job.
+"""
+from __future__ import annotations
+
+import logging
+import multiprocessing as mp
+import os
+from collections.abc import Iterator
+from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
+from typing import Any
+
+from ..errors import UserError
+from . import worker
+from .target import TargetSpec
+
+__all__ = ["LocalEngine", "DaskEngine", "make_engine"]
+
+MAX_CRASHES = 2
+
+
+def _error_results(job: list[dict], status: str, message: str) -> list[dict]:
+    return [{"run_id": t["run_id"], "status": status, "error": message, "metrics": {}, "wall_time": None,
+             "sim_seconds": None, "pid": None, "host": None} for t in job]
+
+
+class LocalEngine:
+    def __init__(self, spec: TargetSpec, workers: int):
+        self.spec = spec
+        self.workers = max(1, int(workers))
+        methods = mp.get_all_start_methods()
+        self.method = "forkserver" if "forkserver" in methods else "spawn"
+        self.ctx = mp.get_context(self.method)
+        if self.method == "forkserver":
+            self.ctx.set_forkserver_preload(["npgdsl.sweep.worker"])
+        self.pool = self._pool()
+        self.description = f"{self.workers} local worker process{'es' if self.workers != 1 else ''} ({self.method})"
+
+    def _pool(self) -> ProcessPoolExecutor:
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=self.ctx, initializer=worker.init,
+                                   initargs=(self.spec,))
+
+    def run(self, jobs: list[list[dict]]) -> Iterator[list[dict]]:
+        queue = [(job, 0) for job in jobs]
+        while queue:
+            futs = {self.pool.submit(worker.run_job, job): (job, n) for job, n in queue}
+            queue = []
+            broken = False
+            pending = set(futs)
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for f in done:
+                    job, n = futs[f]
+                    try:
+                        yield f.result()
+                    except BrokenProcessPool:
+                        broken = True
+                        queue.append((job, n + 1))
+                    except Exception as e:  # noqa: BLE001 - e.g. a result that cannot be unpickled
+                        yield _error_results(job, "error", f"{type(e).__name__}: {e}")
+                if broken:
+                    for f in pending:
+                        job, n = futs[f]
+                        if f.done() and f.exception() is None:
+                            yield f.result()
+                        else:
+                            queue.append((job, n + 1))
+                    pending = set()
+            if broken:
+                self.pool.shutdown(wait=False, cancel_futures=True)
+                self.pool = self._pool()
+                retry = []
+                for job, n in queue:
+                    if n >= MAX_CRASHES and len(job) == 1:
+                        yield _error_results(job, "crashed", "the worker process died while running it "
+                                                             f"({n} times)")
+                    else:
+                        retry += [([t], n) for t in job]  # isolate the culprit
+                queue = retry
+
+    def close(self) -> None:
+        self.pool.shutdown(wait=True, cancel_futures=True)
+
+
+class DaskEngine:
+    def __init__(self, spec: TargetSpec, address: str, workers: int):
+        try:
+            from distributed import Client, LocalCluster
+        except ImportError:
+            raise UserError("S040", "--scheduler needs dask.distributed",
+                            "pip install 'npgdsl[sweep]' (dask, distributed)") from None
+        self.cluster = None
+        if address == "local":
+            self.cluster = LocalCluster(n_workers=max(1, int(workers)), threads_per_worker=1, processes=True,
+                                        dashboard_address=None, silence_logs=logging.ERROR)
+            self.client = Client(self.cluster)
+            self.description = f"a Dask LocalCluster of {max(1, int(workers))} worker processes"
+        else:
+            try:
+                self.client = Client(address, timeout="20s")
+            except (OSError, TimeoutError) as e:
+                raise UserError("S040", f"cannot reach the Dask scheduler at {address}: {e}",
+                                "start one with `dask scheduler`, and workers with `dask worker ADDRESS`") from None
+            n = len(self.client.scheduler_info().get("workers", {}))
+            self.description = f"the Dask cluster at {address} ({n} workers)"
+        self.spec_future = self.client.scatter(spec, broadcast=True, hash=False)
+
+    def run(self, jobs: list[list[dict]]) -> Iterator[list[dict]]:
+        from distributed import as_completed
+
+        flist, by_key = [], {}
+        for job in jobs:
+            f = self.client.submit(worker.dask_job, self.spec_future, job, pure=False)
+            flist.append(f)
+            by_key[f.key] = job
+        for f in as_completed(flist):
+            job = by_key[f.key]
+            try:
+                yield f.result()
+            except Exception as e:  # noqa: BLE001 - KilledWorker and friends: the runs' rows carry it
+                yield _error_results(job, "crashed", f"{type(e).__name__}: {e}")
+            f.release()
+
+    def close(self) -> None:
+        try:
+            self.client.close()
+        finally:
+            if self.cluster is not None:
+                self.cluster.close()
+
+
+def make_engine(spec: TargetSpec, workers: int | None, scheduler: str | None):
+    n = workers if workers else (os.cpu_count() or 1)
+    if scheduler:
+        return DaskEngine(spec, scheduler, n)
+    return LocalEngine(spec, n)

@@ -1,0 +1,544 @@
+"""Sweep and tuning files: YAML, validated with pydantic, errors located ``file:line:col``.
+
+Codes: S001 not YAML; S010 unknown key; S011 bad value; S012 unknown parameter;
+S013 unknown metric; S014 bad bounds; S020 bad target. See docs/sweeps.md for
+the formats.
+"""
+from __future__ import annotations
+
+import hashlib
+import itertools
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Literal, Optional, Union
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from ..errors import UserError
+from ..body.yamlsrc import Located, load_located, raise_validation, suggest
+from .expr import Expr, ExprError, parse_expr
+from .target import TargetInfo, resolve_target
+
+__all__ = ["SweepFile", "TuneFile", "SweepPlan", "TunePlan", "Run", "load_sweep", "load_tune", "run_id",
+           "load_set_file", "write_set_file", "DEFAULT_BODY_METRICS"]
+
+Value = Union[float, int, str]
+
+DEFAULT_BODY_METRICS = ["speed_mean", "fell", "diverged", "cycle_period", "cycle_period_cv", "duty_factor",
+                        "phase_left_right", "effort", "sim_time"]
+
+
+class _M(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class RangeSpec(_M):
+    start: Value
+    stop: Value
+    num: int = Field(ge=1)
+
+
+class RandomSpec(_M):
+    low: Value
+    high: Value
+    log: bool = False
+
+
+class SweepParam(_M):
+    grid: Optional[list[Value]] = None
+    range: Optional[RangeSpec] = None
+    random: Optional[RandomSpec] = None
+
+    @model_validator(mode="after")
+    def _one(self):
+        given = [k for k in ("grid", "range", "random") if getattr(self, k) is not None]
+        if len(given) != 1:
+            raise ValueError("give exactly one of 'grid', 'range' or 'random'"
+                             + (f" (got {', '.join(given)})" if given else ""))
+        if self.grid is not None and not self.grid:
+            raise ValueError("an empty grid")
+        return self
+
+
+class _Common(_M):
+    doc: str = ""
+    target: str
+    circuit: Optional[str] = None
+    npg: Optional[str] = None
+    duration: Optional[Value] = None
+    dt: Optional[Value] = None
+    settle: Optional[Value] = None
+    set: dict[str, Value] = {}
+    set_files: list[str] = []
+
+
+class SweepFile(_Common):
+    sweep: str = "sweep"
+    parameters: dict[str, Union[SweepParam, list[Value]]]
+    samples: Optional[int] = Field(None, ge=1)
+    seed: int = 0
+    metrics: Optional[list[str]] = None
+    trace: bool = False
+    vectorize: bool = True
+
+
+class TuneParam(_M):
+    low: Value
+    high: Value
+    start: Optional[Value] = None
+    log: bool = False
+
+
+class Term(_M):
+    expr: str
+    weight: float = 1.0
+
+
+class Objective(_M):
+    terms: Optional[list[Term]] = None
+    expr: Optional[str] = None
+    aggregate: Literal["mean", "max", "sum"] = "mean"
+    failed: float = 1000.0
+
+    @model_validator(mode="after")
+    def _one(self):
+        if (self.terms is None) == (self.expr is None):
+            raise ValueError("give either 'expr' or 'terms'")
+        if self.terms is not None and not self.terms:
+            raise ValueError("no terms")
+        return self
+
+
+class BatteryRun(_M):
+    name: str
+    set: dict[str, Value] = {}
+    add: dict[str, Value] = {}
+    scale: dict[str, float] = {}
+    dt: Optional[Value] = None
+
+
+class TuneFile(_Common):
+    tune: str = "tune"
+    parameters: dict[str, TuneParam]
+    objective: Objective
+    battery: list[BatteryRun] = [BatteryRun(name="nominal")]
+    population: Optional[int] = Field(None, ge=2)
+    generations: int = Field(ge=1)
+    seed: int = Field(1, ge=1)
+    sigma: float = Field(0.25, gt=0, le=1)
+
+
+# --------------------------------------------------------------------------
+# Plans
+# --------------------------------------------------------------------------
+
+
+def run_id(values: dict[str, float], duration: float) -> str:
+    """A stable id of a run: sha256 of its overrides (SI, sorted) and duration."""
+    canon = json.dumps({"values": {k: float(v).hex() for k, v in sorted(values.items())},
+                        "duration": float(duration).hex()}, sort_keys=True)
+    return hashlib.sha256(canon.encode()).hexdigest()[:16]
+
+
+@dataclass(frozen=True)
+class Run:
+    index: int
+    run_id: str
+    params: dict  # the varied parameters (SI)
+    values: dict  # every override of the run (fixed + varied), SI
+
+
+@dataclass
+class _PlanBase:
+    path: str
+    name: str
+    info: TargetInfo
+    duration: float
+    settle: float
+    fixed: dict  # name -> SI
+    fingerprint: str = ""
+
+    def task(self, run: Run, trace: str | None = None, duration: float | None = None) -> dict:
+        circ, scen, dt = self.info.split(run.values)
+        return {"run_id": run.run_id, "index": run.index, "circuit": circ, "scenario": scen, "dt": dt,
+                "duration": self.duration if duration is None else duration, "trace": trace}
+
+
+@dataclass
+class SweepPlan(_PlanBase):
+    runs: list[Run] = field(default_factory=list)
+    param_names: list[str] = field(default_factory=list)
+    metrics: list[str] = field(default_factory=list)
+    trace: bool = False
+    vectorize: bool = True
+    duplicates: int = 0
+
+
+@dataclass
+class TunePlan(_PlanBase):
+    names: list[str] = field(default_factory=list)
+    low: np.ndarray = None
+    high: np.ndarray = None
+    log: np.ndarray = None
+    x0: np.ndarray = None  # start, normalised to [0, 1]
+    terms: list[tuple[Expr, float]] = field(default_factory=list)
+    aggregate: str = "mean"
+    failed: float = 1000.0
+    battery: list[tuple[str, dict, dict, dict]] = field(default_factory=list)  # name, set, add, scale (SI)
+    population: int | None = None
+    generations: int = 1
+    seed: int = 1
+    sigma: float = 0.25
+
+    # normalised [0, 1] <-> SI
+    def decode(self, u) -> dict[str, float]:
+        u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+        lo, hi = self.low, self.high
+        v = np.where(self.log, np.exp(np.log(np.where(self.log, lo, 1.0)) + u *
+                                      (np.log(np.where(self.log, hi, 1.0)) - np.log(np.where(self.log, lo, 1.0)))),
+                     lo + u * (hi - lo))
+        return {n: float(x) for n, x in zip(self.names, v)}
+
+    def encode(self, values: dict[str, float]) -> np.ndarray:
+        v = np.array([values[n] for n in self.names], dtype=float)
+        lo, hi = self.low, self.high
+        with np.errstate(divide="ignore", invalid="ignore"):
+            lin = (v - lo) / (hi - lo)
+            lg = (np.log(np.abs(v)) - np.log(np.abs(lo))) / (np.log(np.abs(hi)) - np.log(np.abs(lo)))
+        return np.clip(np.where(self.log, lg, lin), 0.0, 1.0)
+
+    def battery_runs(self, cand: dict[str, float]) -> list[tuple[str, dict[str, float]]]:
+        """(battery name, every override) of each perturbed run of one candidate."""
+        out = []
+        for name, st, add, scale in self.battery:
+            v = {**self.fixed, **cand, **st}
+            for k, a in add.items():
+                v[k] = self._base(k, v) + a
+            for k, s in scale.items():
+                v[k] = self._base(k, v) * s
+            out.append((name, v))
+        return out
+
+    def _base(self, k, v):
+        if k in v:
+            return v[k]
+        d = self.info.params[k].default
+        if d is None:
+            raise UserError("S011", f"battery: parameter {k} has no default to add to or scale")
+        return d
+
+    def value(self, metrics_list: list[tuple[str, dict | None]]) -> tuple[float, list[float]]:
+        """The objective of a candidate from its battery results ((status, metrics) pairs)."""
+        from .expr import Missing
+
+        vals = []
+        for status, m in metrics_list:
+            if status != "ok" or m is None:
+                vals.append(self.failed)
+                continue
+            try:
+                vals.append(sum(w * e(m) for e, w in self.terms))
+            except Missing:
+                vals.append(self.failed)
+        if self.aggregate == "mean":
+            agg = float(np.mean(vals))
+        elif self.aggregate == "max":
+            agg = float(np.max(vals))
+        else:
+            agg = float(np.sum(vals))
+        return agg, vals
+
+
+# --------------------------------------------------------------------------
+# Loading
+# --------------------------------------------------------------------------
+
+
+def _time(src: Located, kp: tuple, v, what: str) -> float:
+    from ..units import TIME, describe_dim, parse_quantity
+
+    if isinstance(v, bool):
+        raise src.error("S011", kp, f"{what}: expected a time such as '5 s'")
+    if isinstance(v, (int, float)):
+        if v != 0:
+            raise src.error("S011", kp, f"{what}: {v} needs a unit", f"e.g. {what}: {v} s")
+        return 0.0
+    try:
+        x, d = parse_quantity(str(v))
+    except (KeyError, ValueError) as e:
+        raise src.error("S011", kp, f"{what}: cannot read {v!r} as a time ({e})")
+    if d != TIME:
+        raise src.error("S011", kp, f"{what}: {v!r} is {describe_dim(d)}, not a time")
+    if not (x >= 0 and math.isfinite(x)):
+        raise src.error("S011", kp, f"{what}: must be a non-negative time")
+    return x
+
+
+def _convert(src: Located, info: TargetInfo, name: str, value, kp: tuple, key_kp: tuple | None = None) -> float:
+    if name not in info.params:
+        hint = suggest(name, info.params)
+        if name == "duration":
+            hint = "the duration is the file's top-level `duration`"
+        raise src.error("S012", key_kp or kp, f"unknown parameter '{name}' of target '{info.name}'",
+                        hint, key=key_kp is not None)
+    try:
+        v = info.convert(name, value)
+    except UserError as e:
+        raise src.error(e.code, kp, e.message, e.hint)
+    if not math.isfinite(v):
+        raise src.error("S011", kp, f"{name}: {value!r} is not finite")
+    return v
+
+
+def load_set_file(path: str | Path) -> dict[str, Value]:
+    """The ``set`` mapping of an overrides file (as ``npgc tune`` writes it)."""
+    src = load_located(path, "S001")
+    d = src.data
+    if not isinstance(d, dict) or not isinstance(d.get("set"), dict):
+        raise src.error("S011", (), "an overrides file is a mapping with a `set:` mapping of NAME: VALUE")
+    for k, v in d["set"].items():
+        if isinstance(v, bool) or not isinstance(v, (int, float, str)):
+            raise src.error("S011", ("set", k), f"{k}: expected a number or a quantity")
+    return dict(d["set"])
+
+
+def set_file_args(path: str | Path) -> list[str]:
+    """An overrides file as ``--set NAME=VALUE`` strings (for ``npgc sim --set-file``)."""
+    return [f"{k}={v}" for k, v in load_set_file(path).items()]
+
+
+def write_set_file(path: Path, values: dict[str, float], info: TargetInfo, header: str) -> Path:
+    """Write SI values with their units (reads back through ``--set``, exactly)."""
+    from ..cli import atomic_write_text
+    from ..units import format_dim, is_dimensionless
+
+    lines = [f"# {line}" for line in header.splitlines()]
+    lines += [f"target: {json.dumps(info.name)}", "set:"]
+    for k, v in values.items():
+        d = info.params[k].dim
+        unit = "" if is_dimensionless(d) else " " + format_dim(d)
+        lines.append(f"  {json.dumps(k)}: {json.dumps(repr(float(v)) + unit) if unit else repr(float(v))}")
+    atomic_write_text(path, "\n".join(lines) + "\n")
+    return path
+
+
+def _common(src: Located, f: _Common, base: Path, body_settle: float = 2.0):
+    try:
+        info = resolve_target(f.target, f.circuit, base, f.npg)
+    except UserError as e:
+        kp = ("npg",) if "NPG" in e.message and f.npg else ("target",)
+        raise src.error(e.code, kp, e.message, e.hint)
+    duration = _time(src, ("duration",), f.duration, "duration") if f.duration is not None else info.default_duration
+    if duration <= 0:
+        raise src.error("S011", ("duration",), "duration: must be positive")
+    settle = _time(src, ("settle",), f.settle, "settle") if f.settle is not None else (
+        body_settle if info.kind == "body" else 1.0)
+    if settle >= duration:
+        raise src.error("S014", ("settle",), f"settle ({settle:g} s) must be shorter than the duration ({duration:g} s)")
+    fixed: dict[str, float] = {}
+    for i, sf in enumerate(f.set_files):
+        p = Path(sf) if Path(sf).is_absolute() else base / sf
+        for k, v in load_set_file(p).items():
+            fixed[k] = _convert(src, info, k, v, ("set_files", i))
+    for k, v in f.set.items():
+        fixed[k] = _convert(src, info, k, v, ("set", k), ("set", k))
+    if f.dt is not None:
+        dt = _time(src, ("dt",), f.dt, "dt")
+        if dt <= 0:
+            raise src.error("S011", ("dt",), "dt: must be positive")
+        fixed["dt"] = dt
+    return info, duration, settle, fixed
+
+
+def _fingerprint(kind: str, f: BaseModel, info: TargetInfo, extra: dict) -> str:
+    h = hashlib.sha256()
+    h.update(kind.encode())
+    h.update(f.model_dump_json(exclude={"doc"}).encode())
+    h.update(info.model.model_dump_json(exclude={"span"}).encode())
+    if info.scenario is not None:
+        h.update(json.dumps(info.scenario.params, sort_keys=True).encode())
+    h.update(json.dumps(extra, sort_keys=True, default=str).encode())
+    return h.hexdigest()[:20]
+
+
+def _load(path, cls):
+    src = load_located(path, "S001")
+    if not isinstance(src.data, dict):
+        raise src.error("S011", (), f"a {cls.__name__[:-4].lower()} file is a YAML mapping")
+    try:
+        f = cls.model_validate(src.data)
+    except ValidationError as e:
+        raise_validation(src, e, cls, "S010", "S011")
+    return src, f
+
+
+def load_sweep(path: str | Path) -> SweepPlan:
+    path = Path(path)
+    src, f = _load(path, SweepFile)
+    base = path.resolve().parent
+    info, duration, settle, fixed = _common(src, f, base)
+    if not f.parameters:
+        raise src.error("S011", ("parameters",), "no parameters to sweep")
+    axes: list[tuple[str, list[float]]] = []
+    randoms: list[tuple[str, float, float, bool]] = []
+    for name, ps in f.parameters.items():
+        kp = ("parameters", name)
+        if name not in info.params:
+            _convert(src, info, name, 0, kp, kp)
+        if isinstance(ps, list):
+            ps = SweepParam(grid=ps)
+        if ps.grid is not None:
+            vals = [_convert(src, info, name, v, kp + ("grid", i)) for i, v in enumerate(ps.grid)]
+            axes.append((name, vals))
+        elif ps.range is not None:
+            r = ps.range
+            a = _convert(src, info, name, r.start, kp + ("range", "start"))
+            b = _convert(src, info, name, r.stop, kp + ("range", "stop"))
+            if r.num == 1 and a != b:
+                raise src.error("S014", kp + ("range", "num"), "num: 1 point between two different bounds",
+                                "use num >= 2, or a grid with one value")
+            axes.append((name, [float(x) for x in np.linspace(a, b, r.num)]))
+        else:
+            r = ps.random
+            lo = _convert(src, info, name, r.low, kp + ("random", "low"))
+            hi = _convert(src, info, name, r.high, kp + ("random", "high"))
+            if not lo < hi:
+                raise src.error("S014", kp + ("random",), f"low ({r.low}) must be below high ({r.high})")
+            if r.log and lo <= 0:
+                raise src.error("S014", kp + ("random", "low"), "log: true needs positive bounds")
+            randoms.append((name, lo, hi, r.log))
+    if randoms and f.samples is None:
+        raise src.error("S011", ("samples",) if "samples" in src.data else ("parameters",),
+                        "random parameters need `samples: N` (draws per grid point)")
+    if f.samples is not None and not randoms:
+        raise src.error("S011", ("samples",), "`samples` goes with random parameters; there are none")
+    metrics = list(f.metrics) if f.metrics is not None else (
+        list(info.metrics) if info.kind == "fictive" else list(DEFAULT_BODY_METRICS))
+    for i, m in enumerate(metrics):
+        if m not in info.metrics:
+            raise src.error("S013", ("metrics", i), f"unknown metric '{m}' of a {info.kind} run",
+                            suggest(m, info.metrics))
+    names = [n for n, _ in axes] + [n for n, *_ in randoms]
+    clash = set(names) & (set(metrics) | {"run_id", "index", "status", "error", "wall_time", "sim_seconds"})
+    if clash:
+        raise src.error("S011", ("metrics",), f"{sorted(clash)[0]} is both a parameter and a column name")
+    rng = np.random.default_rng(f.seed)
+    draws: list[dict[str, float]] = [{}]
+    if randoms:
+        draws = []
+        for _ in range(f.samples):
+            d = {}
+            for name, lo, hi, lg in randoms:
+                u = rng.random()
+                d[name] = float(math.exp(math.log(lo) + u * (math.log(hi) - math.log(lo))) if lg else lo + u * (hi - lo))
+            draws.append(d)
+    runs: list[Run] = []
+    seen: set[str] = set()
+    dups = 0
+    for combo in itertools.product(*[v for _, v in axes]):
+        for d in draws:
+            params = {**dict(zip([n for n, _ in axes], combo)), **d}
+            values = {**fixed, **params}
+            rid = run_id(values, duration)
+            if rid in seen:
+                dups += 1
+                continue
+            seen.add(rid)
+            runs.append(Run(len(runs), rid, params, values))
+    if info.kind == "body" and f.vectorize and "vectorize" in src.data:
+        pass  # body runs are never vectorised; the key is accepted for uniformity
+    plan = SweepPlan(str(path), f.sweep, info, duration, settle, fixed, runs=runs, param_names=names,
+                     metrics=metrics, trace=f.trace, vectorize=f.vectorize and info.kind == "fictive",
+                     duplicates=dups)
+    plan.fingerprint = _fingerprint("sweep", f, info, {"fixed": fixed, "settle": settle, "duration": duration})
+    return plan
+
+
+def _expr_error(src: Located, kp: tuple, text: str, e: ExprError) -> UserError:
+    line, col = src.marks.get(kp, (1, 1))
+    return UserError("S011", f"{src.path}:{line}:{col + e.col - 1}: at '{'.'.join(map(str, kp))}': "
+                             f"objective {text!r}: {e}")
+
+
+def load_tune(path: str | Path) -> TunePlan:
+    path = Path(path)
+    src, f = _load(path, TuneFile)
+    base = path.resolve().parent
+    info, duration, settle, fixed = _common(src, f, base)
+    if not f.parameters:
+        raise src.error("S011", ("parameters",), "no parameters to tune")
+    names, lo, hi, lg, x0v = [], [], [], [], {}
+    for name, tp in f.parameters.items():
+        kp = ("parameters", name)
+        if name not in info.params:
+            _convert(src, info, name, 0, kp, kp)
+        a = _convert(src, info, name, tp.low, kp + ("low",))
+        b = _convert(src, info, name, tp.high, kp + ("high",))
+        if not a < b:
+            raise src.error("S014", kp, f"low ({tp.low}) must be below high ({tp.high})")
+        if tp.log and a <= 0:
+            raise src.error("S014", kp + ("low",), "log: true needs positive bounds")
+        if tp.start is not None:
+            s = _convert(src, info, name, tp.start, kp + ("start",))
+        else:
+            d = fixed.get(name, info.params[name].default)
+            s = d if d is not None and a <= d <= b else (math.sqrt(a * b) if tp.log else 0.5 * (a + b))
+        if not a <= s <= b:
+            raise src.error("S014", kp + ("start",), f"start ({tp.start}) is outside [{tp.low}, {tp.high}]")
+        names.append(name)
+        lo.append(a)
+        hi.append(b)
+        lg.append(tp.log)
+        x0v[name] = s
+    terms = []
+    ob = f.objective
+    items = [(("objective", "expr"), ob.expr, 1.0)] if ob.expr is not None else [
+        (("objective", "terms", i, "expr"), t.expr, t.weight) for i, t in enumerate(ob.terms)]
+    for kp, text, w in items:
+        try:
+            e = parse_expr(text)
+        except ExprError as ex:
+            raise _expr_error(src, kp, text, ex)
+        for n in e.names:
+            if n not in info.metrics:
+                col = text.find(n) + 1
+                raise _expr_error(src, kp, text, ExprError(f"unknown metric '{n}' of a {info.kind} run"
+                                                           + (f" ({suggest(n, info.metrics)})" if suggest(n, info.metrics) else ""),
+                                                           col))
+        terms.append((e, float(w)))
+    battery = []
+    bnames = set()
+    for i, br in enumerate(f.battery):
+        kp = ("battery", i)
+        if br.name in bnames:
+            raise src.error("S011", kp + ("name",), f"battery run '{br.name}' given twice")
+        bnames.add(br.name)
+        st = {k: _convert(src, info, k, v, kp + ("set", k), kp + ("set", k)) for k, v in br.set.items()}
+        if br.dt is not None:
+            st["dt"] = _time(src, kp + ("dt",), br.dt, "dt")
+            if st["dt"] <= 0:
+                raise src.error("S011", kp + ("dt",), "dt: must be positive")
+        add = {}
+        for k, v in br.add.items():
+            if k not in info.params:
+                _convert(src, info, k, v, kp + ("add", k), kp + ("add", k))
+            # an increment: converted like a value of the parameter (same unit)
+            add[k] = _convert(src, info, k, v, kp + ("add", k))
+        scale = {}
+        for k, v in br.scale.items():
+            if k not in info.params:
+                _convert(src, info, k, 1, kp + ("scale", k), kp + ("scale", k))
+            if not (math.isfinite(v)):
+                raise src.error("S011", kp + ("scale", k), "a scale factor must be finite")
+            scale[k] = float(v)
+        battery.append((br.name, st, add, scale))
+    plan = TunePlan(str(path), f.tune, info, duration, settle, fixed, names=names, low=np.array(lo),
+                    high=np.array(hi), log=np.array(lg, dtype=bool), terms=terms, aggregate=ob.aggregate,
+                    failed=ob.failed, battery=battery, population=f.population, generations=f.generations,
+                    seed=f.seed, sigma=f.sigma)
+    plan.x0 = plan.encode(x0v)
+    plan.fingerprint = _fingerprint("tune", f, info, {"fixed": fixed, "settle": settle, "duration": duration})
+    return plan

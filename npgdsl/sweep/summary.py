@@ -1,0 +1,199 @@
+"""Run summaries for sweeps and tuning: what a run's metrics are, by name.
+
+Two targets, two summaries:
+
+* **fictive** (no body): :class:`FictiveSummary`, the rhythm of one NPG read
+  from the output of ``<npg>.extensor.H``. A cycle runs from one onset of
+  ``H > 0.5`` (an upward crossing, interpolated between samples) to the next;
+  the extensor phase of a cycle lasts until the first downward crossing.
+* **body** (a DART scenario): the gait summary of :func:`npgdsl.analysis.analyze`
+  flattened into dotted names (``speed_mean``, ``legs.LH.cycle_period``,
+  ``joints.LH.hip.range``, ``phase_pairs.LH_RH``; characters other than
+  letters, digits and ``_`` in a key become ``_``) plus a few aggregates over
+  the legs (``cycle_period``, ``duty_factor``, ...), ``effort`` (the mean of
+  the squared muscle activations over the window) and ``diverged``.
+
+:func:`metric_names` lists every metric a target offers; the sweep and tune
+files are checked against it.
+"""
+from __future__ import annotations
+
+import math
+import re
+from collections.abc import Mapping, Sequence
+from typing import Any
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field
+
+__all__ = ["FictiveSummary", "fictive_summary", "body_metrics", "metric_names", "flatten", "BODY_DERIVED",
+           "THRESHOLD"]
+
+THRESHOLD = 0.5
+
+
+class FictiveSummary(BaseModel):
+    """The rhythm of a bodyless run (times in s). Every field is a sweep metric."""
+
+    model_config = ConfigDict(frozen=True, extra="forbid")
+
+    period: float | None = Field(None, description="mean cycle period (onset to onset of H > 0.5), s")
+    period_cv: float | None = Field(None, description="coefficient of variation of the cycle period")
+    frequency: float | None = Field(None, description="1 / period, Hz")
+    duty: float | None = Field(None, description="mean fraction of a cycle with H > 0.5 (extensor phase)")
+    extensor_duration: float | None = Field(None, description="mean time with H > 0.5 per cycle, s")
+    flexor_duration: float | None = Field(None, description="period - extensor_duration, s")
+    cycles: int = Field(0, description="complete cycles after the settling time")
+    oscillating: bool = Field(False, description="at least two complete cycles")
+    h_max: float | None = Field(None, description="largest H over the window")
+    h_min: float | None = Field(None, description="smallest H over the window")
+    finite: bool = Field(True, description="every H sample is finite")
+    sim_time: float = Field(0.0, description="simulated time, s")
+
+
+def _crossings(h: np.ndarray, dts: float, thr: float, up: bool) -> np.ndarray:
+    """Interpolated times where h crosses thr upwards (h[i-1] <= thr < h[i]) or downwards."""
+    above = h > thr
+    if up:
+        i = np.flatnonzero(~above[:-1] & above[1:]) + 1
+    else:
+        i = np.flatnonzero(above[:-1] & ~above[1:]) + 1
+    h0, h1 = h[i - 1], h[i]
+    frac = np.where(h1 != h0, (thr - h0) / np.where(h1 != h0, h1 - h0, 1.0), 0.0)
+    return (i - 1 + frac) * dts
+
+
+def fictive_summary(h: np.ndarray, dts: float, settle: float, thr: float = THRESHOLD) -> FictiveSummary:
+    """The rhythm of the samples ``h`` (taken every ``dts`` s from t = 0) after ``settle`` s."""
+    h = np.asarray(h, dtype=np.float64).reshape(-1)
+    sim_time = float((h.size - 1) * dts) if h.size else 0.0
+    finite = bool(np.all(np.isfinite(h)))
+    if h.size < 2:
+        return FictiveSummary(finite=finite, sim_time=sim_time)
+    first = int(math.ceil(settle / dts - 1e-9))
+    w = h[first:] if first < h.size else h[:0]
+    hmax = float(np.nanmax(w)) if w.size and np.any(np.isfinite(w)) else None
+    hmin = float(np.nanmin(w)) if w.size and np.any(np.isfinite(w)) else None
+    if not finite:
+        return FictiveSummary(finite=False, h_max=hmax, h_min=hmin, sim_time=sim_time)
+    ups = _crossings(h, dts, thr, True)
+    downs = _crossings(h, dts, thr, False)
+    ups = ups[ups >= settle - 1e-12]
+    T, ext = [], []
+    for a, b in zip(ups[:-1], ups[1:]):
+        k = np.searchsorted(downs, a, side="right")
+        if k < downs.size and downs[k] < b:
+            T.append(b - a)
+            ext.append(downs[k] - a)
+    if not T:
+        return FictiveSummary(h_max=hmax, h_min=hmin, sim_time=sim_time)
+    Ta, Ea = np.array(T), np.array(ext)
+    period = float(Ta.mean())
+    cv = float(np.std(Ta, ddof=1) / period) if Ta.size >= 2 and period > 0 else None
+    return FictiveSummary(
+        period=period, period_cv=cv, frequency=1.0 / period if period > 0 else None,
+        duty=float(np.mean(Ea / Ta)), extensor_duration=float(Ea.mean()), flexor_duration=float((Ta - Ea).mean()),
+        cycles=int(Ta.size), oscillating=bool(Ta.size >= 2), h_max=hmax, h_min=hmin, sim_time=sim_time)
+
+
+# --------------------------------------------------------------------------
+# Body runs: the gait summary, flattened
+# --------------------------------------------------------------------------
+
+_BAD = re.compile(r"[^A-Za-z0-9_]")
+
+# aggregates over the legs present: name -> (leg field, how)
+BODY_DERIVED: dict[str, tuple[str | None, str]] = {
+    "cycle_period": ("cycle_period", "mean"),
+    "cycle_period_cv": ("cycle_period_cv", "max"),
+    "duty_factor": ("duty_factor", "mean"),
+    "stance_duration": ("stance_duration", "mean"),
+    "swing_duration": ("swing_duration", "mean"),
+    "cycles": ("cycles", "min"),
+    "effort": (None, "mean of the squared muscle activations over the window"),
+    "diverged": (None, "the run stopped early (not finite, or a joint speed past max_joint_speed)"),
+    "sim_time": (None, "simulated time reached, s"),
+}
+
+
+def _key(k: Any) -> str:
+    return _BAD.sub("_", str(k))
+
+
+def flatten(d: Mapping[str, Any], prefix: str = "") -> dict[str, Any]:
+    """Nested mappings to dotted names; lists and tuples (e.g. touchdown times) are dropped."""
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        name = f"{prefix}{_key(k)}"
+        if isinstance(v, Mapping):
+            out.update(flatten(v, name + "."))
+        elif isinstance(v, (list, tuple)):
+            continue
+        else:
+            out[name] = v
+    return out
+
+
+def _agg(vals: Sequence[float], how: str):
+    v = [x for x in vals if x is not None and (not isinstance(x, float) or math.isfinite(x))]
+    if not v:
+        return None
+    if how == "mean":
+        return float(np.mean(v))
+    if how == "max":
+        return float(np.max(v))
+    if how == "min":
+        return int(np.min(v)) if all(isinstance(x, int) for x in v) else float(np.min(v))
+    raise ValueError(how)
+
+
+def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverged: bool) -> dict[str, Any]:
+    """Every metric of a body run: the flattened gait summary plus the aggregates."""
+    d = summary.model_dump(exclude={"notes"})
+    out = flatten(d)
+    legs = d.get("legs") or {}
+    for name, (field, how) in BODY_DERIVED.items():
+        if field is not None:
+            out[name] = _agg([g.get(field) for g in legs.values()], how)
+    t = np.asarray(trace.get("time", np.zeros(0)))
+    w = t >= settle
+    acts = [np.asarray(v)[w] for k, v in trace.items() if k.endswith(".activation")]
+    if acts and np.any(w):
+        a = np.concatenate(acts)
+        out["effort"] = float(np.mean(a * a)) if np.all(np.isfinite(a)) else None
+    else:
+        out["effort"] = None
+    out["diverged"] = bool(diverged)
+    out["sim_time"] = float(t[-1]) if t.size else 0.0
+    return out
+
+
+def _scalar_fields(cls: type[BaseModel]) -> list[str]:
+    import typing
+
+    names = []
+    for name, f in cls.model_fields.items():
+        ann = f.annotation
+        args = typing.get_args(ann)
+        base = {a for a in (args or (ann,)) if a is not type(None)}
+        if base <= {int, float, bool, str}:
+            names.append(name)
+    return names
+
+
+def metric_names(kind: str, legs: Sequence[str] = (), joints: Sequence[str] = ()) -> list[str]:
+    """Every metric of a target. ``legs``: the scenario's legs; ``joints``: ``<leg>.<joint>`` names."""
+    if kind == "fictive":
+        return list(FictiveSummary.model_fields)
+    from ..analysis import PAIRS, GaitSummary, JointRange, LegGait
+
+    names = [n for n in _scalar_fields(GaitSummary) if n != "notes"]
+    for leg in legs:
+        names += [f"legs.{leg}.{f}" for f in _scalar_fields(LegGait)]
+    for a, b in PAIRS:
+        if a in legs and b in legs:
+            names.append(f"phase_pairs.{_key(f'{a}-{b}')}")
+    for j in joints:
+        names += [f"joints.{j}.{f}" for f in _scalar_fields(JointRange)]
+    names += list(BODY_DERIVED)
+    return list(dict.fromkeys(names))
