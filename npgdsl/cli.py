@@ -7,6 +7,8 @@ Commands (``npgc COMMAND --help`` for each)::
     npgc sim [TARGET] [options]        run a scenario, a .circuit or a compiled dir
     npgc analyze TRACE [--json]        gait summary of a trace
     npgc plot TRACE [-o DIR]           Fig. 6 of a trace (PNG, SVG, GIF)
+    npgc sweep FILE [--workers N]      a parameter sweep (resumable; Dask with --scheduler)
+    npgc tune FILE [--workers N]       CMA-ES tuning on a battery of perturbed runs
     npgc graph FILE                    the circuit as Graphviz DOT (SVG with dot)
     npgc schema                        JSON schema of the checked model
     npgc passes                        the compiler's named passes
@@ -631,6 +633,9 @@ def sim(
                                        help=f"Time step, s (default: the scenario's, else {DEFAULT_DT:g})."),
     sets: Optional[list[str]] = typer.Option(None, "--set", metavar="NAME=VALUE",
                                              help="Override a parameter (repeatable), e.g. --set fb_tau=10ms."),
+    set_files: Optional[list[str]] = typer.Option(None, "--set-file", metavar="YAML",
+                                                  help="Overrides from a file (`set:` NAME: VALUE, as `npgc tune` "
+                                                       "writes best.yaml); --set wins over it."),
     inputs: Optional[str] = typer.Option(None, "--inputs", metavar="CSV",
                                          help="Sensory signals: a CSV with a time column and one column per signal."),
     out_path: Optional[str] = typer.Option(None, "--out", "-o", metavar="PATH",
@@ -655,6 +660,10 @@ def sim(
             t.add_row(n + (" (default)" if n == DEFAULT_TARGET else ""), d)
         out.print(t)
         return
+    if set_files:  # issue 5: the overrides file of `npgc tune` (npgdsl/sweep)
+        from .sweep.commands import set_file_args
+
+        sets = set_file_args(set_files) + list(sets or ())
     for s in sets or ():
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
@@ -843,6 +852,43 @@ def plot(
         out.print(f"wrote {f}")
     for n in res.notes:
         err.print(f"note: {n}")
+
+
+# --------------------------------------------------------------------------
+# sweep, tune (issue 5; the work is in npgdsl/sweep)
+# --------------------------------------------------------------------------
+
+
+@app.command()
+def sweep(
+    file: str = typer.Argument(..., help="A sweep file (YAML; see docs/sweeps.md)."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1,
+                                          help="Worker processes (default: one per core)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS",
+                                            help="Run on a Dask cluster (tcp://host:8786), or `local` for a LocalCluster."),
+    out_dir: Optional[str] = typer.Option(None, "--out", "-o", metavar="DIR",
+                                          help="Results folder (default runs/sweep-NAME/); rerun to resume."),
+) -> None:
+    """Run every point of a sweep file; one row per run in DIR/results.parquet (resumable)."""
+    from .sweep.commands import sweep_command
+
+    sweep_command(file, workers, scheduler, out_dir)
+
+
+@app.command()
+def tune(
+    file: str = typer.Argument(..., help="A tuning file (YAML; see docs/sweeps.md)."),
+    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1,
+                                          help="Worker processes (default: one per core)."),
+    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS",
+                                            help="Run on a Dask cluster (tcp://host:8786), or `local` for a LocalCluster."),
+    out_dir: Optional[str] = typer.Option(None, "--out", "-o", metavar="DIR",
+                                          help="Results folder (default runs/tune-NAME/); rerun to resume."),
+) -> None:
+    """CMA-ES over a tuning file's parameters, scored on a battery of runs; writes DIR/best.yaml."""
+    from .sweep.commands import tune_command
+
+    tune_command(file, workers, scheduler, out_dir)
 
 
 # --------------------------------------------------------------------------
