@@ -234,7 +234,7 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
             if n in ("duration",) or n in params:
                 continue
             try:
-                dim = sc.with_overrides({n: "0"}).param_dims[n]
+                dim = sc.with_overrides({n: 0}).param_dims[n]
             except UserError:
                 continue
             params[n] = Param(n, "scenario", dim, sc.params.get(n))
