@@ -172,14 +172,15 @@ seed: 5
 """
 
 
-def test_tune_converges_and_is_deterministic(tmp_path):
+def test_tune_converges_resumes_and_is_deterministic(tmp_path):
+    import pickle
+
     p = tmp_path / "t.yaml"
-    p.write_text(TUNE.format(gens=10))
+    p.write_text(TUNE.format(gens=8))
     a = run_tune(p, workers=2, out=tmp_path / "a")
     first = min(h["objective"] for h in a.history if h["generation"] == 1)
-    assert a.best_value < 0.01 < first or a.best_value < first / 5
-    assert a.best_value < 0.01, a.best_value
-    # the best file reads back through --set and reproduces the period
+    assert a.best_value < 0.01 and a.best_value < first / 3, (a.best_value, first)
+    # the best file reads back through --set and reproduces the best candidate's nominal run
     from npgdsl.run import simulate
     from npgdsl.sweep.spec import load_set_file
     from npgdsl.sweep.summary import fictive_summary
@@ -189,35 +190,26 @@ def test_tune_converges_and_is_deterministic(tmp_path):
     sets = [f"{k}={v}" for k, v in load_set_file(a.best_file).items()]
     tr = simulate(info.model, 3.0, 0.5e-3, sets)
     s = fictive_summary(tr["npg.extensor.H"], 0.5e-3, 0.5)
-    assert abs(s.period - 0.5) == pytest.approx(a.history[[h["objective"] for h in a.history].index(a.best_value)]
-                                               ["runs"][0], abs=1e-12)
+    best = min(a.history, key=lambda h: h["objective"])
+    assert abs(s.period - 0.5) == pytest.approx(best["runs"][0], abs=1e-12)
     assert (tmp_path / "a" / "objective.png").stat().st_size > 1000
     hist = pd.read_csv(tmp_path / "a" / "history.csv")
-    assert len(hist) == 60 and {"run.nominal", "run.fine"} <= set(hist.columns)
-    # same seed, one worker instead of two (other completion order): the same result
-    b = run_tune(p, workers=1, out=tmp_path / "b")
-    assert b.best == a.best and b.best_value == a.best_value
-    assert [h["objective"] for h in b.history] == [h["objective"] for h in a.history]
-
-
-def test_killed_tune_resumes_where_it_stopped(tmp_path):
-    p = tmp_path / "t.yaml"
-    p.write_text(TUNE.format(gens=6))
-    ref = run_tune(p, workers=2, out=tmp_path / "ref")
+    assert len(hist) == 8 * 6 and {"run.nominal", "run.fine"} <= set(hist.columns)
+    # the same file killed (SIGKILL) inside generation 3, then resumed on one worker instead of
+    # two (another completion order): the same generations, the same best
     out = tmp_path / "k"
-    # kill it inside generation 3 (after 2 generations and a few runs of the third)
     proc = _kill_when(_npgc("tune", p, "--workers", 2, "--out", out), out / "rows.jsonl", 2 * 12 + 3)
     assert proc.returncode == -signal.SIGKILL
-    r = subprocess.run(_npgc("tune", p, "--workers", 2, "--out", out), capture_output=True, text=True, timeout=180)
+    assert pickle.loads((out / "state.pkl").read_bytes())["generation"] == 2
+    r = subprocess.run(_npgc("tune", p, "--workers", 1, "--out", out), capture_output=True, text=True, timeout=180)
     assert r.returncode == 0, r.stderr
-    assert "resuming at generation" in r.stderr
-    import pickle
-
+    assert "resuming at generation 3" in r.stderr
     st = pickle.loads((out / "state.pkl").read_bytes())
-    assert [h["objective"] for h in st["history"]] == [h["objective"] for h in ref.history]
+    assert [h["objective"] for h in st["history"]] == [h["objective"] for h in a.history]
+    assert [h["params"] for h in st["history"]] == [h["params"] for h in a.history]
     ids = [json.loads(line)["run_id"] for line in (out / "rows.jsonl").read_text().splitlines()]
-    assert len(ids) == len(set(ids))
-    assert (out / "best.yaml").read_text().split("\n", 1)[1] == (tmp_path / "ref" / "best.yaml").read_text().split("\n", 1)[1]
+    assert len(ids) == len(set(ids))  # the runs of generation 3 done before the kill were not redone
+    assert (out / "best.yaml").read_text().split("\n", 1)[1] == a.best_file.read_text().split("\n", 1)[1]
 
 
 def test_store_cuts_a_torn_line(tmp_path):

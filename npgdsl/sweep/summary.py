@@ -9,7 +9,7 @@ Two targets, two summaries:
 * **body** (a DART scenario): the gait summary of :func:`npgdsl.analysis.analyze`
   flattened into dotted names (``speed_mean``, ``legs.LH.cycle_period``,
   ``joints.LH.hip.range``, ``phase_pairs.LH_RH``; characters other than
-  letters, digits and ``_`` in a key become ``_``) plus a few aggregates over
+  letters, digits, ``_`` and ``.`` in a key become ``_``) plus a few aggregates over
   the legs (``cycle_period``, ``duty_factor``, ...), ``effort`` (the mean of
   the squared muscle activations over the window) and ``diverged``.
 
@@ -100,7 +100,7 @@ def fictive_summary(h: np.ndarray, dts: float, settle: float, thr: float = THRES
 # Body runs: the gait summary, flattened
 # --------------------------------------------------------------------------
 
-_BAD = re.compile(r"[^A-Za-z0-9_]")
+_BAD = re.compile(r"[^A-Za-z0-9_.]")
 
 # aggregates over the legs present: name -> (leg field, how)
 BODY_DERIVED: dict[str, tuple[str | None, str]] = {
