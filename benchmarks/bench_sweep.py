@@ -1,0 +1,115 @@
+"""Sweep benchmarks (issue 5), printed as ratios from one run:
+
+1. scaling: the same body sweep (hindlegs, 4 runs of 5 s) on 1 and on 2 local workers (goal >= 1.8x);
+2. per-run overhead against the simulation itself for those 5 s runs (goal <= 10 %): the sweep's wall
+   time, minus the one-time start (pool, worker runtimes: measured with a one-run sweep of 10 ms),
+   over the time spent in the physics loop;
+3. fictive: variants per second, vectorised (the circuit instanced B times, one kernel call) against
+   one at a time, in one process.
+
+    .venv/bin/python benchmarks/bench_sweep.py [--quick]
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import tempfile
+import time
+from pathlib import Path
+
+
+def _body_sweep(dirpath: Path, n: int, duration: str) -> Path:
+    heights = ", ".join(f"{0.234 - 0.002 * i:.3f} m" for i in range(n))
+    p = dirpath / f"body_{n}_{duration.replace(' ', '')}.yaml"
+    p.write_text(f"""\
+sweep: bench
+target: hindlegs
+duration: {duration}
+settle: {"1 s" if duration.endswith(" s") else "0 s"}
+parameters:
+  support_height: [{heights}]
+metrics: [speed_mean, fell, effort]
+""")
+    return p
+
+
+def _timed_sweep(path: Path, workers: int, out: Path):
+    from rich.console import Console
+
+    from npgdsl.sweep.sweep import run_sweep
+
+    quiet = Console(stderr=True, quiet=True)
+    t0 = time.perf_counter()
+    res = run_sweep(path, workers=workers, out=out, console=quiet)
+    wall = time.perf_counter() - t0
+    assert res.ran == res.total and res.failed == 0, (res.failed, res.frame["error"].tolist())
+    return wall, res.frame
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--quick", action="store_true", help="fewer and shorter runs (a smoke test)")
+    args = ap.parse_args()
+    n, dur = (2, "1 s") if args.quick else (4, "5 s")
+    import os
+
+    results: dict = {"load_before": os.getloadavg()[0]}
+    with tempfile.TemporaryDirectory() as tmp:
+        tmp = Path(tmp)
+        # warm the caches (kernel, Numba, the parent's runtime) so every timed sweep starts alike
+        _timed_sweep(_body_sweep(tmp, 1, "10 ms"), 1, tmp / "warm")
+        t_start1, _ = _timed_sweep(_body_sweep(tmp, 1, "10 ms"), 1, tmp / "start1")
+        t_start2, _ = _timed_sweep(_body_sweep(tmp, 2, "10 ms"), 2, tmp / "start2")
+        p = _body_sweep(tmp, n, dur)
+        w1, df1 = _timed_sweep(p, 1, tmp / "w1")
+        w2, df2 = _timed_sweep(p, 2, tmp / "w2")
+        sim = float(df1["sim_seconds"].sum())
+        results["scaling"] = {"runs": n, "duration": dur, "wall_1": w1, "wall_2": w2, "speedup": w1 / w2,
+                              "speedup_without_start": (w1 - t_start1) / (w2 - t_start2)}
+        results["overhead"] = {"sim_seconds": sim, "start_seconds": t_start1,
+                               "per_run_overhead": (w1 - t_start1) / sim - 1.0,
+                               "overhead_with_start": w1 / sim - 1.0,
+                               "in_worker_overhead": float(df1["wall_time"].sum()) / sim - 1.0}
+
+    # fictive: vectorised vs one at a time
+    from npgdsl.sweep.target import resolve_target, runtime_for
+    from npgdsl.sweep.vector import batch_for, run_batch
+
+    info = resolve_target("fictive", None, Path("."))
+    rt = runtime_for(info.spec(1.0))
+    nv = 64 if args.quick else 256
+    B = 32
+    tasks = [{"run_id": str(i), "duration": 5.0, "dt": 0.5e-3,
+              "circuit": {"npg.extensor.T1.tau": 0.08 + 0.3 * i / nv, "h_to_t1": 1.4 + (i % 8) * 0.1}}
+             for i in range(nv)]
+    rt.run(tasks[0])
+    batch_for(rt.comp, B)  # compile (or load) the B-fold kernel outside the timing
+    run_batch(rt, tasks[:B], B)
+    t0 = time.perf_counter()
+    one = [rt.run(t) for t in tasks]
+    t_one = time.perf_counter() - t0
+    t0 = time.perf_counter()
+    vec = run_batch(rt, tasks, B)
+    t_vec = time.perf_counter() - t0
+    same = all(a["metrics"] == b["metrics"] for a, b in zip(one, vec))
+    results["fictive_vectorised"] = {"variants": nv, "batch": B, "one_at_a_time_per_s": nv / t_one,
+                                     "vectorised_per_s": nv / t_vec, "ratio": t_one / t_vec, "identical": same}
+
+    s, o, v = results["scaling"], results["overhead"], results["fictive_vectorised"]
+    import os
+
+    print(f"load average before/after: {results['load_before']:.2f} / {os.getloadavg()[0]:.2f} on "
+          f"{os.cpu_count()} cores (other processes on the machine distort the scaling figure)")
+    print(f"engine: body scenario hindlegs, {s['runs']} runs of {s['duration']} (local processes, forkserver)")
+    print(f"scaling 1 -> 2 workers:      {s['speedup']:.2f}x   (without the one-time start: "
+          f"{s['speedup_without_start']:.2f}x; goal >= 1.8x)")
+    print(f"per-run overhead:            {100 * o['per_run_overhead']:.1f} %  of the simulation "
+          f"(in the worker {100 * o['in_worker_overhead']:.1f} %; with the one-time start of "
+          f"{o['start_seconds']:.1f} s: {100 * o['overhead_with_start']:.1f} %; goal <= 10 %)")
+    print(f"fictive variants/s:          {v['vectorised_per_s']:.0f} vectorised (B={v['batch']}) vs "
+          f"{v['one_at_a_time_per_s']:.0f} one at a time = {v['ratio']:.2f}x  (identical results: {v['identical']})")
+    print(json.dumps(results, indent=1))
+
+
+if __name__ == "__main__":
+    main()
