@@ -9,7 +9,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings
+from hypothesis import HealthCheck, Phase, given, settings
 from hypothesis import strategies as st
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
@@ -218,6 +218,7 @@ _counter = [0]
 
 
 @settings(max_examples=7, deadline=None, database=None, derandomize=True,
+          phases=[Phase.explicit, Phase.generate],  # no shrinking: each example is a JIT
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large, HealthCheck.filter_too_much])
 @given(random_circuit())
 def test_random_circuits_match_interpreter(model):
