@@ -43,9 +43,12 @@ class Compiled:
     kernel: Kernel
     lower_generate_seconds: float
 
-    def arrays(self, overrides: Mapping[str, float] | None = None, dt: float = 0.5e-3):
-        """(values, P, X0, I, D) for one run; D is prepared for ``dt``."""
-        values = evaluate_symbols(self.model, overrides)
+    def arrays(self, overrides: Mapping[str, float] | Sequence[str] | None = None, dt: float = 0.5e-3):
+        """(values, P, X0, I, D) for one run; D is prepared for ``dt``.
+
+        ``overrides``: name -> SI value, or ``--set`` strings (``"NAME=VALUE"``).
+        """
+        values = evaluate_symbols(self.model, _overrides(self.model, overrides))
         P, X, I = fill_params(self.layout, values)
         D = np.zeros(self.layout.n_d)
         self.kernel.prepare(P, float(dt), D)

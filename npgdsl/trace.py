@@ -63,18 +63,21 @@ class Trace:
                 "dt": self.meta.get("dt"), "neurons": out}
 
 
-def write_npz(path: str | os.PathLike, trace: Trace, compress: bool = True) -> Path:
+def write_npz(path: str | os.PathLike, trace: Trace, meta: Mapping | None = None, *, compress: bool = True) -> Path:
     """Write ``trace`` atomically (temp file in the same directory + os.replace).
 
     ``write_npz(trace, path)`` is accepted too. A mapping of arrays (with
-    ``time``) may stand in for a Trace.
+    ``time``) may stand in for a Trace; ``meta`` then gives its metadata (for a
+    Trace it is merged over ``trace.meta``).
     """
     if isinstance(path, (Trace, Mapping)) and not isinstance(trace, (Trace, Mapping)):
         path, trace = trace, path
     if not isinstance(trace, Trace):
         d = dict(trace)
-        meta = d.pop(META_KEY, {})
-        trace = Trace(time=np.asarray(d.pop("time")), outputs=d, meta=meta if isinstance(meta, dict) else {})
+        m = d.pop(META_KEY, {})
+        trace = Trace(time=np.asarray(d.pop("time")), outputs=d, meta=dict(m) if isinstance(m, Mapping) else {})
+    if meta:
+        trace = Trace(time=trace.time, outputs=trace.outputs, meta={**trace.meta, **dict(meta)})
     path = Path(path)
     if path.suffix != ".npz":
         path = path.with_name(path.name + ".npz")
