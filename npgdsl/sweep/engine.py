@@ -34,6 +34,16 @@ __all__ = ["LocalEngine", "DaskEngine", "make_engine"]
 
 MAX_CRASHES = 2
 
+# one thread per worker process: the parallelism is the processes' (BLAS threads inside
+# set_start's least squares, or Numba's, would oversubscribe the cores)
+_SINGLE_THREAD = {"OMP_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1", "MKL_NUM_THREADS": "1",
+                  "NUMBA_NUM_THREADS": "1"}
+
+
+def _single_thread_env() -> None:
+    for k, v in _SINGLE_THREAD.items():
+        os.environ.setdefault(k, v)
+
 
 def _error_results(job: list[dict], status: str, message: str) -> list[dict]:
     return [{"run_id": t["run_id"], "status": status, "error": message, "metrics": {}, "wall_time": None,
@@ -44,6 +54,7 @@ class LocalEngine:
     def __init__(self, spec: TargetSpec, workers: int):
         self.spec = spec
         self.workers = max(1, int(workers))
+        _single_thread_env()  # inherited by the fork server and the workers it forks
         methods = mp.get_all_start_methods()
         self.method = "forkserver" if "forkserver" in methods else "spawn"
         self.ctx = mp.get_context(self.method)
@@ -107,6 +118,7 @@ class DaskEngine:
                             "pip install 'npgdsl[sweep]' (dask, distributed)") from None
         self.cluster = None
         if address == "local":
+            _single_thread_env()
             self.cluster = LocalCluster(n_workers=max(1, int(workers)), threads_per_worker=1, processes=True,
                                         dashboard_address=None, silence_logs=logging.ERROR)
             self.client = Client(self.cluster)
