@@ -49,16 +49,16 @@ def hand_step(X, P, I, D, sig, dt, o):
     for c in range(o[0], o[1]):
         X[c] = 0.0
     S = o[2]
-    W = o[3]
+    W = o[3]  # D offset of the effective weights (|w| onto inhibitory channels)
     for k in range(S):
-        w = P[W + k]
-        X[I[S + k]] += X[I[k]] * (w if I[2 * S + k] > 0 else -w)
+        X[I[S + k]] += X[I[k]] * D[W + k]
     # Tonic: u = level
     f, n, pl = o[4], o[5], o[6]
     for i in range(n):
         X[f + i] = P[pl + i]
     # Interneuron
-    f, n, pth, pg, pt, xp0, xm0, ce, ci, de, df, dm, dg = o[7:20]
+    f, n, pth, pg, pt, xp0, xm0, ce, ci, de, df, dm, dg = (o[7], o[8], o[9], o[10], o[11], o[12], o[13],
+                                                        o[14], o[15], o[16], o[17], o[18], o[19])
     for i in range(n):
         xp = X[xp0 + i] * D[de + i] + (X[ce + i] / P[pt + i]) * D[df + i]
         xm = X[xm0 + i] * D[dm + i] + (X[ci + i] / P[pt + i]) * D[dg + i]
@@ -70,15 +70,16 @@ def hand_step(X, P, I, D, sig, dt, o):
         X[xm0 + i] = xm
         X[f + i] = max(0.0, 1.0 - math.exp((P[pth + i] - xp) * P[pg + i]) - xm)
     # MotorNeuron
-    f, n, cn = o[20:23]
+    f, n, cn = o[20], o[21], o[22]
     for i in range(n):
         X[f + i] = max(0.0, X[cn + i])
     # Relay
-    f, n, gs = o[23:26]
+    f, n, gs = o[23], o[24], o[25]
     for i in range(n):
         X[f + i] = sig[2 * I[gs + i]]
     # Sensory
-    f, n, ps, pkp, pkv, pt, xp0, xm0, ci, gs, de, df, dm, dg = o[26:40]
+    f, n, ps, pkp, pkv, pt, xp0, xm0, ci, gs, de, df, dm, dg = (o[26], o[27], o[28], o[29], o[30], o[31], o[32],
+                                                              o[33], o[34], o[35], o[36], o[37], o[38], o[39])
     for i in range(n):
         j = 2 * I[gs + i]
         tau = P[pt + i]
@@ -90,7 +91,9 @@ def hand_step(X, P, I, D, sig, dt, o):
         X[xm0 + i] = xm
         X[f + i] = max(0.0, min(xp, 1.0) - xm)
     # SynergyWindow
-    f, n, pts, pte, pso, peo, cph, cse, cee, cg, xt, xo, xd, de, df = o[40:55]
+    f, n, pts, pte, pso, peo, cph, cse, cee, cg, xt, xo, xd, de, df = (o[40], o[41], o[42], o[43], o[44], o[45], o[46],
+                                                                   o[47], o[48], o[49], o[50], o[51], o[52], o[53],
+                                                                   o[54])
     for i in range(n):
         t = X[xt + i] * D[de + i] + D[df + i]
         op = X[xo + i]
@@ -110,10 +113,12 @@ def hand_step(X, P, I, D, sig, dt, o):
         X[xd + i] = done
         X[f + i] = op * max(0.0, 1.0 - X[cg + i])
     # FeedForward and VariableGain: products of two channels
-    for base in (55, 59):
-        f, n, c1, c2 = o[base:base + 4]
-        for i in range(n):
-            X[f + i] = X[c1 + i] * X[c2 + i]
+    f, n, c1, c2 = o[55], o[56], o[57], o[58]
+    for i in range(n):
+        X[f + i] = X[c1 + i] * X[c2 + i]
+    f, n, c1, c2 = o[59], o[60], o[61], o[62]
+    for i in range(n):
+        X[f + i] = X[c1 + i] * X[c2 + i]
 
 
 @njit(cache=False, fastmath=False, error_model="numpy")
@@ -128,7 +133,7 @@ def _offsets(layout) -> np.ndarray:
     missing = [k for k in need if k not in blocks]
     if missing or len(blocks) != len(need):
         raise SystemExit(f"the hand-written loop knows the standard kinds only; circuit has {sorted(blocks)}")
-    o = [layout.channel_base, layout.channel_base + layout.channel_count, layout.n_synapses, layout.w_base]
+    o = [layout.channel_base, layout.channel_base + layout.channel_count, layout.n_synapses, layout.dw_base]
     b = blocks["Tonic"]
     o += [b.first, b.count, b.param_base["level"]]
     b = blocks["Interneuron"]
@@ -169,18 +174,24 @@ def _signals(layout, n):
 
 
 _WARM = r"""
-import sys, time, json
+import sys, time, json, os
 t0 = time.perf_counter()
 import numba  # noqa: F401
 t1 = time.perf_counter()
+if len(sys.argv) > 2:  # numba's own one-time cost of a first cached function, measured apart
+    sys.path.insert(0, sys.argv[2])
+    import npgdsl_bench_trivial
+    npgdsl_bench_trivial.f(1.0)
+t2 = time.perf_counter()
 from npgdsl.cache import load_kernel
 text = open(sys.argv[1]).read()
 k = load_kernel(text)
-t2 = time.perf_counter()
+t3 = time.perf_counter()
 st = k.module._kernel.stats
-print(json.dumps({"import_numba": t1 - t0, "ready_after_import": t2 - t1,
+print(json.dumps({"import_numba": t1 - t0, "numba_first_load": t2 - t1, "kernel": t3 - t2,
                   "hits": sum(st.cache_hits.values()), "misses": sum(st.cache_misses.values())}))
 """
+_TRIVIAL = "from numba import njit\n\n@njit(cache=True)\ndef f(x):\n    return x + 1.0\n"
 
 
 def main(argv=None) -> int:
@@ -267,8 +278,17 @@ def main(argv=None) -> int:
     kfile = Path(cache) / "warm_kernel_source.py"
     kfile.write_text(src.text)
     env = dict(os.environ, NPGDSL_CACHE=cache)
-    warm = json.loads(subprocess.run([sys.executable, "-c", _WARM, str(kfile)], env=env, capture_output=True,
-                                     text=True, check=True).stdout)
+    tdir = Path(cache) / "trivial"
+    tdir.mkdir()
+    (tdir / "npgdsl_bench_trivial.py").write_text(_TRIVIAL)
+
+    def child(*extra):
+        return json.loads(subprocess.run([sys.executable, "-c", _WARM, str(kfile), *extra], env=env,
+                                         capture_output=True, text=True, check=True).stdout)
+
+    child(str(tdir))  # fills the trivial function's cache
+    warm = child()  # kernel first: numba's one-time start-up included
+    apart = child(str(tdir))  # numba's start-up paid by another function first
 
     us = 1e6
     print(f"circuit {model.name}: {layout.n_neurons} neurons, {layout.n_synapses} synapses, "
@@ -281,9 +301,10 @@ def main(argv=None) -> int:
     print(f"  import frontend {t_import:.3f} s; check {t_check:.3f} s + lower/codegen {t_lower_gen:.3f} s "
           f"= {t_check + t_lower_gen:.3f} s before JIT (goal <= 2 s)")
     print(f"  JIT (cold cache)        {t_jit:.3f} s (goal <= 2 s)")
-    print(f"  warm start (2nd process): import numba {warm['import_numba']:.3f} s, kernel ready "
-          f"{warm['ready_after_import']:.3f} s after it (goal <= 0.2 s); cache hits {warm['hits']}, "
-          f"misses {warm['misses']}")
+    print(f"  warm start (2nd process): import numba {warm['import_numba']:.3f} s, then kernel ready in "
+          f"{warm['kernel']:.3f} s (goal <= 0.2 s); cache hits {warm['hits']}, misses {warm['misses']}")
+    print(f"    of which numba's own first cached load (any function) {apart['numba_first_load']:.3f} s; "
+          f"the kernel after it {apart['kernel']:.3f} s")
     return 0
 
 
