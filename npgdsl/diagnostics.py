@@ -66,6 +66,10 @@ CODES: dict[str, str] = {
     "E090": "bad --set",
     "E091": "bad input file",
     "E092": "file not found",
+    "E093": "a symbol's default cannot be evaluated",
+    "E094": "a weight's sign is not accepted by its target (at run time)",
+    "E095": "bad --dt or --duration",
+    "E096": "the simulation diverged",
 }
 
 

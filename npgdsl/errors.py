@@ -15,7 +15,12 @@ E093    a symbol's default cannot be evaluated (cycle, unknown reference,
         bad function); the front end should have caught it
 E094    a synapse weight whose sign its target does not accept (e.g. a
         negative weight onto a neuron that has no inhibitory input)
+E095    a bad ``--dt`` or ``--duration``
+E096    a simulation that diverged (the partial trace is still written)
 ======  ==================================================================
+
+Body and scenario files have codes of their own (B0xx, docs/body.md); sweep
+and tuning files S0xx (docs/sweeps.md).
 """
 from __future__ import annotations
 
