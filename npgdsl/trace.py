@@ -90,6 +90,9 @@ def write_npz(path: str | os.PathLike, trace: Trace, meta: Mapping | None = None
     arrays[META_KEY] = np.array(json.dumps(trace.meta, sort_keys=True, default=str))
     fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
     try:
+        umask = os.umask(0)
+        os.umask(umask)
+        os.fchmod(fd, 0o666 & ~umask)  # mkstemp makes 0600; a trace is an ordinary file
         with os.fdopen(fd, "wb") as f:
             (np.savez_compressed if compress else np.savez)(f, **arrays)
         os.replace(tmp, path)
