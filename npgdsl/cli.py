@@ -152,15 +152,35 @@ def _print_diagnostics(diagnostics) -> int:
     return n
 
 
-def _check(paths: list[str]):
+def _check(paths: list[str], body_checker=None):
     """Check circuit files; print diagnostics; raise Exit(1) on any error. Returns the models."""
-    return list(_check_result(paths).models)
+    return list(_check_result(paths, body_checker).models)
 
 
-def _check_result(paths: list[str]):
+def _body_checker_for(body: Optional[str]):
+    """A binding check against a body file or a scenario's body (and its legs)."""
+    if body is None:
+        return None
+    from .body.bind import body_checker
+
+    scen = _body_scenarios()
+    if body in scen:
+        from .body.scenario import load_scenario
+
+        sc = load_scenario(body)
+        return body_checker(sc.body, sc.legs)
+    if not Path(body).is_file():
+        from .diagnostics import did_you_mean
+
+        raise _user_error("E092", f"--body {body}: neither a body file nor a scenario",
+                          did_you_mean(body, scen) or "give a body file (circuits/bodies/cat.yaml) or a scenario name")
+    return body_checker(body)
+
+
+def _check_result(paths: list[str], body_checker=None):
     from .frontend import check_files
 
-    res = check_files(list(paths))
+    res = check_files(list(paths), body_checker=body_checker)
     n_err = _print_diagnostics(res.diagnostics)
     if n_err or not res.ok:
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
@@ -249,9 +269,12 @@ def info(as_json: bool = typer.Option(False, "--json", help="Print as JSON.")) -
 
 
 @app.command()
-def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circuit files to check.")) -> None:
+def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circuit files to check."),
+          body: Optional[str] = typer.Option(None, "--body", metavar="BODY|SCENARIO",
+                                             help="Also check the circuits' muscles, feet and legs against a body "
+                                                  "file or a scenario's body (errors at the circuit's line).")) -> None:
     """Check circuits. Exit 0 when valid; otherwise every diagnostic on stderr and exit 1."""
-    models = _check(files)
+    models = _check(files, _body_checker_for(body))
     for m in models:
         out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
@@ -500,8 +523,11 @@ def scenarios() -> dict[str, str]:
     return dict(sorted(names.items()))
 
 
-def _resolve_target(target: str) -> Target:
+def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
+    if circuit is not None and target not in _body_scenarios():
+        raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
+                          "e.g. npgc sim hindlegs --circuit my_legs.circuit")
     if p.is_dir():
         man = p / "manifest.json"
         if not man.is_file():
@@ -523,8 +549,14 @@ def _resolve_target(target: str) -> Target:
         from .body.scenario import load_scenario
 
         sc = load_scenario(target)
-        circuit = _scenario_circuit(sc)
-        models = _check([str(circuit)])
+        if circuit is not None:
+            _require_file(circuit, "circuit file")
+        path = Path(circuit) if circuit is not None else _scenario_circuit(sc)
+        from .body.bind import body_checker
+
+        models = _check([str(path)], body_checker(sc.body, sc.legs))
+        if len(models) != 1:
+            raise _user_error("E052", f"{path} defines {len(models)} circuits; sim runs one")
         return Target(name=target, kind="scenario", model=models[0], scenario=sc, description=body[target])
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
@@ -646,6 +678,9 @@ def sim(
                                      help="List the parameters of TARGET that --set overrides, and exit."),
     plot: bool = typer.Option(False, "--plot", help="Also draw the figures (Fig. 6) beside the trace."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the gait analysis."),
+    circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE",
+                                          help="With a body scenario: run this circuit instead of the scenario's "
+                                               "own (checked against the scenario's body first)."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
     if list_:
@@ -668,11 +703,11 @@ def sim(
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
     if list_params:
-        _list_params(_resolve_target(target or DEFAULT_TARGET), as_json)
+        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json)
         return
     if inputs is not None:
         _require_file(inputs, "inputs file")
-    tgt = _resolve_target(target or DEFAULT_TARGET)
+    tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     with _activity(f"simulating {tgt.name}", enabled=not as_json):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs)

@@ -1137,7 +1137,9 @@ class _Elaborator:
             if inst.muscles is not None or inst.feet is not None:
                 self.legs.append(M.Leg(path=inst.path, module=inst.module.name,
                                        muscles=tuple(n for n, _ in inst.muscles or ()),
-                                       feet=tuple(n for n, _ in inst.feet or ()), span=inst.module.span))
+                                       feet=tuple(n for n, _ in inst.feet or ()), span=inst.module.span,
+                                       instance_span=inst.call.span if inst.call else None,
+                                       name_spans={n: sp for n, sp in (inst.muscles or ()) + (inst.feet or ())}))
         for p in list(self.neuron_order):
             self._neuron_args(p)
         for inst in self._walk(root):

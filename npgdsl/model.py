@@ -282,7 +282,9 @@ class Leg(Frozen):
     module: str
     muscles: tuple[str, ...]
     feet: tuple[str, ...]
-    span: Span
+    span: Span  # the module's name in its declaration
+    instance_span: Span | None = None  # where the leg is instanced (``LH = HindLeg()``)
+    name_spans: dict[str, Span] = {}  # each muscle and foot name in the muscles / feet declaration
 
 
 class SourceFile(Frozen):

@@ -48,26 +48,29 @@ def check_binding(model, body: BodySpec, legs_present=None) -> tuple[Diagnostic,
     legmap = {}
     for leg in model.legs:
         bl = body_leg_name(leg.path, body)
+        where = leg.instance_span or leg.span
         if bl is None:
-            diags.append(Diagnostic("E080", f"leg '{leg.path}' is not a leg of body '{body.name}'", leg.span,
+            diags.append(Diagnostic("E080", f"leg '{leg.path}' is not a leg of body '{body.name}'", where,
                                     did_you_mean(leg.path.rsplit('.', 1)[-1], body.legs) or
                                     f"the body's legs are {', '.join(body.legs)}"))
             continue
         if legs_present is not None and bl not in legs_present:
             diags.append(Diagnostic("E080", f"leg '{leg.path}' is not part of this scenario (it has {', '.join(legs_present)})",
-                                    leg.span, "choose a scenario with this leg"))
+                                    where, "choose a scenario with this leg"))
             continue
         legmap[leg.path] = bl
         bleg = body.legs[bl]
         names = [m.short for m in bleg.muscles]
         for mu in leg.muscles:
             if mu not in names:
-                diags.append(Diagnostic("E080", f"muscle '{mu}' is not a muscle of body leg '{bl}' ({bleg.type})", leg.span,
+                diags.append(Diagnostic("E080", f"muscle '{mu}' is not a muscle of body leg '{bl}' ({bleg.type})",
+                                        leg.name_spans.get(mu, leg.span),
                                         did_you_mean(mu, names) or f"its muscles are {', '.join(names)}"))
         fnames = [n for f in bleg.feet for n in (f.short,) + f.aliases]
         for ft in leg.feet:
             if _foot_of(bleg, ft)[0] is None:
-                diags.append(Diagnostic("E080", f"foot '{ft}' is not a foot of body leg '{bl}'", leg.span,
+                diags.append(Diagnostic("E080", f"foot '{ft}' is not a foot of body leg '{bl}'",
+                                        leg.name_spans.get(ft, leg.span),
                                         did_you_mean(ft, fnames) or f"its feet are {', '.join(fnames)}"))
     reported = {(d.span.line, d.span.col, d.message) for d in diags if d.span}
     for s in model.signals:
