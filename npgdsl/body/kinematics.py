@@ -1,0 +1,55 @@
+"""Where the legs are: the sagittal-plane positions of every joint and toe,
+computed from a trace's trunk pose and joint angles (after the run, so the
+per-step loop pays nothing for them).
+
+Keys added: ``<leg>.<joint>.x`` / ``.z`` for each joint (hip, knee, ankle;
+shoulder, elbow, wrist) and ``<leg>.toe.x`` / ``.z`` for the distal end of
+the last segment, in metres, world frame (x forward, z up). The stick
+figures of ``npgc plot`` draw them.
+
+Conventions (docs/body.md): every leg joint turns about +y, so rotating a
+vector (x, z) by an angle a gives (x cos a + z sin a, -x sin a + z cos a); a
+segment hangs along its own -z, so a positive angle moves its distal end
+backward; trunk pitch is the same rotation applied to the trunk.
+"""
+from __future__ import annotations
+
+from typing import Mapping, Sequence
+
+import numpy as np
+
+
+def _rot(x, z, a):
+    c, s = np.cos(a), np.sin(a)
+    return x * c + z * s, -x * s + z * c
+
+
+def stick_points(trace: Mapping[str, np.ndarray], legs: Sequence) -> dict[str, np.ndarray]:
+    """Joint and toe positions of each leg (``LegSpec``) over a trace."""
+    out: dict[str, np.ndarray] = {}
+    if not {"trunk.x", "trunk.z", "trunk.pitch"} <= set(trace.keys()):
+        return out
+    xo = np.asarray(trace["trunk.x"], dtype=float)
+    zo = np.asarray(trace["trunk.z"], dtype=float)
+    pitch = np.asarray(trace["trunk.pitch"], dtype=float)
+    for leg in legs:
+        phi = pitch.copy()
+        px, pz = xo, zo
+        ok = True
+        for jt in leg.joints:
+            key = f"{leg.name}.{jt.short}.angle"
+            if key not in trace:
+                ok = False
+                break
+            ox, _, oz = jt.offset
+            dx, dz = _rot(ox, oz, phi)
+            px, pz = px + dx, pz + dz
+            out[f"{leg.name}.{jt.short}.x"] = px
+            out[f"{leg.name}.{jt.short}.z"] = pz
+            phi = phi + np.asarray(trace[key], dtype=float)
+        if not ok or not leg.segments:
+            continue
+        dx, dz = _rot(0.0, -leg.segments[-1].length, phi)
+        out[f"{leg.name}.toe.x"] = px + dx
+        out[f"{leg.name}.toe.z"] = pz + dz
+    return out
