@@ -12,6 +12,8 @@ from npgdsl.body.bind import bind
 from npgdsl.body.scenario import load_scenario
 from npgdsl.body.world import build_world
 
+# the body as issue 3 left it (see tests/fixtures/body/cat_issue3.yaml)
+FIX = Path(__file__).resolve().parent / "fixtures" / "body"
 ROOT = Path(__file__).resolve().parents[1]
 FIB = {"slow": MK.SLOW, "fast": MK.FAST}
 
@@ -60,9 +62,9 @@ def test_passive_curves_against_equations():
     assert MK._se(1.0, t["ct"], t["kt"], t["lrt"]) == pytest.approx(1.0, abs=0.05)  # F0 at LT0
 
 
-def _world(sets=(), body_text=None, tmp_path=None, scenario="hindlegs"):
+def _world(sets=(), body_text=None, tmp_path=None, scenario=None):
     sets = ["support_height=0.6m", "solve_feet=0", "start_speed=0m/s", "LH.hip.speed=0rad/s", *sets]
-    sc = load_scenario(scenario, sets)
+    sc = load_scenario(scenario or str(FIX / "hindlegs.yaml"), sets)
     if body_text is not None:
         from npgdsl.body.schema import load_body
 
@@ -100,7 +102,7 @@ GEOM_IP = "IP:  {fmax: 44.0 N,  l0: 4.07 cm, x_ref: 0.812, fibre: fast, arms: {h
 
 
 def test_moment_arm_is_minus_dL_dtheta(tmp_path):
-    text = (ROOT / "circuits/bodies/cat.yaml").read_text()
+    text = (FIX / "cat_issue3.yaml").read_text()
     old = next(l for l in text.splitlines() if l.strip().startswith("IP:"))
     text = text.replace(old, "      " + GEOM_IP)
     text = text.replace("Sol: {fmax: 35.7 N,  l0: 3.83 cm, x_ref: 0.914, fibre: slow, arms: {ankle: 1.41 cm}}",
@@ -141,7 +143,7 @@ def test_moment_arm_is_minus_dL_dtheta(tmp_path):
 
 
 def test_tendon_fibre_solves_equilibrium(tmp_path):
-    text = (ROOT / "circuits/bodies/cat.yaml").read_text()
+    text = (FIX / "cat_issue3.yaml").read_text()
     text = text.replace("Sol: {fmax: 35.7 N,  l0: 3.83 cm, x_ref: 0.914, fibre: slow, arms: {ankle: 1.41 cm}}",
                         "Sol: {fmax: 35.7 N,  l0: 3.83 cm, x_ref: 0.914, fibre: slow, arms: {ankle: 1.41 cm}, tendon: {ratio: 0.63}}")
     bw = _world(body_text=text, tmp_path=tmp_path)

@@ -11,7 +11,9 @@ from npgdsl.body.scenario import load_scenario
 from npgdsl.errors import UserError
 
 ROOT = Path(__file__).resolve().parents[1]
-CAT = ROOT / "circuits/bodies/cat.yaml"
+# the body as issue 3 left it (tests/fixtures/body/cat_issue3.yaml): the error-place tests edit
+# its text, which issue 4's tuning of circuits/bodies/cat.yaml must not break
+CAT = ROOT / "tests" / "fixtures" / "body" / "cat_issue3.yaml"
 
 
 def _bad(tmp_path, old, new):

@@ -5,7 +5,14 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from pathlib import Path
+
 from npgdsl.body.sim import run_open_loop, write_trace
+
+# the body as issue 3 left it (tests/fixtures/body/cat_issue3.yaml): these physics tests do not
+# follow the values issue 4 tunes in circuits/bodies/cat.yaml
+FIX = Path(__file__).resolve().parent / "fixtures" / "body"
+HIND, FORE = str(FIX / "hindlegs.yaml"), str(FIX / "forelegs.yaml")
 
 SUSPENDED = ["support_height=0.6m", "solve_feet=0", "start_speed=0m/s", "LH.hip.speed=0rad/s"]
 
@@ -20,9 +27,9 @@ ROLES = {
 OPPOSITE = {"flexion": "extension", "extension": "flexion", "protraction": "retraction", "retraction": "protraction"}
 
 
-@pytest.mark.parametrize("scenario,leg", [("hindlegs", "LH"), ("forelegs", "LF")])
+@pytest.mark.parametrize("scenario,leg", [(HIND, "LH"), (FORE, "LF")])
 def test_every_muscle_moves_its_joints_the_anatomical_way(scenario, leg):
-    sets = SUSPENDED if scenario == "hindlegs" else ["support_height=0.6m", "solve_feet=0", "start_speed=0m/s"]
+    sets = SUSPENDED if scenario == HIND else ["support_height=0.6m", "solve_feet=0", "start_speed=0m/s"]
     sets = sets + ["support_damping=1000N*s/m"]
     T = 0.03
     base = run_open_loop(scenario, {}, sets=sets, duration=T).trace
@@ -43,7 +50,7 @@ def test_every_muscle_moves_its_joints_the_anatomical_way(scenario, leg):
 
 
 def test_passive_drop_settles():
-    r = run_open_loop("hindlegs", {}, sets=["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=3cm"], duration=1.5)
+    r = run_open_loop(HIND, {}, sets=["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=3cm"], duration=1.5)
     assert r.status == "ok", r.message
     tr = r.trace
     late = tr["time"] > 1.2
@@ -60,7 +67,7 @@ STAND_SETS = ["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=0cm", "
 
 
 def test_tonic_activations_hold_a_standing_posture():
-    r = run_open_loop("hindlegs", STAND, sets=STAND_SETS, duration=2.0)
+    r = run_open_loop(HIND, STAND, sets=STAND_SETS, duration=2.0)
     assert r.status == "ok", r.message
     tr = r.trace
     late = tr["time"] > 0.5
@@ -70,13 +77,13 @@ def test_tonic_activations_hold_a_standing_posture():
     assert tr["LH.contact"][late].mean() > 0.95 and tr["RH.contact"][late].mean() > 0.95
     assert tr["LH.grf"][late].mean() > 3.0 and tr["RH.grf"][late].mean() > 3.0
     # without tone the same start sits down
-    r0 = run_open_loop("hindlegs", {}, sets=STAND_SETS, duration=2.0)
+    r0 = run_open_loop(HIND, {}, sets=STAND_SETS, duration=2.0)
     assert r0.trace["hip.z"][-1] < h.min() - 0.03
 
 
 def test_two_runs_are_bit_identical(tmp_path):
-    a = run_open_loop("hindlegs", {"*.Sol": 0.3, "LH.IP": 0.4}, duration=0.4)
-    b = run_open_loop("hindlegs", {"*.Sol": 0.3, "LH.IP": 0.4}, duration=0.4)
+    a = run_open_loop(HIND, {"*.Sol": 0.3, "LH.IP": 0.4}, duration=0.4)
+    b = run_open_loop(HIND, {"*.Sol": 0.3, "LH.IP": 0.4}, duration=0.4)
     assert a.trace.keys() == b.trace.keys()
     for k in a.trace:
         assert np.array_equal(a.trace[k], b.trace[k], equal_nan=True), k
@@ -86,14 +93,14 @@ def test_two_runs_are_bit_identical(tmp_path):
 
 
 def test_diverging_run_stops_with_message_and_partial_trace():
-    r = run_open_loop("hindlegs", {"RH.IP": 1.0}, sets=["max_joint_speed=10rad/s"], duration=1.0)
+    r = run_open_loop(HIND, {"RH.IP": 1.0}, sets=["max_joint_speed=10rad/s"], duration=1.0)
     assert r.status == "diverged"
     assert "diverged at t = " in r.message and "speed" in r.message and "max_joint_speed" in r.message
     t = r.trace["time"]
     assert 0 < len(t) and t[-1] < 1.0 and t[-1] <= r.t_end
     assert np.all(np.isfinite(r.trace["LH.hip.angle"]))
     # a NaN excitation poisons the state: the run stops at the first non-finite value
-    r2 = run_open_loop("hindlegs", {"LH.Sol": float("nan")}, duration=0.2)
+    r2 = run_open_loop(HIND, {"LH.Sol": float("nan")}, duration=0.2)
     assert r2.status == "diverged" and "not finite" in r2.message
     assert r2.t_end < 0.01
 
@@ -103,7 +110,7 @@ def test_dt_convergence_justifies_half_a_millisecond():
     0.25 ms to within 1 mm of hip height and 1 deg of every joint; 1 ms is farther off."""
     runs = {}
     for dt in ("1ms", "0.5ms", "0.25ms"):
-        r = run_open_loop("hindlegs", STAND, sets=STAND_SETS + [f"dt={dt}", "record_dt=1ms"], duration=0.6)
+        r = run_open_loop(HIND, STAND, sets=STAND_SETS + [f"dt={dt}", "record_dt=1ms"], duration=0.6)
         assert r.status == "ok", (dt, r.message)
         runs[dt] = r.trace
 

@@ -66,23 +66,23 @@ leg_types:
     # Arms are signed r = -dL/dtheta (+ = shortens as theta grows): + at the hip extends,
     # + at the knee flexes, + at the ankle extends. Fibre types: slow for Sol, fast for the rest [BM §2d].
     muscles:
-      IP:  {fmax: 44.0 N,  l0: 4.07 cm, x_ref: 0.812, fibre: fast, arms: {hip: -1.50 cm}}               # [WR]; hip flexor [BM §1a]
-      AB:  {fmax: 324.2 N, l0: 4.66 cm, x_ref: 0.834, fibre: fast, arms: {hip: 2.13 cm}}                # [WR]; hip extensor
+      IP:  {fmax: 40.542 N,  l0: 3.8728 cm, x_ref: 0.8562, fibre: fast, arms: {hip: -1.5627 cm}}   # [WR]; hip flexor [BM §1a]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+      AB:  {fmax: 348.36 N, l0: 4.951 cm, x_ref: 0.8265, fibre: fast, arms: {hip: 2.1984 cm}}   # [WR]; hip extensor; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
       PB:                                                                                                # [WR]; hip extensor + knee flexor
-        fmax: 29.4 N
+        fmax: 25.293 N  # tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
         natural_length: {fraction: 85 percent}
         # [P] "PB's natural length 85 % instead of 75 %" (of Ekeberg & Pearson 2005). Our reading [est]:
         # the natural (optimal) length L0 is 85 % of the longest fibre length PB reaches over the
         # soft-limit ranges of the hip and knee; the loader computes L0 from it (6.45 cm here, where
         # [WR] had a free L0 of 5.39 cm). The fibre length at the reference posture is [WR]'s
         # 0.964 x 5.39 cm = 5.20 cm, so x_ref = 0.81.
-        length_ref: 5.20 cm
+        length_ref: 5.624 cm  # tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
         fibre: fast
-        arms: {hip: 1.39 cm, knee: 1.18 cm}
-      VL:  {fmax: 267.8 N, l0: 1.39 cm, x_ref: 0.879, fibre: fast, arms: {knee: -1.24 cm}}              # [WR]; knee extensor; short L0 on purpose ([WF] "what mattered" 3)
-      Gas: {fmax: 235.7 N, l0: 6.46 cm, x_ref: 1.089, fibre: fast, arms: {knee: 0.52 cm, ankle: 2.05 cm}} # [WR]; knee flexor + ankle extensor
-      Sol: {fmax: 35.7 N,  l0: 3.83 cm, x_ref: 0.914, fibre: slow, arms: {ankle: 1.41 cm}}              # [WR]; ankle extensor; slow twitch [BM §2d]
-      TA:  {fmax: 101.4 N, l0: 2.80 cm, x_ref: 0.917, fibre: fast, arms: {ankle: -1.51 cm}}             # [WR]; ankle flexor
+        arms: {hip: 1.3228 cm, knee: 1.1691 cm}   # tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+      VL:  {fmax: 278.56 N, l0: 1.4731 cm, x_ref: 0.9071, fibre: fast, arms: {knee: -1.4311 cm}}   # [WR]; knee extensor; short L0 on purpose ([WF] "what mattered" 3); tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+      Gas: {fmax: 235.71 N, l0: 6.1847 cm, x_ref: 1.077, fibre: fast, arms: {knee: 0.57497 cm, ankle: 2.1466 cm}}   # [WR]; knee flexor + ankle extensor; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+      Sol: {fmax: 29.599 N,  l0: 4.1614 cm, x_ref: 0.9175, fibre: slow, arms: {ankle: 1.4187 cm}}   # [WR]; ankle extensor; slow twitch [BM §2d]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+      TA:  {fmax: 84.756 N, l0: 3.3786 cm, x_ref: 0.8965, fibre: fast, arms: {ankle: -1.2966 cm}}   # [WR]; ankle flexor; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
       # A series-elastic tendon is available per muscle ([WR] (a) used Sol 0.63 L0, the cat ratio 27/43 mm [BM §2c]):
       #   Sol: {..., tendon: {ratio: 0.63}}
 
@@ -112,7 +112,11 @@ leg_types:
         parent: radius
         child: hand
         positive: flexion              # [FF] + = flexion, negative = hyperextension (stance)
-        range: [-41.3 deg, 100 deg]    # [FF] the hyperextension stop bears the stance load (palmar ligaments)
+        range: [-60 deg, 100 deg]      # hard stops (backstop). [FF] had -41.3 deg, and its stance sat on that stop
+        # soft: the palmar ligaments. [FF]'s hyperextension *stop* bore the stance load; issue 4 wants the
+        # hard limits off in steady walking, so a stiff exponential soft limit (w 0.05 rad: 0.26 N*m at 3 deg
+        # past the onset) carries it instead, onset chosen so the stance wrist sits near [FF]'s -41 deg
+        soft: {lower: -36 deg, upper: 90 deg, stiffness: 0.15 N*m, width: 0.05 rad, max_torque: 3 N*m}
         stiffness: 0.0168 N*m/rad      # [FF] passive wrist spring ...
         rest: -7.1 deg                 # [FF] ... towards -7.1 deg
         damping: 0.005 N*m*s/rad       # [FF]

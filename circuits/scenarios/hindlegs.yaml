@@ -16,11 +16,11 @@ parameters:
   dt: 0.5 ms                # chosen by the dt test (docs/body.md, tests/test_body_sim.py)
   duration: 12 s            # issue 4: 2 s of settling + at least 10 s
   record_dt: 1 ms
-  support_height: 0.234 m   # [WR] pivot height (hip then rides at about 0.211 m)
-  support_damping: 1.25 N*s/m   # [WR]
+  support_height: 0.2394 m      # [WR] pivot height (hip then rides at about 0.211 m); tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+  support_damping: 1.657 N*s/m  # [WR]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
   push: 0 N
   start_speed: 0.5 m/s      # [WR] nominal start speed
-  start_pitch: -6 deg       # [WR] gives -4 deg, but with our rig the [WR] stance posture then misses the
+  start_pitch: -1.308 deg       # [WR] gives -4 deg, but with our rig the [WR] stance posture then misses the; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
                             # ground by 3 mm at any knee angle; -6 deg lowers the hips 1 cm (- = hips lower)
   trunk_mass: 1.83 kg       # [WR]/[WF] the hind half's share of the trunk
   trunk_com: -2 cm          # [WR] COM 0.12 m in front of the hips (hips at -14 cm)
@@ -28,12 +28,12 @@ parameters:
   fmax_scale: 1.0
   max_joint_speed: 200 rad/s   # divergence bound [est]: walking joints stay below ~20 rad/s
   activation_init: 0.0
-  LH.hip: -52 deg           # [WR] stance leg at early stance
+  LH.hip: -35.91 deg            # [WR] stance leg at early stance; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
   LH.knee: 60 deg           # initial guess, solved
-  LH.ankle: -60 deg         # [WR]
+  LH.ankle: -61.46 deg          # [WR]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
   LH.hip.speed: -0.27 rad/s # [WR]
   LH.foot_height: 0 cm
-  RH.hip: 20 deg            # [WR] swing leg at lift-off
+  RH.hip: -5.939 deg            # [WR] swing leg at lift-off; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
   RH.knee: 60 deg           # initial guess, solved
-  RH.ankle: -50 deg         # [WR]
+  RH.ankle: -45.56 deg          # [WR]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
   RH.foot_height: 1 cm      # [WR] the lift-off leg must start unloaded

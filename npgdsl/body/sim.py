@@ -121,13 +121,14 @@ def _foot_grf(result, shape_to_foot, out):
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=None, I=None, D=None,
              sig=None, duration: float | None = None, grf_every_step: bool | None = None,
-             timing: bool = False) -> SimResult:
+             timing: bool = False, record_x: dict | None = None) -> SimResult:
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
     ``step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)`` is the generated
     kernel's ``coupled_step`` (or :func:`open_loop_step`). A diverging run stops at the
     first bad step with ``status == "diverged"`` and a message; the trace keeps every sample
-    up to that point."""
+    up to that point. ``record_x`` (trace key -> index into ``X``) adds those entries of ``X``
+    (the controller's neuron outputs) to the trace at the sampled steps."""
     sc = bw.scenario
     Pm = sc.params
     dt = bw.dt
@@ -151,6 +152,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     grf = np.zeros(nf)
     ncol = 1 + 2 * nd + 2 * nf + 4 * nm
     R = np.full((n // stride + 1, ncol), np.nan)
+    rx_keys = list(record_x or {})
+    rx_idx = np.array([record_x[k] for k in rx_keys], dtype=np.int64)
+    RX = np.full((n // stride + 1, len(rx_keys)), np.nan)
+    rec_x = len(rx_keys) > 0
     world, skel = bw.world, bw.skel
     feet_bn = [bn for _, bn in bw.feet]
     shape_to_foot = {bn.getShapeNode(1): k for k, bn in enumerate(feet_bn)}  # the toe sphere
@@ -183,6 +188,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
             status = "diverged"
             message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
             break
+        if rec_x and i % stride == 0:
+            RX[i // stride] = X[rx_idx]
         setF(tau)
         if timing:
             ts = pc()
@@ -198,6 +205,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
         # the failing row was checked before recording: keep rows strictly before it
         nrows = min(nrows, (i - 1) // stride + 1) if i > 0 else 0
     trace = _trace(bw, binding, R[:nrows])
+    for c, k in enumerate(rx_keys):
+        trace[k] = RX[:nrows, c].copy()
     meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall}
     if timing:
@@ -346,10 +355,12 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
 
 
 def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
-                duration: float | None = None) -> tuple[SimResult, object]:
+                duration: float | None = None, neurons=None) -> tuple[SimResult, object]:
     """The product path: compile ``model`` (a CheckedModel), bind it to the scenario's body and
     run the generated kernel's ``coupled_step`` in the loop. Returns (result, compiled); the
-    result's trace also holds every neuron output at the sampled steps under its path."""
+    result's trace also holds the neuron outputs at the sampled steps under their paths:
+    every neuron (``neurons=None``), none (``()``), or those whose path starts with one of the
+    given prefixes."""
     from ..run import compile_model
 
     sc = load_scenario(scenario, sets) if isinstance(scenario, str) else scenario.with_overrides(sets)
@@ -364,5 +375,7 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
                b.B, b.BI, b.BS, sig)
     body_init_fibres(b.B, b.BI, b.BS)
     c.kernel.init_outputs(X, P, I, D, sig)
-    res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=duration)
+    paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
+    rec = {p: lay.output_index(p) for p in paths}
+    res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=duration, record_x=rec)
     return res, c
