@@ -30,6 +30,7 @@ from . import muscles as MK
 from .bind import Binding, bind
 from .muscles import body_actuate, body_init_fibres, body_sense
 from .scenario import Scenario, load_scenario
+from .kinematics import stick_points
 from .world import BodyWorld, build_world
 
 
@@ -300,6 +301,7 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
         tr[f"{ms.name}.force"] = mus[:, m, 1]
         tr[f"{ms.name}.length"] = mus[:, m, 2]
         tr[f"{ms.name}.velocity"] = mus[:, m, 3]
+    tr.update(stick_points(tr, bw.legs))  # <leg>.<joint>.x/.z and <leg>.toe.x/.z (m)
     return tr
 
 
