@@ -38,9 +38,9 @@ from rich.table import Table
 
 from . import __version__
 
-# The target of `npgc sim` without TARGET (and so of `make sim`). The one place
-# to change it: "fictive" until the body walks, then "hindlegs" (issue 4).
-DEFAULT_TARGET = "fictive"
+# The target of `npgc sim` without TARGET (and so of `make sim`): the paper's
+# hind-leg experiment (issue 4). The one place to change it.
+DEFAULT_TARGET = "hindlegs"
 
 # Scenarios that need no body: name -> (circuit file, description). The
 # circuit is looked up in circuits/, then in examples/ (both ship in the wheel).

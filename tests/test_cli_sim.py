@@ -141,15 +141,14 @@ def test_sim_list_params(capsys, ring):
     assert rows["speed"]["unit"] == "1/s"
 
 
-def test_default_sim_is_fictive_rhythm_with_figures(capsys, tmp_path, monkeypatch):
+def test_default_sim_is_the_hindlegs_walk_with_figures(capsys, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     code, stdout, err = run(capsys, "sim", "--duration", "3", "--out", "out", "--plot", "--settle", "1", "--json")
     assert code == 0, err
     rec = json.loads(stdout)
-    assert rec["target"] == DEFAULT_TARGET
-    if DEFAULT_TARGET == "fictive":
-        r = rec["npg"]["npg"]
-        assert r["cycles"] >= 3 and 0.1 < r["period"] < 2.0
+    assert DEFAULT_TARGET == "hindlegs" and rec["target"] == "hindlegs"
+    assert rec["fell"] is False and rec["speed_mean"] > 0.3
+    assert set(rec["legs"]) == {"LH", "RH"}
     files = sorted(p.name for p in (tmp_path / "out").iterdir())
     stem = Path(rec["trace"]).stem
     for suffix in (".npz", ".summary.json", ".png", ".svg"):
