@@ -604,7 +604,8 @@ def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
     return scen, circ
 
 
-def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str]):
+def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],
+              progress=None):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
     from .trace import Trace
 
@@ -621,7 +622,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         if dt is not None:
             scen_sets.append(f"dt={dt!r} s")
         res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=Overrides.parse(t.model, circ_sets),
-                             duration=duration)
+                             duration=duration, progress=progress)
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
         meta = dict(res.meta)
@@ -709,8 +710,9 @@ def sim(
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
-    with _activity(f"simulating {tgt.name}", enabled=not as_json):
-        trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs)
+    with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
+            _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
+        trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
 
@@ -770,6 +772,38 @@ def _list_params(tgt: Target, as_json: bool) -> None:
         v = r["value"]
         t.add_row(r["name"], f"{v:g}" if isinstance(v, (int, float)) else str(v), r["unit"], r["origin"], r["doc"])
     out.print(t)
+
+
+class _progress:
+    """A progress bar of simulated time on stderr (terminals only) for body runs, whose loop
+    reports its progress; the context value is the callback ``(t, T)`` or None."""
+
+    def __init__(self, what: str, enabled: bool = True):
+        self.what = what
+        self.enabled = enabled and err.is_terminal
+        self.prog = None
+        self.task = None
+
+    def __enter__(self):
+        if not self.enabled:
+            return None
+        from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn, TimeRemainingColumn
+
+        self.prog = Progress(TextColumn("{task.description}"), BarColumn(),
+                             TextColumn("{task.completed:.1f}/{task.total:.1f} s simulated"),
+                             TimeElapsedColumn(), TimeRemainingColumn(), console=err, transient=True)
+        self.prog.__enter__()
+        self.task = self.prog.add_task(self.what, total=1.0)
+
+        def update(t: float, total: float) -> None:
+            self.prog.update(self.task, completed=t, total=total)
+
+        return update
+
+    def __exit__(self, *a):
+        if self.prog is not None:
+            return self.prog.__exit__(*a)
+        return False
 
 
 def _activity(what: str, enabled: bool = True):

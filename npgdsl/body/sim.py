@@ -122,14 +122,15 @@ def _foot_grf(result, shape_to_foot, out):
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=None, I=None, D=None,
              sig=None, duration: float | None = None, grf_every_step: bool | None = None,
-             timing: bool = False, record_x: dict | None = None) -> SimResult:
+             timing: bool = False, record_x: dict | None = None, progress=None) -> SimResult:
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
     ``step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)`` is the generated
     kernel's ``coupled_step`` (or :func:`open_loop_step`). A diverging run stops at the
     first bad step with ``status == "diverged"`` and a message; the trace keeps every sample
     up to that point. ``record_x`` (trace key -> index into ``X``) adds those entries of ``X``
-    (the controller's neuron outputs) to the trace at the sampled steps."""
+    (the controller's neuron outputs) to the trace at the sampled steps. ``progress(t, T)``,
+    if given, is called about every 0.05 s of simulated time (and once at the end)."""
     sc = bw.scenario
     Pm = sc.params
     dt = bw.dt
@@ -175,7 +176,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     t_step = 0.0
     pc = time.perf_counter
     t0 = time.perf_counter()
+    every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
     for i in range(n):
+        if i % every == 0 and progress is not None:
+            progress(i * dt, n * dt)
         q = getP()
         dq = getV()
         r = lastres()
@@ -200,6 +204,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
             wstep()
     wall = time.perf_counter() - t0
     steps = i + 1 if status == "ok" else i
+    if progress is not None:
+        progress(steps * dt, n * dt)
     nrows = min(R.shape[0], (steps - 1) // stride + 1 if steps > 0 else 0)
     if status != "ok":
         nrows = min(R.shape[0], i // stride + (1 if i % stride == 0 else 0))
@@ -357,7 +363,7 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
 
 
 def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
-                duration: float | None = None, neurons=None) -> tuple[SimResult, object]:
+                duration: float | None = None, neurons=None, progress=None) -> tuple[SimResult, object]:
     """The product path: compile ``model`` (a CheckedModel), bind it to the scenario's body and
     run the generated kernel's ``coupled_step`` in the loop. Returns (result, compiled); the
     result's trace also holds the neuron outputs at the sampled steps under their paths:
@@ -379,5 +385,6 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     c.kernel.init_outputs(X, P, I, D, sig)
     paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
     rec = {p: lay.output_index(p) for p in paths}
-    res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=duration, record_x=rec)
+    res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=duration, record_x=rec,
+                   progress=progress)
     return res, c
