@@ -24,7 +24,6 @@ from __future__ import annotations
 import json
 import os
 import sys
-import tempfile
 import time as _time
 import traceback
 from dataclasses import dataclass, field
@@ -37,6 +36,7 @@ from rich.console import Console
 from rich.table import Table
 
 from . import __version__
+from .atomic import atomic_write_bytes, atomic_write_text
 
 # The target of `npgc sim` without TARGET (and so of `make sim`): the paper's
 # hind-leg experiment (issue 4). The one place to change it.
@@ -94,33 +94,6 @@ def _require_file(path: str, what: str = "file") -> Path:
 
         raise missing_file(path, what)
     return p
-
-
-def _umask() -> int:
-    m = os.umask(0)
-    os.umask(m)
-    return m
-
-
-def atomic_write_bytes(path: Path, data: bytes) -> Path:
-    """Write ``data`` to ``path`` through a temporary file and a rename."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-        os.chmod(tmp, 0o666 & ~_umask())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
-
-
-def atomic_write_text(path: Path, text: str) -> Path:
-    return atomic_write_bytes(path, text.encode("utf-8"))
 
 
 def _json_default(o: Any):

@@ -347,7 +347,7 @@ class _KindResolver:
             seen[nm] = sp
         sigset = set(self.signals)
         params: list[M.ParamDecl] = []
-        all_params = {"const", "param"}
+
         for p in d.params:
             if isinstance(p.type, S.DSignal):
                 if p.default is not None:

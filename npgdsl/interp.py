@@ -12,7 +12,7 @@ sqrt of a negative number are nan, where Python would raise.
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping, Sequence
+from collections.abc import Callable, Mapping
 
 import numpy as np
 

@@ -27,13 +27,14 @@ from __future__ import annotations
 
 import os
 import re
-import tempfile
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
+
+from .atomic import atomic_path
 
 LEG_TYPES = {"hind": ("LH", "RH"), "fore": ("LF", "RF")}
 LEG_TITLES = {"hind": "Hind legs", "fore": "Forelegs"}
@@ -44,9 +45,6 @@ CHAIN_ORDER = ("girdle", "pelvis", "scapula", "hip", "shoulder", "knee", "elbow"
                "mtp", "mcp", "foot", "hand", "toe", "paw", "tip")
 NPG_NEURONS = ("H", "Q", "T1", "T2", "IP", "PF", "NF")
 MAX_OTHER = 14
-_UMASK = os.umask(0)
-os.umask(_UMASK)
-_FILE_MODE = 0o666 & ~_UMASK
 
 
 @dataclass
@@ -65,17 +63,8 @@ def _mpl():
 
 
 def _atomic_savefig(fig, path: Path, **kw) -> Path:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=path.suffix, dir=path.parent)
-    os.close(fd)
-    try:
+    with atomic_path(path, suffix=path.suffix) as tmp:
         fig.savefig(tmp, format=path.suffix.lstrip("."), **kw)
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
     return path
 
 
@@ -402,17 +391,11 @@ def _stick_gif(trace, time, t0, t1, path: Path, notes) -> Path | None:
         return list(lines.values()) + [label]
 
     anim = FuncAnimation(fig, draw, frames=frames, blit=False)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".gif", dir=path.parent)
-    os.close(fd)
     try:
         dt = float(np.median(np.diff(time[frames]))) if frames.size > 1 else 0.04
-        anim.save(tmp, writer=PillowWriter(fps=max(1, min(50, round(1.0 / max(dt, 1e-3))))))
-        os.chmod(tmp, _FILE_MODE)
-        os.replace(tmp, path)
+        with atomic_path(path, suffix=".gif") as tmp:
+            anim.save(tmp, writer=PillowWriter(fps=max(1, min(50, round(1.0 / max(dt, 1e-3))))))
     finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
         plt.close(fig)
     return path
 

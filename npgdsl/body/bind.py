@@ -12,7 +12,6 @@ name or alias (``foot``/``paw`` for the hind foot, ``hand``/``paw``/``foot`` for
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 from typing import Callable, Optional
 

@@ -17,8 +17,6 @@ has the same signature and runs the muscles with ``X`` as the excitations.
 from __future__ import annotations
 
 import math
-import os
-import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -312,28 +310,10 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
 
 
 def write_trace(path: str | Path, result: SimResult) -> Path:
-    """Write the trace as NPZ, whole or not at all (temporary file in the same folder, then
-    ``os.replace``). Uses ``npgdsl.trace`` when it provides ``write_npz``."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        from ..trace import write_npz  # the kernel engineer's trace writer, if present
+    """Write the trace (and the run's metadata) as NPZ, whole or not at all."""
+    from ..trace import write_npz
 
-        write_npz(path, result.trace, result.meta)
-        return path
-    except ImportError:
-        pass
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as f:
-            meta = {f"meta.{k}": np.asarray(str(v)) for k, v in result.meta.items()}
-            np.savez(f, **result.trace, **meta)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
-    return path
+    return write_npz(Path(path), result.trace, result.meta)
 
 
 def steady_support_force(trace: dict, t0: float = 2.0) -> float:

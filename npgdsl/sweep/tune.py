@@ -18,10 +18,7 @@ candidate in the plan's order, ``tell``, then save, atomically:
 from __future__ import annotations
 
 import io
-import math
-import os
 import pickle
-import tempfile
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -34,6 +31,7 @@ from .engine import make_engine
 from .spec import TunePlan, load_tune, run_id, write_set_file
 from .store import RunStore
 from .sweep import progress_bar, warm_up
+from ..atomic import atomic_write_bytes
 
 __all__ = ["run_tune", "TuneResult", "plot_history"]
 
@@ -56,17 +54,7 @@ class TuneResult:
 
 
 def _atomic(path: Path, data: bytes) -> None:
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "wb") as f:
-            f.write(data)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    atomic_write_bytes(path, data, fsync=True)
 
 
 def _new_es(plan: TunePlan):
