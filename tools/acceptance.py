@@ -108,11 +108,14 @@ def report(exp: str, rs: dict) -> tuple[str, bool]:
         f"SD {fmt(nom.get('girdle_z_sd'), '.4f')}", "no fall", nom.get("fell") is False)
     row("inner joints' clearance above their capsule radius (m)", fmt(nom.get("joint_clearance"), ".4f"),
         "> 0 (only the feet touch the ground)", (nom.get("joint_clearance") or 0) > 0)
-    row("cycle period (s)", fmt(nom.get("period")), "0.90-1.10 (cat)", nom.get("period") is not None)
+    per = nom.get("period")
+    L.append(f"| cycle period (s) | {fmt(per)} | 0.90-1.10 (cat) | "
+             f"{'in band' if per and 0.9 <= per <= 1.1 else 'differs: docs/walking.md'} |")
     row("period CV (worst leg)", fmt(nom.get("cv"), ".4f"), "< 0.05", (nom.get("cv") or 1) < 0.05)
     row("left-right phase", fmt(nom.get("phase")), "0.5 +- 0.1", nom.get("phase") is not None and abs(nom["phase"] - 0.5) <= 0.1)
     L.append(f"| duty factor (foot contact) | {fmt(nom.get('duty'))} | 0.62-0.70 | |")
     L.append(f"| stance / swing (s) | {fmt(nom.get('stance'))} / {fmt(nom.get('swing'))} | 0.60-0.75 / 0.28-0.36 | |")
+    L.append(f"| toe drag: flexor phase with the foot in contact | {fmt(nom.get('drag'))} | 0 | |")
     L.append(f"| NPG extensor / flexor phase (s) | {fmt(nom.get('npg_extensor'))} / {fmt(nom.get('npg_flexor'))} | | |")
     L.append(f"| stride v*T (m) | {fmt((sp or 0) * (nom.get('period') or 0))} | 0.55-0.65 | |")
     L.append(f"| trunk pitch (deg) | {fmt(nom.get('pitch'))} | | |")

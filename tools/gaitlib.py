@@ -69,9 +69,11 @@ BATTERY: dict[str, dict[str, tuple[str, float]]] = {
     "v0=0.8": {"start_speed": ("set", 0.8)},
     "damping*0.75": {"support_damping": ("mul", 0.75)},
     "damping*1.33": {"support_damping": ("mul", 1.33)},
+    "pitch-1.5deg": {"start_pitch": ("add", math.radians(-1.5))},
+    "stance hip-4deg": {"LH.hip": ("add", math.radians(-4))},
 }
 FORE_BATTERY: dict[str, dict[str, tuple[str, float]]] = {
-    k: v for k, v in BATTERY.items() if not k.startswith("damping")}
+    k: v for k, v in BATTERY.items() if not k.startswith(("damping", "pitch", "stance"))}
 FORE_BATTERY.update({"support+1cm": support_shift("forelegs", 0.01), "support-1cm": support_shift("forelegs", -0.01),
                      "push*0.5": {"push": ("mul", 0.5)}, "push*1.5": {"push": ("mul", 1.5)}})
 
@@ -258,6 +260,21 @@ def judge(res, sc, experiment: str, settle: float = 2.0) -> dict:
     out["limit_worst"] = max(lim)[1] if max(lim)[0] > 0 else None
     p = np.asarray(tr["trunk.pitch"])[w]
     out["pitch"] = (float(np.degrees(p.min())), float(np.degrees(p.max())))
+    # toe drag: the fraction of the NPG flexor (swing) phase with the foot still in contact
+    drag = []
+    for leg in legs:
+        ek, fk = f"{leg}.npg.extensor.H", f"{leg}.npg.flexor.H"
+        if ek in tr and fk in tr:
+            flex = (np.asarray(tr[fk]) > np.asarray(tr[ek]))[w]
+            c = np.asarray(tr[f"{leg}.contact"])[w] > 0.5
+            if flex.any():
+                drag.append(float(np.mean(c[flex])))
+    out["drag"] = max(drag) if drag else None
+    j1, j2 = JOINTS[experiment][1], JOINTS[experiment][2]
+    if experiment == "hindlegs":
+        out["ankle_min_anat"] = min(180 + jr[f"{leg}.ankle"][0] for leg in legs)
+        th = [np.degrees(-(p + np.asarray(tr[f"{leg}.hip.angle"])[w])) for leg in legs]
+        out["thigh_range"] = (float(min(x.min() for x in th)), float(max(x.max() for x in th)))
     out["support_force"] = float(np.mean(np.asarray(tr["support.force"])[w])) if "support.force" in tr else None
     # verdict
     if fell:
@@ -304,7 +321,9 @@ def joint_timing(trace, experiment: str, settle: float = 2.0, yield_window: floa
     """The phase pattern of biomech.md 5d, per leg, averaged over the analysed cycles.
 
     Hind legs (DART signs: hip + = extension, knee + = flexion, ankle + = extension):
-      hip_ext_stance   fraction of stance samples in which the hip extends (speed > 0)
+      hip_ext_stance   fraction of stance samples (debounced contact) in which the hip extends
+      hip_ext_loaded   the same over the stance samples with a vertical GRF above 1 N (a toe that
+                       drags in early swing counts as contact, not as load)
       hip_flex_swing   fraction of swing samples in which the hip flexes
       knee_yield       deg of knee flexion in the first 150 ms after touchdown
       ankle_yield      deg of ankle dorsiflexion in the first 150 ms after touchdown
@@ -326,6 +345,7 @@ def joint_timing(trace, experiment: str, settle: float = 2.0, yield_window: floa
         a1 = np.degrees(np.asarray(trace[f"{leg}.{j1}.angle"]))
         a2 = np.degrees(np.asarray(trace[f"{leg}.{j2}.angle"]))
         d0 = np.gradient(a0, t)
+        grf = np.asarray(trace[f"{leg}.grf"]) if f"{leg}.grf" in trace else None
         rec: dict[str, list] = {}
 
         def add(k, v):
@@ -341,6 +361,8 @@ def joint_timing(trace, experiment: str, settle: float = 2.0, yield_window: floa
                 continue
             if experiment == "hindlegs":
                 add("hip_ext_stance", np.mean(d0[st] > 0))
+                if grf is not None and (st & (grf > 1.0)).any():
+                    add("hip_ext_loaded", np.mean(d0[st & (grf > 1.0)] > 0))
                 add("hip_flex_swing", np.mean(d0[sw] < 0))
                 add("knee_yield", a1[ey].max() - a1[i_td])
                 add("ankle_yield", a2[i_td] - a2[ey].min())
@@ -349,6 +371,8 @@ def joint_timing(trace, experiment: str, settle: float = 2.0, yield_window: floa
                 add("hip_lo", a0[i_lo])
             else:
                 add("shoulder_ret_stance", np.mean(d0[st] > 0))
+                if grf is not None and (st & (grf > 1.0)).any():
+                    add("shoulder_ret_loaded", np.mean(d0[st & (grf > 1.0)] > 0))
                 add("shoulder_pro_swing", np.mean(d0[sw] < 0))
                 add("elbow_yield", a1[i_td] - a1[ey].min())
                 add("wrist_stance", a2[st].mean())
@@ -379,13 +403,13 @@ def timing_ok(tm: dict, experiment: str) -> dict:
     res = {}
     for leg, d in tm.items():
         if experiment == "hindlegs":
-            res[leg] = {"hip extends in stance": d.get("hip_ext_stance", 0) >= 0.8,
+            res[leg] = {"hip extends in stance (foot loaded, GRF > 1 N)": d.get("hip_ext_loaded", 0) >= 0.9,
                         "hip flexes in swing": d.get("hip_flex_swing", 0) >= 0.6,
                         "knee yields after touchdown": d.get("knee_yield", 0) >= 2.0,
                         "ankle yields at touchdown": d.get("ankle_yield", 0) >= 2.0,
                         "ankle extends in late stance": d.get("ankle_push", 0) >= 5.0}
         else:
-            res[leg] = {"shoulder retracts in stance": d.get("shoulder_ret_stance", 0) >= 0.8,
+            res[leg] = {"shoulder retracts in stance (paw loaded, GRF > 1 N)": d.get("shoulder_ret_loaded", 0) >= 0.9,
                         "shoulder protracts in swing": d.get("shoulder_pro_swing", 0) >= 0.6,
                         "elbow yields after touchdown": d.get("elbow_yield", 0) >= 2.0,
                         "wrist hyperextended in stance": d.get("wrist_stance", 0) < 0.0}

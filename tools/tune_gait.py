@@ -31,7 +31,8 @@ walk there scores ``10 - partial`` and stops. One that walks runs the rest of th
 where a run *walks* per ``gaitlib.judge`` (no fall, >= 4 cycles per leg, speed 0.5-0.7 m/s, period
 CV < 5 %, left-right phase 0.5 +- 0.1, joints clear of the ground), the nominal error is
 ``|speed - 0.6|/0.03 + |phase - 0.5|/0.1 + max(0, 0.9 - period)/0.1 + max(0, 0.28 - swing)/0.04``
-(the cat bands of biomech.md 5c; each term is 1 at the edge of its band) and the dt/2 mismatch is
+(the cat bands of biomech.md 5c; each term is 1 at the edge of its band; with ``cat_terms: true``
+also half of ``cat_error``: toe drag in swing, ankle dorsiflexion, PEP) and the dt/2 mismatch is
 the largest relative change of speed, period and duty between dt and dt/2 above 5 %.
 
 Two worker processes (``--workers``), each compiling the kernel once and building its DART worlds
@@ -188,15 +189,33 @@ def partial(j: dict) -> float:
     alive = 0.0 if j.get("fell", True) else 1.0
     p = 0.4 * c * alive + 0.3 * sp * alive + 0.3 * c
     p -= 0.05 * len(j.get("fails", []))
+    p -= 0.3 * min(1.0, (j.get("at_hard_limit") or 0.0) / 0.05)
     m = j.get("joint_clearance")
     if m is not None and m <= 0:
         p -= 0.2 * min(1.0, -m / 0.005)
     return p
 
 
+CAT_TERMS = False  # set from the space file's `cat_terms` (hind legs): see cat_error
+
+
+def cat_error(j: dict) -> float:
+    """How far the nominal gait is from the cat (biomech.md 5d), each term 1 at 10 % / 10 deg past
+    its edge: toe drag in swing above 10 % of the flexor phase; ankle dorsiflexion below 100 deg
+    anatomical; thigh more than 10 deg behind vertical at the PEP (the cat's stays 9 deg forward)."""
+    e = max(0.0, (j.get("drag") or 0.0) - 0.1) / 0.1
+    if j.get("ankle_min_anat") is not None:
+        e += max(0.0, 100.0 - j["ankle_min_anat"]) / 10.0
+    if j.get("thigh_range") is not None:
+        e += max(0.0, -j["thigh_range"][0] - 10.0) / 10.0
+    return e
+
+
 def nominal_error(j: dict) -> float:
     e = abs(j["speed"] - 0.6) / 0.03 + abs(j["phase"] - 0.5) / 0.1
     e += max(0.0, 0.9 - j["period"]) / 0.1 + max(0.0, 0.28 - (j.get("swing") or 0.0)) / 0.04
+    if CAT_TERMS:
+        e += 0.5 * cat_error(j)
     return e
 
 
@@ -252,8 +271,10 @@ def _brief(j: dict) -> str:
 
 
 def search(args):
+    global CAT_TERMS
     spec = yaml.safe_load(Path(args.space).read_text())
     exp = spec["experiment"]
+    CAT_TERMS = bool(spec.get("cat_terms", False))
     out = Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
     R0 = gaitlib.Runner(exp, spec.get("scenario_path"))

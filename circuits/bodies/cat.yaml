@@ -66,23 +66,23 @@ leg_types:
     # Arms are signed r = -dL/dtheta (+ = shortens as theta grows): + at the hip extends,
     # + at the knee flexes, + at the ankle extends. Fibre types: slow for Sol, fast for the rest [BM §2d].
     muscles:
-      IP:  {fmax: 40.542 N,  l0: 3.8728 cm, x_ref: 0.8562, fibre: fast, arms: {hip: -1.5627 cm}}   # [WR]; hip flexor [BM §1a]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
-      AB:  {fmax: 348.36 N, l0: 4.951 cm, x_ref: 0.8265, fibre: fast, arms: {hip: 2.1984 cm}}   # [WR]; hip extensor; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+      IP:  {fmax: 46.509 N,  l0: 3.9147 cm, x_ref: 0.854, fibre: fast, arms: {hip: -1.55 cm}}   # [WR]; hip flexor [BM §1a]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+      AB:  {fmax: 379.14 N, l0: 4.6294 cm, x_ref: 0.8199, fibre: fast, arms: {hip: 2.2953 cm}}   # [WR]; hip extensor; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
       PB:                                                                                                # [WR]; hip extensor + knee flexor
-        fmax: 25.293 N  # tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+        fmax: 24.998 N  # tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
         natural_length: {fraction: 85 percent}
         # [P] "PB's natural length 85 % instead of 75 %" (of Ekeberg & Pearson 2005). Our reading [est]:
         # the natural (optimal) length L0 is 85 % of the longest fibre length PB reaches over the
         # soft-limit ranges of the hip and knee; the loader computes L0 from it (6.45 cm here, where
         # [WR] had a free L0 of 5.39 cm). The fibre length at the reference posture is [WR]'s
         # 0.964 x 5.39 cm = 5.20 cm, so x_ref = 0.81.
-        length_ref: 5.624 cm  # tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+        length_ref: 5.7221 cm  # tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
         fibre: fast
-        arms: {hip: 1.3228 cm, knee: 1.1691 cm}   # tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
-      VL:  {fmax: 278.56 N, l0: 1.4731 cm, x_ref: 0.9071, fibre: fast, arms: {knee: -1.4311 cm}}   # [WR]; knee extensor; short L0 on purpose ([WF] "what mattered" 3); tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
-      Gas: {fmax: 235.71 N, l0: 6.1847 cm, x_ref: 1.077, fibre: fast, arms: {knee: 0.57497 cm, ankle: 2.1466 cm}}   # [WR]; knee flexor + ankle extensor; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
-      Sol: {fmax: 29.599 N,  l0: 4.1614 cm, x_ref: 0.9175, fibre: slow, arms: {ankle: 1.4187 cm}}   # [WR]; ankle extensor; slow twitch [BM §2d]; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
-      TA:  {fmax: 84.756 N, l0: 3.3786 cm, x_ref: 0.8965, fibre: fast, arms: {ankle: -1.2966 cm}}   # [WR]; ankle flexor; tuned: tune_gait.py hind1 (2026-12-14), battery 10/10
+        arms: {hip: 1.3324 cm, knee: 1.2113 cm}   # tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+      VL:  {fmax: 301.37 N, l0: 1.4364 cm, x_ref: 0.9045, fibre: fast, arms: {knee: -1.5242 cm}}   # [WR]; knee extensor; short L0 on purpose ([WF] "what mattered" 3); tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+      Gas: {fmax: 253.83 N, l0: 6.3528 cm, x_ref: 1.1, fibre: fast, arms: {knee: 0.58687 cm, ankle: 2.1492 cm}}   # [WR]; knee flexor + ankle extensor; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+      Sol: {fmax: 26.967 N,  l0: 4.5524 cm, x_ref: 0.9091, fibre: slow, arms: {ankle: 1.3341 cm}}   # [WR]; ankle extensor; slow twitch [BM §2d]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+      TA:  {fmax: 92.708 N, l0: 3.6229 cm, x_ref: 0.9086, fibre: fast, arms: {ankle: -1.3299 cm}}   # [WR]; ankle flexor; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
       # A series-elastic tendon is available per muscle ([WR] (a) used Sol 0.63 L0, the cat ratio 27/43 mm [BM §2c]):
       #   Sol: {..., tendon: {ratio: 0.63}}
 
@@ -105,9 +105,11 @@ leg_types:
         parent: humerus
         child: radius
         positive: extension            # [FF] + = extension, 0 = straight (anatomical = 180 + q)
-        range: [-140 deg, -13.8 deg]   # [FF] (anatomical 40-166 deg)
+        range: [-140 deg, -5 deg]      # [FF] -140 deg; extension stop moved from [FF]'s -13.8 deg (anatomical 166) to -5 deg: a backstop only
         damping: 0.002 N*m*s/rad       # [FF]
-        soft: {lower: -130 deg, upper: -13.8 deg, stiffness: 0.15 N*m, width: 0.1 rad, max_torque: 3 N*m} # [est] none at the extension stop: [FF]'s stance uses it
+        soft: {lower: -130 deg, upper: -12 deg, stiffness: 0.15 N*m, width: 0.1 rad, max_torque: 3 N*m}   # tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+        # soft upper: [FF]'s late stance rested on the -13.8 deg hard stop; issue 4 wants the hard limits off in
+        # steady walking, so an exponential soft limit from -20 deg (anatomical 160; the cat reaches about 145 [BM 5d]) holds it
       wrist:
         parent: radius
         child: hand
@@ -116,8 +118,8 @@ leg_types:
         # soft: the palmar ligaments. [FF]'s hyperextension *stop* bore the stance load; issue 4 wants the
         # hard limits off in steady walking, so a stiff exponential soft limit (w 0.05 rad: 0.26 N*m at 3 deg
         # past the onset) carries it instead, onset chosen so the stance wrist sits near [FF]'s -41 deg
-        soft: {lower: -36 deg, upper: 90 deg, stiffness: 0.15 N*m, width: 0.05 rad, max_torque: 3 N*m}
-        stiffness: 0.0168 N*m/rad      # [FF] passive wrist spring ...
+        soft: {lower: -32.912 deg, upper: 90 deg, stiffness: 0.15 N*m, width: 0.034136 rad, max_torque: 3 N*m}   # tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+        stiffness: 0.019089 N*m/rad      # [FF] passive wrist spring ... tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
         rest: -7.1 deg                 # [FF] ... towards -7.1 deg
         damping: 0.005 N*m*s/rad       # [FF]
     reference_posture: {shoulder: 35 deg, elbow: -40 deg, wrist: -25 deg}   # [FF] mid-stance
@@ -126,11 +128,11 @@ leg_types:
     # Five muscles, no wrist flexor [P]; values [FF] final2, all fast twitch [FF].
     # + at the shoulder retracts, + at the elbow extends, - at the wrist extends.
     muscles:
-      BC: {fmax: 29.0 N,  l0: 3.70 cm, x_ref: 0.768, fibre: fast, arms: {shoulder: -1.10 cm}}                  # [FF]; protractor
-      LD: {fmax: 65.4 N,  l0: 5.28 cm, x_ref: 0.559, fibre: fast, arms: {shoulder: 2.41 cm}}                   # [FF]; retractor
-      B:  {fmax: 75.6 N,  l0: 5.26 cm, x_ref: 1.119, fibre: fast, arms: {shoulder: -0.40 cm, elbow: -1.54 cm}} # [FF]; elbow flexor
-      T:  {fmax: 215.1 N, l0: 3.44 cm, x_ref: 0.795, fibre: fast, arms: {shoulder: 0.54 cm, elbow: 2.12 cm}}   # [FF]; elbow extensor (long head spans the shoulder)
-      WE: {fmax: 15.8 N,  l0: 2.16 cm, x_ref: 1.029, fibre: fast, arms: {wrist: -0.39 cm}}                     # [FF]; wrist extensor
+      BC: {fmax: 39.032 N,  l0: 3.4341 cm, x_ref: 0.8395, fibre: fast, arms: {shoulder: -1.0912 cm}}   # [FF]; protractor; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+      LD: {fmax: 51.503 N,  l0: 4.7091 cm, x_ref: 0.5733, fibre: fast, arms: {shoulder: 2.6601 cm}}   # [FF]; retractor; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+      B:  {fmax: 65.448 N,  l0: 5.4271 cm, x_ref: 1.123, fibre: fast, arms: {shoulder: -0.50426 cm, elbow: -1.2863 cm}}   # [FF]; elbow flexor; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+      T:  {fmax: 327.81 N, l0: 3.3071 cm, x_ref: 0.7337, fibre: fast, arms: {shoulder: 0.56067 cm, elbow: 2.2921 cm}}   # [FF]; elbow extensor (long head spans the shoulder); tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+      WE: {fmax: 17.682 N,  l0: 2.2736 cm, x_ref: 0.9883, fibre: fast, arms: {wrist: -0.37163 cm}}   # [FF]; wrist extensor; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
 
 legs:
   LH: {type: hind, side: left,  offset: 3.5 cm}   # [WF] +-3.5 cm; pelvis width 6-7 cm [BM §5b]

@@ -14,26 +14,27 @@ parameters:
   dt: 0.5 ms
   duration: 12 s
   record_dt: 1 ms
-  support_height: 0.2295 m  # [FF] rear pivot height
+  support_height: 0.2326 m      # [FF] rear pivot height; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
   support_damping: 0 N*s/m  # [FF] the slider is undamped
-  push: 0.93 N
-  # push: the paper's rule is "the steady reaction force of the hind-leg run". Until issue 4
-  # measures ours (npgdsl.body.sim.steady_support_force on a walking hindlegs trace, seconds
-  # 2-12), the default is the one walking-feasibility.md measured (mean 0.93 N); [FF] walked
-  # with 0.2-1.3 N and 0.93 N gave 0.609 m/s.
+  push: 0.973 N
+  # push: the paper's rule, "the steady reaction force of the hind-leg run": the mean support
+  # reaction force npgdsl.body.sim.steady_support_force(trace, t0=2) of our walking `hindlegs`
+  # run (12 s, seconds 2-12, the repository's files; tools/acceptance.py prints it as "support
+  # reaction force"), measured 0.9728 N on 2026-12-14 (commit 3d3b865).
   start_speed: 0.6 m/s      # [FF]
-  start_pitch: 0 deg
+  start_pitch: 2.054 deg        # tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
   trunk_mass: 2.0 kg        # [FF] the front half's share
   trunk_com: 4.05 cm        # [FF] COM 0.1805 m in front of the rear pivot (pivot at -14 cm)
   friction: 1.0
   fmax_scale: 1.0
   max_joint_speed: 200 rad/s
   activation_init: 0.0
-  LF.shoulder: 0 deg        # [FF] AEP
+  LF.shoulder: -3.688 deg       # [FF] AEP; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
   LF.elbow: -35 deg         # [FF] (initial guess, solved for contact)
-  LF.wrist: -25 deg         # [FF]
-  LF.foot_height: 0 cm
-  RF.shoulder: 60 deg       # [FF] PEP
-  RF.elbow: -70 deg         # [FF]
+  LF.wrist: -25.91 deg          # [FF]; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+  LF.foot_height: 1 mm         # [est] the stance paw starts 1 mm above the ground: exactly at 0 the first contact
+                                # flips with the last bit of the start state (a discontinuity for golden tests)
+  RF.shoulder: 56.27 deg        # [FF] PEP; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
+  RF.elbow: -81.73 deg          # [FF]; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
   RF.wrist: 10 deg          # [FF]
   RF.foot_height: 1 cm      # [est] as the hind swing leg ([WR] rec. 7: the lift-off leg must start unloaded)

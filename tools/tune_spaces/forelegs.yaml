@@ -3,9 +3,9 @@
 # The push is not tuned: it is the hindlegs run's steady reaction force (the paper's rule).
 experiment: forelegs
 duration: 10
-generations: 12
-popsize: 8
-sigma: 0.6
+generations: 18
+popsize: 10
+sigma: 0.8
 seed: 2
 start: {}
 battery: [nominal, dt/2, support+1cm, support-1cm, fmax*0.9, fmax*1.1, v0=0.3, v0=0.8, push*0.5, push*1.5]
@@ -34,6 +34,7 @@ params:
   - {key: "body:leg_types.fore.muscles.WE.arms.wrist", unit: cm, rel: 0.08}
   - {key: "body:leg_types.fore.joints.wrist.soft.lower", unit: deg, abs: 3, lo: -45, hi: -20}
   - {key: "body:leg_types.fore.joints.wrist.soft.width", unit: rad, rel: 0.2}
+  - {key: "body:leg_types.fore.joints.elbow.soft.upper", unit: deg, abs: 3, lo: -35, hi: -12}
   - {key: "body:leg_types.fore.joints.wrist.stiffness", unit: N*m/rad, rel: 0.2}
   - {key: "scn:support_height", unit: cm, abs: 0.5}
   - {key: "scn:LF.shoulder", unit: deg, abs: 4}

@@ -1,0 +1,97 @@
+"""Regenerates the golden traces of the two walking experiments (issue 4).
+
+    .venv/bin/python tests/golden/regenerate_walk.py                # both
+    .venv/bin/python tests/golden/regenerate_walk.py hindlegs_walk  # one
+
+Each case runs the repository's own circuit, body and scenario through the product path
+(``npgdsl.body.sim.run_circuit``) for a few seconds and stores the signals that
+tests/test_gait_golden.py compares, plus the gait metrics of the stored run (keys ``metric.*``).
+Run it only after a change that is meant to change the walking dynamics (a tuned body value, a
+controller change), and say why in the commit.
+"""
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
+
+# name -> (circuit, scenario, duration s, settle s for the metrics)
+CASES = {
+    "hindlegs_walk": ("circuits/hindlegs.circuit", "hindlegs", 4.0, 1.5),
+    "forelegs_walk": ("circuits/forelegs.circuit", "forelegs", 4.0, 1.5),
+}
+# How each case is compared (tests/test_gait_golden.py): the window of the trace comparison (s),
+# the scale of the trace tolerances, and the relative tolerance of the gait metrics. The values
+# come from a sensitivity measurement (docs/walking.md, "Golden tests"): a 1e-9 rad change of a
+# start angle, a stand-in for another CPU's round-off, must pass; a 1-3 % change of every Fmax must not.
+COMPARE = {
+    # the hind gait is a contracting limit cycle: a start perturbation decays, the whole run compares
+    "hindlegs_walk": {"window": (0.0, 4.0), "scale": 0.1, "metric_rtol": 0.02},
+    # the fore gait is not: a perturbation of 1e-9 grows to ~0.1 rad within a step of the second
+    # touchdown (~0.33 s), so the trace compares, tightly, only before it; the metrics over the
+    # whole run, with tolerances above their measured spread under such perturbations
+    "forelegs_walk": {"window": (0.0, 0.3), "scale": 1e-4, "metric_rtol": 0.10},
+}
+# the signals kept (prefix match on the trace keys)
+KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
+        ".npg.extensor.H", ".npg.flexor.H")
+METRICS = ("speed_mean", "cycle_period", "duty_factor", "phase_left_right")
+
+
+def run(name: str) -> dict[str, np.ndarray]:
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.sim import run_circuit
+    from npgdsl.frontend import check_files
+
+    circuit, scenario, duration, _ = CASES[name]
+    res = check_files([str(ROOT / circuit)], body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+    if not res.ok:
+        raise SystemExit(f"{circuit} does not check")
+    r, _ = run_circuit(res.models[0], scenario, duration=duration, neurons=("LH.npg", "RH.npg", "LF.npg", "RF.npg"))
+    if r.status != "ok":
+        raise SystemExit(f"{name}: {r.message}")
+    return keep(r.trace)
+
+
+STRIDE = 2  # keep every 2nd recorded sample (2 ms): half the file, still 100+ samples per step
+
+
+def keep(trace) -> dict[str, np.ndarray]:
+    """The stored signals of a run's trace, every STRIDE-th sample."""
+    out = {"time": np.asarray(trace["time"])[::STRIDE]}
+    for k, v in trace.items():
+        if any(k.endswith(s) or k == s for s in KEEP):
+            out[k] = np.asarray(v)[::STRIDE]
+    return out
+
+
+def metrics(name: str, trace) -> dict[str, float]:
+    """The gait metrics the golden test compares (means over both legs)."""
+    from npgdsl.analysis import analyze
+
+    s = analyze(trace, settle=CASES[name][3])
+    legs = [g for g in s.legs.values() if g.cycles > 0]
+    return {"speed_mean": s.speed_mean,
+            "cycle_period": float(np.mean([g.cycle_period for g in legs])),
+            "duty_factor": float(np.mean([g.duty_factor for g in legs])),
+            "phase_left_right": s.phase_left_right}
+
+
+def main(names: list[str]) -> None:
+    for name in names or list(CASES):
+        data = run(name)
+        m = metrics(name, data)
+        data.update({f"metric.{k}": np.asarray(v) for k, v in m.items()})
+        path = HERE / f"{name}.npz"
+        tmp = path.with_suffix(".tmp.npz")
+        np.savez_compressed(tmp, **data)
+        tmp.replace(path)
+        print(f"wrote {path.relative_to(ROOT)} ({len(data) - 1} arrays, {len(data['time'])} samples); metrics {m}")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1:])
