@@ -133,6 +133,7 @@ def report(exp: str, rs: dict) -> tuple[str, bool]:
         for leg, d in tm.items():
             L.append(f"| {leg} | " + " | ".join(fmt(v, ".2f") for v in d.values()) + " |")
         L.append("")
+        L += ["| joint timing (biomech.md 5d) | measured | target | |", "|---|---|---|---|"]
         for leg, checks in tok.items():
             for k, good in checks.items():
                 row(f"{leg}: {k}", "yes" if good else "no", "yes", good)
@@ -146,7 +147,7 @@ def report(exp: str, rs: dict) -> tuple[str, bool]:
         conv = all(nom.get(k) and half.get(k) is not None and abs(half[k] - nom[k]) / nom[k] <= 0.05
                    for k in ("speed", "period", "duty"))
         L.append("")
-        L += ["| | | | |", "|---|---|---|---|"]
+        L += ["| dt convergence | measured | target | |", "|---|---|---|---|"]
         row("converged (speed, period, duty within 5 % at dt/2)", "yes" if conv else "no", "yes", conv)
         L.append("")
     L += ["| condition | walks | speed | period | CV | phase | fails |", "|---|---|---|---|---|---|---|"]
@@ -166,8 +167,18 @@ def main(argv=None):
     ap.add_argument("experiments", nargs="*", default=["hindlegs", "forelegs"])
     ap.add_argument("--no-ranges", action="store_true")
     ap.add_argument("--workers", type=int, default=2)
-    ap.add_argument("--json")
+    ap.add_argument("--json", help="write every run's metrics to this file")
+    ap.add_argument("--from-json", help="print the tables of an earlier --json file, run nothing")
     a = ap.parse_args(argv)
+    if a.from_json:
+        results = json.loads(Path(a.from_json).read_text())
+        ok_all = True
+        for exp in a.experiments:
+            order = [n for n, _ in conditions(exp, not a.no_ranges)]
+            text, ok = report(exp, {n: results[exp][n] for n in order if n in results[exp]})
+            ok_all &= ok
+            print(text)
+        return 0 if ok_all else 1
     jobs = []
     for exp in a.experiments:
         for name, p in conditions(exp, not a.no_ranges):
@@ -186,7 +197,7 @@ def main(argv=None):
         all_ok &= ok
         print(text)
     if a.json:
-        Path(a.json).write_text(json.dumps(results, indent=1, default=str))
+        Path(a.json).write_text(json.dumps(results, default=str))
     return 0 if all_ok else 1
 
 

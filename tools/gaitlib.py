@@ -71,6 +71,8 @@ BATTERY: dict[str, dict[str, tuple[str, float]]] = {
     "damping*1.33": {"support_damping": ("mul", 1.33)},
     "pitch-1.5deg": {"start_pitch": ("add", math.radians(-1.5))},
     "stance hip-4deg": {"LH.hip": ("add", math.radians(-4))},
+    "stance hip+4deg": {"LH.hip": ("add", math.radians(4))},
+    "v0=0.6": {"start_speed": ("set", 0.6)},
 }
 FORE_BATTERY: dict[str, dict[str, tuple[str, float]]] = {
     k: v for k, v in BATTERY.items() if not k.startswith(("damping", "pitch", "stance"))}

@@ -62,27 +62,31 @@ leg_types:
     reference_posture: {hip: -30 deg, knee: 60 deg, ankle: -60 deg}   # [WF]/[WR] theta_ref, where x = x_ref
     feet:
       foot: {segment: foot, aliases: [paw]}
-    # Muscles [P]: seven per leg, Brown-Scott-Loeb, no tendon by default. Values [WR] (e) tuned set.
+    # Muscles [P]: seven per leg, Brown-Scott-Loeb, no tendon by default. Values started from [WR] (e)
+    # tuned set and were tuned again for our rig (issue 4): "tuned: tune_gait.py hind1-3" = three stages
+    # of tools/tune_gait.py (CMA-ES; logs in tools/tune_runs/hind1..3), the last scoring 13 of 14
+    # perturbed runs walking (docs/walking.md, "How it was tuned"; the changes: docs/deviations.md).
     # Arms are signed r = -dL/dtheta (+ = shortens as theta grows): + at the hip extends,
     # + at the knee flexes, + at the ankle extends. Fibre types: slow for Sol, fast for the rest [BM §2d].
     muscles:
-      IP:  {fmax: 46.509 N,  l0: 3.9147 cm, x_ref: 0.854, fibre: fast, arms: {hip: -1.55 cm}}   # [WR]; hip flexor [BM §1a]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-      AB:  {fmax: 379.14 N, l0: 4.6294 cm, x_ref: 0.8199, fibre: fast, arms: {hip: 2.2953 cm}}   # [WR]; hip extensor; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+      IP:  {fmax: 48.878 N,  l0: 3.9096 cm, x_ref: 0.8588, fibre: fast, arms: {hip: -1.5507 cm}}   # [WR]; hip flexor [BM §1a]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+      AB:  {fmax: 366.98 N, l0: 4.6775 cm, x_ref: 0.8255, fibre: fast, arms: {hip: 2.2763 cm}}   # [WR]; hip extensor; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
       PB:                                                                                                # [WR]; hip extensor + knee flexor
-        fmax: 24.998 N  # tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+        fmax: 24.03 N  # tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
         natural_length: {fraction: 85 percent}
         # [P] "PB's natural length 85 % instead of 75 %" (of Ekeberg & Pearson 2005). Our reading [est]:
         # the natural (optimal) length L0 is 85 % of the longest fibre length PB reaches over the
-        # soft-limit ranges of the hip and knee; the loader computes L0 from it (6.45 cm here, where
-        # [WR] had a free L0 of 5.39 cm). The fibre length at the reference posture is [WR]'s
-        # 0.964 x 5.39 cm = 5.20 cm, so x_ref = 0.81.
-        length_ref: 5.7221 cm  # tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+        # soft-limit ranges of the hip and knee; the loader computes L0 from it ([WR] had a free L0 of
+        # 5.39 cm). The fibre length at the reference posture started at [WR]'s 0.964 x 5.39 = 5.20 cm
+        # (L0 6.45 cm, x_ref 0.81) and was tuned to 5.68 cm, which with the tuned arms gives L0 6.74 cm,
+        # x_ref 0.84.
+        length_ref: 5.6769 cm  # tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
         fibre: fast
-        arms: {hip: 1.3324 cm, knee: 1.2113 cm}   # tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-      VL:  {fmax: 301.37 N, l0: 1.4364 cm, x_ref: 0.9045, fibre: fast, arms: {knee: -1.5242 cm}}   # [WR]; knee extensor; short L0 on purpose ([WF] "what mattered" 3); tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-      Gas: {fmax: 253.83 N, l0: 6.3528 cm, x_ref: 1.1, fibre: fast, arms: {knee: 0.58687 cm, ankle: 2.1492 cm}}   # [WR]; knee flexor + ankle extensor; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-      Sol: {fmax: 26.967 N,  l0: 4.5524 cm, x_ref: 0.9091, fibre: slow, arms: {ankle: 1.3341 cm}}   # [WR]; ankle extensor; slow twitch [BM §2d]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-      TA:  {fmax: 92.708 N, l0: 3.6229 cm, x_ref: 0.9086, fibre: fast, arms: {ankle: -1.3299 cm}}   # [WR]; ankle flexor; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+        arms: {hip: 1.2584 cm, knee: 1.1938 cm}   # tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+      VL:  {fmax: 289.93 N, l0: 1.5078 cm, x_ref: 0.9011, fibre: fast, arms: {knee: -1.4688 cm}}   # [WR]; knee extensor; short L0 on purpose ([WF] "what mattered" 3); tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+      Gas: {fmax: 261.91 N, l0: 6.3261 cm, x_ref: 1.1, fibre: fast, arms: {knee: 0.58953 cm, ankle: 2.16 cm}}   # [WR]; knee flexor + ankle extensor; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+      Sol: {fmax: 26.606 N,  l0: 4.6579 cm, x_ref: 0.9122, fibre: slow, arms: {ankle: 1.3183 cm}}   # [WR]; ankle extensor; slow twitch [BM §2d]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+      TA:  {fmax: 92.137 N, l0: 3.5417 cm, x_ref: 0.9103, fibre: fast, arms: {ankle: -1.3537 cm}}   # [WR]; ankle flexor; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
       # A series-elastic tendon is available per muscle ([WR] (a) used Sol 0.63 L0, the cat ratio 27/43 mm [BM §2c]):
       #   Sol: {..., tendon: {ratio: 0.63}}
 
@@ -125,7 +129,8 @@ leg_types:
     reference_posture: {shoulder: 35 deg, elbow: -40 deg, wrist: -25 deg}   # [FF] mid-stance
     feet:
       hand: {segment: hand, aliases: [paw, foot]}
-    # Five muscles, no wrist flexor [P]; values [FF] final2, all fast twitch [FF].
+    # Five muscles, no wrist flexor [P]; values started from [FF] final2, all fast twitch [FF], then
+    # "tuned: tune_gait.py fore1" (tools/tune_runs/fore1, 10 of 10 perturbed runs walking).
     # + at the shoulder retracts, + at the elbow extends, - at the wrist extends.
     muscles:
       BC: {fmax: 39.032 N,  l0: 3.4341 cm, x_ref: 0.8395, fibre: fast, arms: {shoulder: -1.0912 cm}}   # [FF]; protractor; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10

@@ -16,11 +16,12 @@ parameters:
   record_dt: 1 ms
   support_height: 0.2326 m      # [FF] rear pivot height; tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
   support_damping: 0 N*s/m  # [FF] the slider is undamped
-  push: 0.973 N
+  push: 1.081 N
   # push: the paper's rule, "the steady reaction force of the hind-leg run": the mean support
   # reaction force npgdsl.body.sim.steady_support_force(trace, t0=2) of our walking `hindlegs`
-  # run (12 s, seconds 2-12, the repository's files; tools/acceptance.py prints it as "support
-  # reaction force"), measured 0.9728 N on 2026-12-14 (commit 3d3b865).
+  # run (12 s, seconds 2-12, the repository's files at the hind tuning stage 3; tools/acceptance.py
+  # prints it as "support reaction force"), measured 1.0805 N on 2026-12-14. (The fore tuning ran
+  # with 0.973 N, the stage-1 hind value; the fore gait walks with 0.25-1.5 x the push.)
   start_speed: 0.6 m/s      # [FF]
   start_pitch: 2.054 deg        # tuned: tune_gait.py fore1 (2026-12-14), battery 10/10
   trunk_mass: 2.0 kg        # [FF] the front half's share

@@ -16,24 +16,23 @@ parameters:
   dt: 0.5 ms                # chosen by the dt test (docs/body.md, tests/test_body_sim.py)
   duration: 12 s            # issue 4: 2 s of settling + at least 10 s
   record_dt: 1 ms
-  support_height: 0.2362 m      # [WR] pivot height (hip then rides at about 0.211 m); tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-  support_damping: 1.751 N*s/m  # [WR]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+  support_height: 0.2372 m      # started from [WR]'s 0.234 m; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14 (docs/walking.md); the hip rides at 0.222 m
+  support_damping: 1.8 N*s/m    # started from [WR]'s 1.25; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14; speed follows it (walking.md ranges)
   push: 0 N
   start_speed: 0.5 m/s      # [WR] nominal start speed
-  start_pitch: -2.321 deg       # [WR] gives -4 deg, but with our rig the [WR] stance posture then misses the; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
-                            # ground by 3 mm at any knee angle; -6 deg lowers the hips 1 cm (- = hips lower)
+  start_pitch: -2.422 deg       # - = hips lower; [WR] -4 deg did not fit our rig's stance posture; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
   trunk_mass: 1.83 kg       # [WR]/[WF] the hind half's share of the trunk
   trunk_com: -2 cm          # [WR] COM 0.12 m in front of the hips (hips at -14 cm)
   friction: 1.0
   fmax_scale: 1.0
   max_joint_speed: 200 rad/s   # divergence bound [est]: walking joints stay below ~20 rad/s
   activation_init: 0.0
-  LH.hip: -32.67 deg            # [WR] stance leg at early stance; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+  LH.hip: -32.78 deg            # stance leg in early stance ([WR] -52 deg sat down here); tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
   LH.knee: 60 deg           # initial guess, solved
-  LH.ankle: -60.72 deg          # [WR]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+  LH.ankle: -60.97 deg          # [WR]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
   LH.hip.speed: -0.27 rad/s # [WR]
   LH.foot_height: 0 cm
-  RH.hip: -0.7661 deg           # [WR] swing leg at lift-off; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+  RH.hip: 1.602 deg             # swing leg just after lift-off ([WR] +20 deg); tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
   RH.knee: 60 deg           # initial guess, solved
-  RH.ankle: -46.52 deg          # [WR]; tuned: tune_gait.py hind1+hind2 (2026-12-14), battery 11/11
+  RH.ankle: -46.48 deg          # [WR]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
   RH.foot_height: 1 cm      # [WR] the lift-off leg must start unloaded
