@@ -20,7 +20,7 @@ parameters:
   support_damping: 1.8 N*s/m    # started from [WR]'s 1.25; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14; speed follows it (walking.md ranges)
   push: 0 N
   start_speed: 0.5 m/s      # [WR] nominal start speed
-  start_pitch: -2.422 deg       # - = hips lower; [WR] -4 deg did not fit our rig's stance posture; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+  start_pitch: -2.27 deg        # - = hips lower; [WR] -4 deg did not fit our rig's stance posture; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14; then npgc tune circuits/tuning/hindlegs_startup.yaml (2026-12-14)
   trunk_mass: 1.83 kg       # [WR]/[WF] the hind half's share of the trunk
   trunk_com: -2 cm          # [WR] COM 0.12 m in front of the hips (hips at -14 cm)
   friction: 1.0
@@ -29,10 +29,11 @@ parameters:
   activation_init: 0.0
   LH.hip: -32.78 deg            # stance leg in early stance ([WR] -52 deg sat down here); tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
   LH.knee: 60 deg           # initial guess, solved
-  LH.ankle: -60.97 deg          # [WR]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+  LH.ankle: -66.75 deg          # [WR]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14; then npgc tune circuits/tuning/hindlegs_startup.yaml (2026-12-14)
   LH.hip.speed: -0.27 rad/s # [WR]
-  LH.foot_height: 0 cm
-  RH.hip: 1.602 deg             # swing leg just after lift-off ([WR] +20 deg); tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+  LH.foot_height: 1 mm          # [est] the stance toe starts 1 mm above the ground: exactly at 0 the first contact
+                                # flips with the last bit of the start state (a discontinuity for golden tests)
+  RH.hip: -3.137 deg            # swing leg just after lift-off ([WR] +20 deg); tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14; then npgc tune circuits/tuning/hindlegs_startup.yaml (2026-12-14)
   RH.knee: 60 deg           # initial guess, solved
-  RH.ankle: -46.48 deg          # [WR]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14
+  RH.ankle: -42.06 deg          # [WR]; tuned: tune_gait.py hind1-3 (2026-12-14), battery 13/14; then npgc tune circuits/tuning/hindlegs_startup.yaml (2026-12-14)
   RH.foot_height: 1 cm      # [WR] the lift-off leg must start unloaded
