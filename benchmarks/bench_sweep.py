@@ -49,8 +49,9 @@ def _timed_sweep(path: Path, workers: int, out: Path):
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer and shorter runs (a smoke test)")
+    ap.add_argument("--runs", type=int, default=16, help="runs of the scaling sweep (default 16)")
     args = ap.parse_args()
-    n, dur = (2, "1 s") if args.quick else (4, "5 s")
+    n, dur = (2, "1 s") if args.quick else (args.runs, "5 s")
     import os
 
     results: dict = {"load_before": os.getloadavg()[0]}
