@@ -1,6 +1,7 @@
 """Sweep benchmarks (issue 5), printed as ratios from one run:
 
-1. scaling: the same body sweep (hindlegs, 4 runs of 5 s) on 1 and on 2 local workers (goal >= 1.8x);
+1. scaling: the same body sweep (hindlegs, 16 runs of 5 s over support heights of nominal +- 1 cm)
+   on 1 and on 2 local workers (goal >= 1.8x);
 2. per-run overhead against the simulation itself for those 5 s runs (goal <= 10 %): the sweep's wall
    time, minus the one-time start (pool, worker runtimes: measured with a one-run sweep of 10 ms),
    over the time spent in the physics loop;
@@ -19,7 +20,8 @@ from pathlib import Path
 
 
 def _body_sweep(dirpath: Path, n: int, duration: str) -> Path:
-    heights = ", ".join(f"{0.234 - 0.002 * i:.3f} m" for i in range(n))
+    # support heights within the walking range of docs/walking.md (nominal +- 1 cm)
+    heights = ", ".join(f"{0.234 - 0.01 + 0.02 * i / max(1, n - 1):.4f} m" for i in range(n))
     p = dirpath / f"body_{n}_{duration.replace(' ', '')}.yaml"
     p.write_text(f"""\
 sweep: bench
