@@ -39,12 +39,24 @@ def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
     body_actuate(X, B, BI, BS, tau, dt)
 
 
+# Distance (rad) from a hard limit within which DART enforces it; None: two steps at the
+# divergence bound plus 0.05 rad (see _post). A huge value keeps every limit armed.
+ARM_MARGIN: float | None = None
+
+
 # columns of the raw sample row
 @njit(cache=True)
-def _post(i, stride, t, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R):
+def _post(i, stride, t, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R,
+          lim_dof, lim_lo, lim_hi, margin, armed, want):
     """Check the state at time t (NaN, |dq| of a leg dof past ``bound``, NaN signal) and,
-    every ``stride`` steps, write one trace row. Returns -1, or the index of the first bad
-    value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal values, then [.., + nd) torques."""
+    every ``stride`` steps, write one trace row. Returns -1, -2 when a hard limit must be
+    armed or disarmed (``want`` differs from ``armed``), or the index of the first bad
+    value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal values, then [.., + nd) torques.
+
+    Hard limits are DART's position limits, a backstop behind the soft limits. DART's limit
+    constraint costs time on every step for every enforced joint, so a limit is enforced
+    only while its joint is within ``margin`` of it (``want``); a joint slower than the
+    divergence bound cannot cross the margin in one step, so the motion is the same."""
     nd = q.shape[0]
     for d in range(nd):
         if not math.isfinite(q[d]):
@@ -87,7 +99,14 @@ def _post(i, stride, t, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, 
                 R[j, c + 2] = BS[o + MK.MS_X]
                 R[j, c + 3] = BS[o + MK.MS_V]
                 c += 4
-    return -1
+    change = False
+    for k in range(lim_dof.shape[0]):
+        x = q[lim_dof[k]]
+        w = 1 if (x < lim_lo[k] + margin or x > lim_hi[k] - margin) else 0
+        want[k] = w
+        if w != armed[k]:
+            change = True
+    return -2 if change else -1
 
 
 @dataclass
@@ -163,6 +182,21 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     leg_dof0 = max(bw.root_dofs) + 1 if bw.root_dofs else 0
     if grf_every_step is None:
         grf_every_step = binding.uses_grf
+    # hard limits armed near their stops only (see _post)
+    lim_joints, lim_dof, lim_lo, lim_hi = [], [], [], []
+    for jn in range(skel.getNumJoints()):
+        J = skel.getJoint(jn)
+        if J.getNumDofs() == 1 and J.areLimitsEnforced():
+            lim_joints.append(J)
+            lim_dof.append(J.getIndexInSkeleton(0))
+            lim_lo.append(J.getPositionLowerLimit(0))
+            lim_hi.append(J.getPositionUpperLimit(0))
+    lim_dof = np.array(lim_dof, dtype=np.int64)
+    lim_lo = np.array(lim_lo, dtype=np.float64)
+    lim_hi = np.array(lim_hi, dtype=np.float64)
+    margin = ARM_MARGIN if ARM_MARGIN is not None else 2.0 * bound * dt + 0.05
+    armed = np.ones(len(lim_joints), dtype=np.int64)
+    want = np.ones(len(lim_joints), dtype=np.int64)
     # initial sense (tendon fibres to equilibrium, signals at time 0)
     q0 = skel.getPositions()
     body_sense(q0, skel.getVelocities(), contact, grf, B, BI, BS, sig)
@@ -174,32 +208,42 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     t_step = 0.0
     pc = time.perf_counter
     t0 = time.perf_counter()
-    every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
-    for i in range(n):
-        if i % every == 0 and progress is not None:
-            progress(i * dt, n * dt)
-        q = getP()
-        dq = getV()
-        r = lastres()
-        for k in range(nf):
-            contact[k] = r.inCollision(feet_bn[k])
-        if grf_every_step or i % stride == 0:
-            _foot_grf(r, shape_to_foot, grf)
-        step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)
-        bad = _post(i, stride, i * dt, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R)
-        if bad >= 0:
-            status = "diverged"
-            message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
-            break
-        if rec_x and i % stride == 0:
-            RX[i // stride] = X[rx_idx]
-        setF(tau)
-        if timing:
-            ts = pc()
-            wstep()
-            t_step += pc() - ts
-        else:
-            wstep()
+    try:
+        every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
+        for i in range(n):
+            if i % every == 0 and progress is not None:
+                progress(i * dt, n * dt)
+            q = getP()
+            dq = getV()
+            r = lastres()
+            for k in range(nf):
+                contact[k] = r.inCollision(feet_bn[k])
+            if grf_every_step or i % stride == 0:
+                _foot_grf(r, shape_to_foot, grf)
+            step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)
+            bad = _post(i, stride, i * dt, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R,
+                        lim_dof, lim_lo, lim_hi, margin, armed, want)
+            if bad == -2:
+                for k in range(len(lim_joints)):
+                    if want[k] != armed[k]:
+                        lim_joints[k].setLimitEnforcement(bool(want[k]))
+                        armed[k] = want[k]
+            elif bad >= 0:
+                status = "diverged"
+                message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
+                break
+            if rec_x and i % stride == 0:
+                RX[i // stride] = X[rx_idx]
+            setF(tau)
+            if timing:
+                ts = pc()
+                wstep()
+                t_step += pc() - ts
+            else:
+                wstep()
+    finally:
+        for J in lim_joints:  # leave the world as built (worlds are reused by sweeps)
+            J.setLimitEnforcement(True)
     wall = time.perf_counter() - t0
     steps = i + 1 if status == "ok" else i
     if progress is not None:
