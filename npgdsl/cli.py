@@ -501,7 +501,10 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     if circuit is not None and target not in _body_scenarios():
         raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
                           "e.g. npgc sim hindlegs --circuit my_legs.circuit")
-    if p.is_dir():
+    # a scenario's name wins over a folder of the same name that is not a compiled output
+    # (e.g. the output folder of an earlier `npgc sim free --out free/`)
+    named = target in _body_scenarios() or target in BODYLESS_SCENARIOS
+    if p.is_dir() and not (named and not (p / "manifest.json").is_file()):
         man = p / "manifest.json"
         if not man.is_file():
             raise _user_error("E092", f"{p} is not a compiled output (no manifest.json)",
@@ -511,7 +514,7 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         manifest = json.loads(man.read_text())
         model = CheckedModel.model_validate_json((p / manifest.get("model", "model.json")).read_text())
         return Target(name=model.name, kind="compiled", model=model, extra={"manifest": manifest})
-    if p.suffix == ".circuit" or p.exists():
+    if p.suffix == ".circuit" or (p.exists() and not named):
         _require_file(target, "circuit file")
         models = _check([target])
         if len(models) != 1:

@@ -277,3 +277,13 @@ def test_sim_body_scenario_unknown_set(capsys, tmp_path):
     assert code == 1
     assert "error[E090]" in err and "support_height" in err
     assert not (tmp_path / "x.npz").exists()
+
+
+def test_a_scenario_name_wins_over_a_folder_of_that_name(capsys, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    (tmp_path / "fictive").mkdir()  # e.g. the output folder of an earlier run
+    code, stdout, err = run(capsys, "sim", "fictive", "--duration", "0.5", "--out", "fictive", "--json")
+    assert code == 0, err
+    assert json.loads(stdout)["target"] == "fictive"
+    code, _, err = run(capsys, "sim", "fictive", "--duration", "0.5", "--out", "fictive", "--json")
+    assert code == 0, err  # and again, now that the folder holds a trace
