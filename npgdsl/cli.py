@@ -498,7 +498,7 @@ def scenarios() -> dict[str, str]:
 
 def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
-    if circuit is not None and target not in _body_scenarios():
+    if circuit is not None and target not in _body_scenarios() and p.suffix not in (".yaml", ".yml"):
         raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
                           "e.g. npgc sim hindlegs --circuit my_legs.circuit")
     # a scenario's name wins over a folder of the same name that is not a compiled output
@@ -514,6 +514,11 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         manifest = json.loads(man.read_text())
         model = CheckedModel.model_validate_json((p / manifest.get("model", "model.json")).read_text())
         return Target(name=model.name, kind="compiled", model=model, extra={"manifest": manifest})
+    if p.suffix in (".yaml", ".yml") and p.is_file() and not named:
+        from .body.scenario import load_scenario
+
+        sc = load_scenario(p)  # a scenario file of one's own (B05x errors if it is not one)
+        return _scenario_target(p.stem, sc, circuit, sc.doc)
     if p.suffix == ".circuit" or (p.exists() and not named):
         _require_file(target, "circuit file")
         models = _check([target])
@@ -524,16 +529,7 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     if target in body:
         from .body.scenario import load_scenario
 
-        sc = load_scenario(target)
-        if circuit is not None:
-            _require_file(circuit, "circuit file")
-        path = Path(circuit) if circuit is not None else _scenario_circuit(sc)
-        from .body.bind import body_checker
-
-        models = _check([str(path)], body_checker(sc.body, sc.legs))
-        if len(models) != 1:
-            raise _user_error("E052", f"{path} defines {len(models)} circuits; sim runs one")
-        return Target(name=target, kind="scenario", model=models[0], scenario=sc, description=body[target])
+        return _scenario_target(target, load_scenario(target), circuit, body[target])
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
         path = _find_bodyless_circuit(fname)
@@ -548,6 +544,20 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     raise _user_error("E092", f"no such file, compiled output or scenario: {target}", hint)
 
 
+def _scenario_target(name: str, sc, circuit: Optional[str], description: str) -> Target:
+    """A body scenario with its circuit (``--circuit``, else the scenario's), checked against
+    the scenario's body."""
+    if circuit is not None:
+        _require_file(circuit, "circuit file")
+    path = Path(circuit) if circuit is not None else _scenario_circuit(sc)
+    from .body.bind import body_checker
+
+    models = _check([str(path)], body_checker(sc.body, sc.legs))
+    if len(models) != 1:
+        raise _user_error("E052", f"{path} defines {len(models)} circuits; sim runs one")
+    return Target(name=name, kind="scenario", model=models[0], scenario=sc, description=description)
+
+
 def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
     """(trace .npz, summary .json) for --out: a .npz file, or a folder (default runs/)."""
     o = Path(out_arg) if out_arg else Path(DEFAULT_OUT)
@@ -557,7 +567,8 @@ def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
 
 
 def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
-    """--set items for the scenario (body, support, start state, dt) and for the circuit."""
+    """--set items for the scenario (body values, support, start state, dt) and for the circuit."""
+    from .body.overrides import is_body_name
     from .body.scenario import LEG_PARAM_RE, PARAMS
 
     from .symbols import symbol_table
@@ -568,7 +579,7 @@ def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
         name = item.split("=", 1)[0].strip()
         if name in symbols:
             circ.append(item)
-        elif name in t.scenario.params or name in PARAMS or LEG_PARAM_RE.match(name):
+        elif name in t.scenario.params or name in PARAMS or LEG_PARAM_RE.match(name) or is_body_name(name):
             scen.append(item)
         else:
             from .diagnostics import did_you_mean
@@ -597,7 +608,12 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         scen_sets, circ_sets = _split_sets(t, sets)
         if dt is not None:
             scen_sets.append(f"dt={dt!r} s")
-        res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=Overrides.parse(t.model, circ_sets),
+        # circuit symbols: the scenario's set_files first, then --set-file and --set
+        given = Overrides.parse(t.model, circ_sets)
+        base = t.scenario.circuit_overrides(t.model)
+        overrides = Overrides({**base, **given},
+                              {**{k: e.text() for k, e in t.scenario.circuit_sets.items()}, **given.texts})
+        res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=overrides,
                              duration=duration, progress=progress)
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
@@ -634,8 +650,9 @@ def _write_trace(trace, path: Path) -> Path:
 
 @app.command()
 def sim(
-    target: Optional[str] = typer.Argument(None, help=f"A scenario name (see --list), a .circuit file, or a "
-                                                      f"compiled output folder. Default: {DEFAULT_TARGET}."),
+    target: Optional[str] = typer.Argument(None, help=f"A scenario name (see --list), a scenario .yaml file, a "
+                                                      f".circuit file, or a compiled output folder. "
+                                                      f"Default: {DEFAULT_TARGET}."),
     duration: Optional[float] = typer.Option(None, "--duration", "-t", min=0.0,
                                              help=f"Simulated time, s (default: the scenario's, else {DEFAULT_DURATION:g})."),
     dt: Optional[float] = typer.Option(None, "--dt", min=0.0,
@@ -652,7 +669,11 @@ def sim(
     as_json: bool = typer.Option(False, "--json", help="Print the summary as JSON on stdout."),
     list_: bool = typer.Option(False, "--list", help="List the named scenarios and exit."),
     list_params: bool = typer.Option(False, "--list-params",
-                                     help="List the parameters of TARGET that --set overrides, and exit."),
+                                     help="List the parameters of TARGET that --set overrides (circuit symbols, "
+                                          "scenario parameters, body values body.<key path>), and exit."),
+    filter_: Optional[str] = typer.Option(None, "--filter", metavar="PATTERN",
+                                          help="With --list-params: only the names matching PATTERN (a glob such "
+                                               "as 'body.*.IP.*', or a substring such as 'body.')."),
     plot: bool = typer.Option(False, "--plot", help="Also draw the figures (Fig. 6) beside the trace."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the gait analysis."),
     circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE",
@@ -680,7 +701,7 @@ def sim(
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
     if list_params:
-        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json)
+        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json, filter_)
         return
     if inputs is not None:
         _require_file(inputs, "inputs file")
@@ -700,6 +721,8 @@ def sim(
               "circuit": meta.get("circuit") or getattr(tgt.model, "name", None),
               "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
               "overrides": list(sets or ()), "status": run_status, "message": message,
+              **({"scenario_set_files": list(tgt.scenario.set_files)}
+                 if tgt.scenario is not None and tgt.scenario.set_files else {}),
               **json.loads(summary.model_dump_json())}
     if plot:
         from .plots import plot_trace
@@ -719,34 +742,43 @@ def sim(
                           f"the trace up to that point is in {trace_path}")
 
 
-def _list_params(tgt: Target, as_json: bool) -> None:
-    """The overridable parameters of a target: its circuit's symbols (and its scenario's)."""
+def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None) -> None:
+    """The overridable parameters of a target: its circuit's symbols (and its scenario's
+    parameters and body values), those matching ``pattern`` (a glob, or a substring)."""
+    import fnmatch
+
     from .symbols import evaluate_symbols
     from .units import format_dim
 
     rows: list[dict[str, Any]] = []
-    if tgt.scenario is not None:
-        from .body.scenario import load_scenario
-
-        sc = load_scenario(tgt.scenario)
+    sc = tgt.scenario
+    if sc is not None:
         for k, v in sc.params.items():
             d = sc.param_dims.get(k)
             rows.append({"name": k, "value": v, "unit": format_dim(d) if d is not None else "",
                          "origin": "scenario", "doc": ""})
+        for bp in sc.body_parameters():
+            rows.append({"name": bp.name, "value": bp.value, "unit": bp.unit, "origin": "body",
+                         "doc": bp.what + ("" if bp.stated else ", default")})
     if tgt.model is not None:
-        values = evaluate_symbols(tgt.model)
+        values = evaluate_symbols(tgt.model, sc.circuit_overrides(tgt.model) if sc is not None else None)
         for sym in tgt.model.symbols:
             rows.append({"name": sym.name, "value": values.get(sym.name), "unit": format_dim(sym.dim),
                          "origin": sym.origin, "doc": (sym.doc.strip().splitlines() or [""])[0]})
+    if pattern:
+        glob = any(c in pattern for c in "*?[")
+        rows = [r for r in rows if (fnmatch.fnmatchcase(r["name"], pattern) if glob else pattern in r["name"])]
     if as_json:
         sys.stdout.write(_dumps(rows))
         return
     t = Table(show_header=True, box=None)
-    for c in ("name", "value (SI)", "unit", "origin", "doc"):
-        t.add_column(c)
-    for r in rows:
-        v = r["value"]
-        t.add_row(r["name"], f"{v:g}" if isinstance(v, (int, float)) else str(v), r["unit"], r["origin"], r["doc"])
+    cells = [(r["name"], f"{r['value']:g}" if isinstance(r["value"], (int, float)) else str(r["value"]),
+              r["unit"], r["origin"], r["doc"]) for r in rows]
+    for i, c in enumerate(("name", "value (SI)", "unit", "origin")):  # never cut a name or a value
+        t.add_column(c, no_wrap=True, min_width=max([len(c)] + [len(x[i]) for x in cells]))
+    t.add_column("doc")
+    for x in cells:
+        t.add_row(*x)
     out.print(t)
 
 

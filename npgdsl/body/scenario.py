@@ -1,10 +1,15 @@
 """Scenario files: which legs, which root (a support rig or a FreeJoint), the start state and
 the run's named parameters. Every knob is a named parameter that ``--set NAME=VALUE``
-overrides (docs/body.md lists them). Codes: B050 (bad file), B051 (unknown key),
+overrides (docs/body.md lists them), and so is every number of the body file, as
+``body.<key path>`` (:mod:`npgdsl.body.overrides`). A scenario file may import overrides files
+(``set_files:``, as ``npgc tune`` writes ``best.yaml``): their scenario and body values are
+applied when the file is loaded, their circuit symbols are kept for the circuit that runs
+(:meth:`Scenario.circuit_overrides`). Codes: B050 (bad file), B051 (unknown key),
 B052 (bad value), B053 (unknown name), B054 (bad --set).
 """
 from __future__ import annotations
 
+import dataclasses
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -16,7 +21,8 @@ from ..errors import UserError
 from ..model import Dim
 from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, FORCE, LENGTH, MASS, TIME, describe_dim, parse_quantity
-from .schema import ANGULAR_SPEED, LIN_DAMPING, SPEED, BodySpec, load_body
+from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
+from .schema import ANGULAR_SPEED, LIN_DAMPING, SI, SPEED, BodySpec, load_body
 from .yamlsrc import Located, load_located, raise_validation, suggest
 
 ANGLE = DIMENSIONLESS
@@ -61,6 +67,8 @@ class ScenarioFile(_M):
     support: Optional[str] = None  # a named support of the body (root: support)
     start: dict[str, StartLeg] = {}
     parameters: dict[str, object]
+    circuit: Optional[str] = None  # the circuit `npgc sim` runs (relative to this file or to circuits/)
+    set_files: list[str] = []  # overrides files (relative to this file), applied over `parameters`
 
 
 @dataclass
@@ -76,9 +84,13 @@ class Scenario:
     params: dict = field(default_factory=dict)  # name -> SI float
     param_dims: dict = field(default_factory=dict)
     source: Optional[Located] = None
+    circuit: Optional[str] = None  # the file's `circuit:` (absolute path), else None (the default)
+    set_files: tuple = ()  # the overrides files the file imports (absolute paths)
+    circuit_sets: dict = field(default_factory=dict)  # name -> SetEntry: their circuit symbols
 
     def with_overrides(self, sets: dict[str, str] | list[str] | None) -> "Scenario":
-        """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked)."""
+        """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked): scenario
+        parameters, and body values ``body.<key path>`` (a new BodySpec)."""
         if not sets:
             return self
         if isinstance(sets, (list, tuple)):
@@ -91,15 +103,77 @@ class Scenario:
             sets = d
         params = dict(self.params)
         dims = dict(self.param_dims)
+        body_sets = {}
         for k, v in sets.items():
+            if is_body_name(k):
+                body_sets[k] = v
+                continue
             dim = dims.get(k) or _param_dim(k, self.body, self.legs)
             if dim is None:
                 names = set(params) | set(PARAMS)
                 raise UserError("B054", f"--set {k}: unknown scenario parameter of '{self.name}'", suggest(k, names))
             params[k] = _convert(v, dim, f"--set {k}")
             dims[k] = dim
-        return Scenario(self.name, self.doc, self.path, self.body, self.legs, self.root, self.support,
-                        self.start, params, dims, self.source)
+        body = self._body_with(body_sets) if body_sets else self.body
+        return dataclasses.replace(self, body=body, params=params, param_dims=dims)
+
+    def with_values(self, values) -> "Scenario":
+        """A copy with SI values (name -> float, as sweeps and tuning runs send them) of scenario
+        parameters and body values."""
+        if not values:
+            return self
+        params = dict(self.params)
+        body = {}
+        for k, v in values.items():
+            if is_body_name(k):
+                body[k] = SI(v)
+            else:
+                params[k] = float(v)
+        sc = dataclasses.replace(self, params=params)
+        return dataclasses.replace(sc, body=sc._body_with(body)) if body else sc
+
+    def _body_with(self, values) -> BodySpec:
+        base = self.body.base or self.body
+        table = body_params(base)
+        for k in values:
+            p = table.get(k)
+            if p is None:
+                continue  # apply_overrides names it, with a did-you-mean
+            why = relevance(p, base, self.legs, self.root, self.support, self.params)
+            if why is not None:
+                raise UserError("B054", f"--set {k}: no effect in scenario '{self.name}': {why[0]}", why[1])
+        return apply_overrides(self.body, values)
+
+    def body_parameters(self) -> list[BodyParam]:
+        """The body values that matter to this scenario, with their current values (SI)."""
+        base = self.body.base or self.body
+        out = []
+        for p in body_params(base).values():
+            if relevance(p, base, self.legs, self.root, self.support, self.params) is None:
+                out.append(dataclasses.replace(p, value=body_value(self.body, p.name)))
+        return out
+
+    def circuit_overrides(self, model) -> dict[str, float]:
+        """The circuit symbols of the scenario's ``set_files`` as SI values for ``model`` (a
+        CheckedModel), checked: an unknown name or a bad unit is an error at its entry."""
+        if not self.circuit_sets:
+            return {}
+        from ..symbols import parse_override, symbol_table
+
+        table = symbol_table(model)
+        out = {}
+        for name, e in self.circuit_sets.items():
+            if name not in table:
+                names = list(table) + list(self.params) + list(PARAMS) + [p.name for p in self.body_parameters()]
+                raise e.error("B053", f"'{name}' is not a parameter of scenario '{self.name}', of its body, "
+                                      f"or of circuit '{model.name}'",
+                              suggest(name, names) or f"`npgc sim {self.name} --list-params` lists them", key=True)
+            try:
+                _, v = parse_override(table, f"{name}={e.text()}")
+            except UserError as x:
+                raise e.error("B052", x.message.replace("--set ", ""), x.hint) from None
+            out[name] = v
+        return out
 
 
 def _convert(v, dim: Dim, where: str) -> float:
@@ -184,9 +258,46 @@ def load_scenario(name_or_path: str | Path, sets=None) -> Scenario:
     for req in ("dt", "duration", "record_dt"):
         if req not in params:
             raise src.error("B052", ("parameters",), f"missing parameter '{req}'")
+    circuit = None
+    if sf.circuit is not None:
+        for base in (p.parent, circuits_dir()):
+            if (base / sf.circuit).is_file():
+                circuit = str((base / sf.circuit).resolve())
+                break
+        else:
+            raise src.error("B053", ("circuit",), f"circuit file not found: {sf.circuit}",
+                            f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
     sc = Scenario(sf.scenario, sf.doc, str(p), body, tuple(sf.legs), sf.root, sf.support, dict(sf.start),
-                  params, dims, src)
+                  params, dims, src, circuit)
+    if sf.set_files:
+        sc = _apply_set_files(sc, src, p, sf.set_files)
     return sc.with_overrides(sets)
+
+
+def _apply_set_files(sc: Scenario, src: Located, p: Path, files: list[str]) -> Scenario:
+    """Apply the overrides files of a scenario file, in order (a later file wins): scenario
+    parameters and body values now, circuit symbols kept for the circuit (checked then)."""
+    from ..setfile import read_set_file
+
+    paths, circ = [], {}
+    for i, f in enumerate(files):
+        fp = Path(f) if Path(f).is_absolute() else p.parent / f
+        if not fp.is_file():
+            raise src.error("B050", ("set_files", i), f"overrides file not found: {f}",
+                            f"paths are relative to the scenario file's folder ({p.parent})")
+        paths.append(str(fp.resolve()))
+        for e in read_set_file(fp, "B050", "B052"):
+            if is_body_name(e.name) or _param_dim(e.name, sc.body, sc.legs) is not None:
+                try:
+                    sc = sc.with_overrides({e.name: e.value})
+                except UserError as x:
+                    unknown = "unknown" in x.message.split(":", 1)[-1][:40]
+                    raise e.error("B053" if unknown else "B052", x.message.replace("--set ", "", 1), x.hint,
+                                  key=unknown) from None
+                circ.pop(e.name, None)
+            else:
+                circ[e.name] = e
+    return dataclasses.replace(sc, set_files=tuple(paths), circuit_sets=circ)
 
 
 def _param_dim(k: str, body: BodySpec, legs) -> Dim | None:

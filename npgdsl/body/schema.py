@@ -42,8 +42,14 @@ SPEED = Dim(m=1, s=-1)
 ANGULAR_SPEED = Dim(s=-1)
 
 
+class SI(float):
+    """A float already in SI units: a quantity field takes it as it is (no unit needed)."""
+
+
 def _quantity(dim: Dim, what: str, unit_required: bool):
     def parse(v):
+        if isinstance(v, SI):  # a value already in SI (an override from a sweep or tuning run)
+            return float(v)
         if isinstance(v, bool):
             raise ValueError(f"expected {what}, got {v!r}")
         if isinstance(v, (int, float)):
@@ -65,6 +71,8 @@ def _quantity(dim: Dim, what: str, unit_required: bool):
             raise ValueError(f"an angle needs its unit, 'deg' or 'rad' (got {v!r})")
         return value
 
+    # what the body-file overrides (npgdsl/body/overrides.py) read: the field's dimension and name
+    parse.dim, parse.what = dim, what
     return BeforeValidator(parse)
 
 
@@ -351,6 +359,9 @@ class BodySpec:
     legs: dict  # name -> LegSpec
     supports: dict  # name -> Support
     source: Located = field(repr=False, compare=False)
+    file: Optional[BodyFile] = field(default=None, repr=False, compare=False)  # the validated file
+    overrides: dict = field(default_factory=dict)  # `body.<key path>` -> SI, applied to `base`
+    base: Optional["BodySpec"] = field(default=None, repr=False, compare=False)  # the body as its file says
 
     def muscles(self, legs=None):
         return [m for l in self.legs.values() if legs is None or l.name in legs for m in l.muscles]
@@ -387,7 +398,7 @@ def resolve(bf: BodyFile, src: Located) -> BodySpec:
     for sname, sup in bf.supports.items():
         if sup.at not in bf.girdles:
             raise src.error("B004", ("supports", sname, "at"), f"unknown girdle '{sup.at}'", suggest(sup.at, bf.girdles))
-    return BodySpec(bf.body, src.path, bf.ground, bf.trunk, dict(bf.girdles), legs, dict(bf.supports), src)
+    return BodySpec(bf.body, src.path, bf.ground, bf.trunk, dict(bf.girdles), legs, dict(bf.supports), src, bf)
 
 
 def _resolve_leg(lname, leg: Leg, lt: LegType, bf: BodyFile, src: Located, tkp) -> LegSpec:

@@ -295,31 +295,38 @@ def _convert(src: Located, info: TargetInfo, name: str, value, kp: tuple, key_kp
 
 def load_set_file(path: str | Path) -> dict[str, Value]:
     """The ``set`` mapping of an overrides file (as ``npgc tune`` writes it)."""
-    src = load_located(path, "S001")
-    d = src.data
-    if not isinstance(d, dict) or not isinstance(d.get("set"), dict):
-        raise src.error("S011", (), "an overrides file is a mapping with a `set:` mapping of NAME: VALUE")
-    for k, v in d["set"].items():
-        if isinstance(v, bool) or not isinstance(v, (int, float, str)):
-            raise src.error("S011", ("set", k), f"{k}: expected a number or a quantity")
-    return dict(d["set"])
+    from ..setfile import read_set_file
+
+    return {e.name: e.value for e in read_set_file(path)}
 
 
 def set_file_args(path: str | Path) -> list[str]:
     """An overrides file as ``--set NAME=VALUE`` strings (for ``npgc sim --set-file``)."""
-    return [f"{k}={v}" for k, v in load_set_file(path).items()]
+    from ..setfile import read_set_file
+
+    return [f"{e.name}={e.text()}" for e in read_set_file(path)]
+
+
+def _unit(p) -> str:
+    """The SI unit a value of parameter ``p`` is written with ("" for a bare number)."""
+    from ..units import MASS, format_dim, is_dimensionless
+
+    if p.unit is not None:
+        return p.unit
+    if p.dim == MASS:
+        return "kg"
+    return "" if is_dimensionless(p.dim) else format_dim(p.dim)
 
 
 def write_set_file(path: Path, values: dict[str, float], info: TargetInfo, header: str) -> Path:
     """Write SI values with their units (reads back through ``--set``, exactly)."""
     from ..cli import atomic_write_text
-    from ..units import format_dim, is_dimensionless
 
     lines = [f"# {line}" for line in header.splitlines()]
     lines += [f"target: {json.dumps(info.name)}", "set:"]
     for k, v in values.items():
-        d = info.params[k].dim
-        unit = "" if is_dimensionless(d) else " " + format_dim(d)
+        unit = _unit(info.params[k])
+        unit = " " + unit if unit else ""
         lines.append(f"  {json.dumps(k)}: {json.dumps(repr(float(v)) + unit) if unit else repr(float(v))}")
     atomic_write_text(path, "\n".join(lines) + "\n")
     return path
@@ -339,10 +346,21 @@ def _common(src: Located, f: _Common, base: Path, body_settle: float = 2.0):
     if settle >= duration:
         raise src.error("S014", ("settle",), f"settle ({settle:g} s) must be shorter than the duration ({duration:g} s)")
     fixed: dict[str, float] = {}
+    from ..setfile import read_set_file
+
     for i, sf in enumerate(f.set_files):
         p = Path(sf) if Path(sf).is_absolute() else base / sf
-        for k, v in load_set_file(p).items():
-            fixed[k] = _convert(src, info, k, v, ("set_files", i))
+        if not p.is_file():
+            raise src.error("E092", ("set_files", i), f"overrides file not found: {sf}",
+                            f"paths are relative to this file's folder ({base})")
+        for e in read_set_file(p):  # errors at the entry's place in the overrides file
+            if e.name not in info.params:
+                raise e.error("S012", f"unknown parameter '{e.name}' of target '{info.name}'",
+                              suggest(e.name, info.params), key=True)
+            try:
+                fixed[e.name] = info.convert(e.name, e.value)
+            except UserError as x:
+                raise e.error(x.code, x.message, x.hint) from None
     for k, v in f.set.items():
         fixed[k] = _convert(src, info, k, v, ("set", k), ("set", k))
     if f.dt is not None:
@@ -360,6 +378,10 @@ def _fingerprint(kind: str, f: BaseModel, info: TargetInfo, extra: dict) -> str:
     h.update(info.model.model_dump_json(exclude={"span"}).encode())
     if info.scenario is not None:
         h.update(json.dumps(info.scenario.params, sort_keys=True).encode())
+        if info.scenario.body.overrides or info.scenario.circuit_sets:  # the scenario's set_files
+            h.update(json.dumps({"body": info.scenario.body.overrides,
+                                 "circuit": {k: e.text() for k, e in info.scenario.circuit_sets.items()}},
+                                sort_keys=True).encode())
     h.update(json.dumps(extra, sort_keys=True, default=str).encode())
     return h.hexdigest()[:20]
 

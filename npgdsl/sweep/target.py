@@ -3,7 +3,8 @@
 Parent side: :func:`resolve_target` turns the ``target``/``circuit`` of a sweep
 or tune file into a :class:`TargetInfo`: the checked model, the body scenario
 (if any), the table of every parameter a file may set (circuit symbols,
-scenario parameters, and ``dt``), and the metric names.
+scenario parameters, body values ``body.<key path>``, and ``dt``), and the
+metric names.
 
 Worker side: a :class:`TargetSpec` (plain, picklable: the model as JSON, the
 scenario's name or path) is all a worker receives once; :func:`runtime_for`
@@ -11,7 +12,8 @@ builds a :class:`Runtime` from it once per process: the compiled kernel (loaded
 from the npgdsl kernel cache, which the parent filled) and, for body
 scenarios, a small cache of DART worlds. A world is reused across runs by
 resetting it (``World.reset`` + the scenario's start state) when the
-parameters that shape it are the same; worlds never leave the process.
+parameters that shape it (and the body values) are the same; worlds never
+leave the process.
 """
 from __future__ import annotations
 
@@ -38,10 +40,11 @@ __all__ = ["Param", "TargetInfo", "TargetSpec", "Runtime", "resolve_target", "ru
 @dataclass(frozen=True)
 class Param:
     name: str
-    origin: str  # "circuit" | "scenario" | "run"
+    origin: str  # "circuit" | "scenario" | "body" | "run"
     dim: Any
     default: float | None  # SI
     doc: str = ""
+    unit: str | None = None  # the SI unit a value is written with (None: from dim)
 
 
 @dataclass(frozen=True)
@@ -112,6 +115,14 @@ class TargetInfo:
                              .params[name])
             except UserError as e:
                 raise UserError("S011", e.message.replace("--set ", ""), e.hint) from None
+        if p.origin == "body":
+            from ..body.overrides import body_value
+
+            try:
+                sc = self.scenario.with_overrides({name: value if not isinstance(value, str) else text})
+            except UserError as e:
+                raise UserError("S011", e.message.replace("--set ", ""), e.hint) from None
+            return body_value(sc.body, name)
         # run parameter (dt of a bodyless run): a time
         from ..units import TIME, describe_dim, parse_quantity
 
@@ -133,13 +144,13 @@ class TargetInfo:
         return self._st
 
     def split(self, values: Mapping[str, float]) -> tuple[dict, dict, float | None]:
-        """(circuit overrides, scenario overrides, dt of a bodyless run)."""
+        """(circuit overrides, scenario overrides and body values, dt of a bodyless run)."""
         circ, scen, dt = {}, {}, None
         for k, v in values.items():
             o = self.params[k].origin
             if o == "circuit":
                 circ[k] = float(v)
-            elif o == "scenario":
+            elif o in ("scenario", "body"):
                 scen[k] = float(v)
             else:
                 dt = float(v)
@@ -194,7 +205,7 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
         info = TargetInfo("fictive", tp.stem, model, circuit_path=str(tp))
     elif tp.suffix == ".yaml" or (scenario_dir() / f"{target}.yaml").is_file():
         sc = load_scenario(str(tp) if tp.suffix == ".yaml" else target)
-        cp = rel(circuit) if circuit else None
+        cp = rel(circuit) if circuit else (Path(sc.circuit) if sc.circuit else None)
         if cp is None:
             from ..resources import circuits_dir
 
@@ -219,7 +230,9 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
         info = TargetInfo("fictive", target, model, circuit_path=str(p))
     if circuit and info.kind == "fictive":
         raise UserError("S020", "`circuit` goes with a body scenario; a bodyless target is its own circuit")
-    values = evaluate_symbols(info.model)
+    # a body scenario's set_files may name circuit symbols: they are the circuit's defaults here
+    base_circuit = info.scenario.circuit_overrides(info.model) if info.kind == "body" else {}
+    values = evaluate_symbols(info.model, base_circuit)
     params: dict[str, Param] = {}
     for s in info.model.symbols:
         params[s.name] = Param(s.name, "circuit", s.dim, values.get(s.name), (s.doc or "").strip())
@@ -238,6 +251,8 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
             except UserError:
                 continue
             params[n] = Param(n, "scenario", dim, sc.params.get(n))
+        for bp in sc.body_parameters():
+            params[bp.name] = Param(bp.name, "body", bp.dim, bp.value, bp.what, bp.unit)
         joints = [j.name for leg in sc.legs for j in sc.body.legs[leg].joints]
         info.metrics = metric_names("body", sc.legs, joints)
     else:
@@ -265,7 +280,9 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
 # --------------------------------------------------------------------------
 
 # scenario parameters that build_world does not read (set_start, bind and the loop do):
-# a world is reused across runs that differ only in these (and in <leg>.* start angles)
+# a world is reused across runs that differ only in these (and in <leg>.* start angles).
+# Body values (body.<key path>) always shape the world: a run with other body values builds
+# its own (the world's legs, joints and segments, and the binding's muscles, come from them)
 NON_WORLD_PARAMS = frozenset({"duration", "record_dt", "push", "start_speed", "start_pitch", "start_height",
                               "fmax_scale", "max_joint_speed", "activation_init", "solve_feet"})
 MAX_WORLDS = 8
@@ -286,8 +303,9 @@ def runtime_for(spec: TargetSpec) -> "Runtime":
     return rt
 
 
-def _world_key(params: Mapping[str, float]) -> tuple:
-    return tuple(sorted((k, float(v)) for k, v in params.items() if "." not in k and k not in NON_WORLD_PARAMS))
+def _world_key(params: Mapping[str, float], body_values: Mapping[str, float] | None = None) -> tuple:
+    return (tuple(sorted((k, float(v)) for k, v in params.items() if "." not in k and k not in NON_WORLD_PARAMS)),
+            tuple(sorted((k, float(v)) for k, v in (body_values or {}).items())))
 
 
 class Runtime:
@@ -302,12 +320,15 @@ class Runtime:
         self.model = CheckedModel.model_validate_json(spec.model_json)
         self.comp = compile_model(self.model)
         self.scenario = None
+        self.base_circuit: dict[str, float] = {}
         self._local = threading.local()
         self.worlds_built = 0
         if spec.kind == "body":
             from ..body.scenario import load_scenario
 
             self.scenario = load_scenario(spec.scenario)
+            # circuit symbols of the scenario's set_files (the parent checked them)
+            self.base_circuit = self.scenario.circuit_overrides(self.model)
             self.comp.kernel.coupled_step  # noqa: B018 - fail early if the kernel has no coupled step
         self.init_seconds = time.perf_counter() - t0
         self.host = socket.gethostname()
@@ -321,7 +342,7 @@ class Runtime:
         cache = getattr(self._local, "worlds", None)
         if cache is None:
             cache = self._local.worlds = OrderedDict()
-        key = _world_key(sc.params)
+        key = _world_key(sc.params, sc.body.overrides)
         bw = cache.get(key)
         if bw is None:
             bw = build_world(sc)
@@ -380,12 +401,11 @@ class Runtime:
         from ..body.sim import simulate
         from .summary import body_metrics
 
-        base = self.scenario
-        sc = dataclasses.replace(base, params={**base.params, **(task.get("scenario") or {})})
+        sc = self.scenario.with_values(task.get("scenario") or {})
         bw = self.world(sc)
         c = self.comp
         lay = c.layout
-        values, P, X, I, D = c.arrays(dict(task.get("circuit") or {}), dt=bw.dt)
+        values, P, X, I, D = c.arrays({**self.base_circuit, **(task.get("circuit") or {})}, dt=bw.dt)
         b = bind(bw, self.model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
         sig = np.zeros(2 * max(lay.n_signals, 1))
         nf = len(bw.feet)

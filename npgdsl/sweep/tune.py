@@ -223,7 +223,10 @@ def _write_outputs(plan: TunePlan, history: list[dict], out: Path):
     header = (f"best parameters of `npgc tune {Path(plan.path).name}` ({plan.name}): objective "
               f"{best['objective']:.6g} at generation {best['generation']}, candidate {best['candidate']}\n"
               f"use: npgc sim {plan.info.name if plan.info.kind == 'body' else plan.info.circuit_path} "
-              f"--set-file best.yaml   (or `set_files: [best.yaml]` in a sweep/tune file)")
+              f"--set-file best.yaml, or `set_files: [best.yaml]` in a sweep, tune"
+              f"{' or scenario' if plan.info.kind == 'body' else ''} file")
+    if all(plan.info.params[k].origin not in ("scenario", "body") for k in values):
+        header += f"\nor, in circuit {plan.info.model.name}: set \"best.yaml\" (the path relative to the circuit file)"
     if any(plan.info.params[k].origin == "run" for k in plan.fixed):
         header += "\nnot included: dt of the bodyless runs (pass --dt to npgc sim)"
     best_file = write_set_file(out / "best.yaml", values, plan.info, header)
