@@ -70,6 +70,7 @@ CODES: dict[str, str] = {
     "E094": "a weight's sign is not accepted by its target (at run time)",
     "E095": "bad --dt or --duration",
     "E096": "the simulation diverged",
+    "E097": "bad overrides file of a circuit's `set`",
 }
 
 

@@ -33,7 +33,8 @@ from .units import DIMENSIONS, DIMENSIONLESS, FORCE, FREQUENCY, UNITS, describe_
 PASSES: tuple[tuple[str, str], ...] = (
     ("parse", "source text and imports -> syntax trees (grammar/npgdsl.lark)"),
     ("resolve", "global tables of kinds, modules, params and parts; kind bodies resolved"),
-    ("elaborate", "templates instanced, names resolved to dotted paths, synergies expanded, symbols made"),
+    ("elaborate", "templates instanced, names resolved to dotted paths, synergies expanded, symbols made "
+                  "(a circuit's `set \"FILE\"` overrides applied to their defaults)"),
     ("units", "dimensions of kind equations, arguments and weights checked"),
     ("bindings", "signals, feet and motor neurons checked against the legs (and a body, if given)"),
     ("assemble", "the checked model (pydantic, JSON schema: npgc schema)"),
@@ -550,6 +551,13 @@ def resolve(parsed: Parsed) -> tuple[Program, tuple[Diagnostic, ...]]:
                 modules[name] = item
                 if item.is_circuit and os.path.realpath(f.path) in parsed.roots:
                     circuits.append(name)
+                if not item.is_circuit:
+                    for st in item.body:
+                        if isinstance(st, S.MSetFile):
+                            diags.append(Diagnostic(
+                                "E097", f"`set \"{st.target}\"` in module {name}: an overrides file goes in a circuit",
+                                st.span, "its names are symbol paths from the circuit (LH.npg.extensor.T1.tau): "
+                                         "write `set \"FILE\"` inside `circuit NAME { ... }`"))
             elif isinstance(item, S.ParamDecl):
                 params[name] = item
             elif isinstance(item, S.PartsDecl):
@@ -625,6 +633,7 @@ class Netlist:
     legs: tuple[M.Leg, ...]
     actuators: tuple[M.Actuator, ...]
     obligations: tuple[Obligation, ...]
+    extra_sources: tuple[M.SourceFile, ...] = ()  # overrides files of `set "FILE"`
 
 
 class _Inst:
@@ -1643,7 +1652,97 @@ def _call_builtin(fn: str, args: list[float]) -> float:
 def elaborate(prog: Program, circuit: str) -> tuple[Netlist, tuple[Diagnostic, ...]]:
     el = _Elaborator(prog, circuit)
     net = el.build()
-    return net, tuple(el.diags)
+    diags = list(el.diags)
+    if not any(d.severity == "error" for d in diags):
+        net, d = apply_set_files(prog.modules[circuit], net)
+        diags.extend(d)
+    return net, tuple(diags)
+
+
+# --------------------------------------------------------------------------
+# `set "FILE"` in a circuit: an overrides file's values become symbol defaults
+# --------------------------------------------------------------------------
+
+
+def _looks_like_run_parameter(name: str, legs: Iterable[str]) -> str | None:
+    """What a name that is no circuit symbol is, if it is a scenario or body parameter."""
+    from .body.scenario import LEG_PARAM_RE, PARAMS
+
+    if name.startswith("body."):
+        return "a body value"
+    if name in PARAMS:
+        return "a scenario parameter"
+    m = LEG_PARAM_RE.match(name)
+    if m and m.group("leg") in set(legs):
+        return "a scenario parameter (a start angle or speed)"
+    return None
+
+
+def apply_set_files(decl: S.ModuleDecl, net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]]:
+    """The ``set "FILE"`` statements of circuit ``decl``, in order (a later one wins): each
+    entry of the overrides file must name a symbol of the circuit and carry its unit; its
+    value replaces the symbol's default (symbols whose defaults refer to it follow, and
+    ``--set`` still wins over it). Diagnostics point into the YAML file (E097), or at the
+    statement for a missing file (E092)."""
+    from .errors import UserError
+    from .setfile import read_set_file
+    from .symbols import parse_override
+
+    stmts = [st for st in decl.body if isinstance(st, S.MSetFile)]
+    if not stmts:
+        return net, ()
+    diags: list[Diagnostic] = []
+    table = {sym.name: sym for sym in net.symbols}
+    new: dict[str, M.Symbol] = {}
+    sources = list(net.extra_sources)
+    for st in stmts:
+        p = Path(st.target)
+        found = p if p.is_absolute() else Path(st.span.path).parent / p
+        if not found.is_file():
+            diags.append(Diagnostic("E092", f"overrides file not found: '{st.target}' (looked beside {st.span.path})",
+                                    st.span, "the path is relative to this circuit file"))
+            continue
+        shown = display_path(str(found))
+        try:
+            entries = read_set_file(found, "E097", "E097")
+        except UserError as e:
+            diags.append(Diagnostic("E097", e.message, st.span, e.hint))
+            continue
+        sources.append(M.SourceFile(path=shown, sha256=hashlib.sha256(found.read_bytes()).hexdigest()))
+        note = (("imported by this `set`", st.span),)
+        for e in entries:
+            kl, kc = e.src.key_marks.get(("set", e.name), (1, 1))
+            vl, vc = e.src.marks.get(("set", e.name), (kl, kc))
+            kspan = M.Span(path=shown, line=kl, col=kc, end_line=kl, end_col=kc + len(e.name))
+            vspan = M.Span(path=shown, line=vl, col=vc)
+            if e.name not in table:
+                what = _looks_like_run_parameter(e.name, [leg.path.rsplit(".", 1)[-1] for leg in net.legs])
+                if what is not None:
+                    diags.append(Diagnostic(
+                        "E097", f"'{e.name}' is {what}, not a symbol of circuit {decl.name}: a circuit's `set` takes "
+                                f"circuit symbols only", kspan,
+                        "give this file to a scenario (`set_files:` in the scenario file) or to `npgc sim --set-file`, "
+                        "which apply every kind of parameter", note))
+                else:
+                    diags.append(Diagnostic("E097", f"'{e.name}' is not a symbol of circuit {decl.name}", kspan,
+                                            did_you_mean(e.name, table) or
+                                            "`npgc sim FILE --list-params` lists the symbols", note))
+                continue
+            try:
+                _, v = parse_override(table, f"{e.name}={e.text()}")
+            except UserError as x:
+                diags.append(Diagnostic("E097", x.message.replace("--set ", "", 1), vspan,
+                                        x.hint.replace("--set ", "") if x.hint else None, note))
+                continue
+            sym = table[e.name]
+            doc = (sym.doc + " " if sym.doc else "") + f"(set by {shown})"
+            new[e.name] = sym.model_copy(update={"default": M.SNum(value=v), "doc": doc})
+    if not new and not sources:
+        return net, tuple(diags)
+    import dataclasses
+
+    symbols = tuple(new.get(sym.name, sym) for sym in net.symbols)
+    return dataclasses.replace(net, symbols=symbols, extra_sources=tuple(sources)), tuple(diags)
 
 
 # ============================================================================
@@ -1834,6 +1933,7 @@ def bindings(net: Netlist) -> tuple[Diagnostic, ...]:
 def assemble(prog: Program, net: Netlist) -> M.CheckedModel:
     used_kinds = sorted({n.kind for n in net.neurons})
     srcs = tuple(M.SourceFile(path=f.path, sha256=hashlib.sha256(f.text.encode()).hexdigest()) for f in prog.files)
+    srcs += tuple(net.extra_sources)
     return M.CheckedModel(
         name=net.circuit, sources=srcs, kinds={k: prog.kinds[k] for k in used_kinds},
         neurons=net.neurons, synapses=net.synapses, symbols=net.symbols, signals=net.signals,

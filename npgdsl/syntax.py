@@ -252,6 +252,13 @@ class MInit(Node):
 
 
 @dataclass(frozen=True)
+class MSetFile(Node):
+    """``set "best.yaml"`` in a circuit: the overrides file's values become symbol defaults."""
+
+    target: str
+
+
+@dataclass(frozen=True)
 class SynStart(Node):
     offset: Expr | None  # None: at onset (or event only)
     event: EPath | None
@@ -293,7 +300,7 @@ class MSynergy(Node):
     feedback: tuple[FBBlock, ...]
 
 
-MStmt = Union[MInstance, MFamily, MSlot, MSynapse, MParamDecl, MNames, MRole, MMoss, MInit, MSynergy]
+MStmt = Union[MInstance, MFamily, MSlot, MSynapse, MParamDecl, MNames, MRole, MMoss, MInit, MSetFile, MSynergy]
 
 
 @dataclass(frozen=True)
@@ -573,6 +580,10 @@ class _Build(Transformer):
         return MInit(self._span(meta), ch[0], ch[1])
 
     @v_args(meta=True)
+    def set_file(self, meta, ch):
+        return MSetFile(self._span(meta), str(ch[0])[1:-1])
+
+    @v_args(meta=True)
     def parts_def(self, meta, ch):
         name, *items = ch
         return PartsDecl(self._tspan(name), str(name), tuple(items))
@@ -761,7 +772,7 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
         ch = text[e.pos_in_stream] if e.pos_in_stream < len(text) else ""
         hint = None
         if ch == '"':
-            hint = "strings are only used by `import \"file.circuit\"`"
+            hint = "strings are only used by `import \"file.circuit\"` and `set \"file.yaml\"`"
         expected = _describe_expected(set(e.allowed or ()), parser)
         msg = f"unexpected character {ch!r}"
         if expected:
