@@ -768,7 +768,12 @@ def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None) -> N
     if pattern:
         glob = any(c in pattern for c in "*?[")
         rows = [r for r in rows if (fnmatch.fnmatchcase(r["name"], pattern) if glob else pattern in r["name"])]
-    if as_json:
+    if as_json:  # JSON has no infinity: a window that never closes (t_end = inf) is "inf"
+        import math
+
+        for r in rows:
+            if isinstance(r["value"], float) and not math.isfinite(r["value"]):
+                r["value"] = str(r["value"])
         sys.stdout.write(_dumps(rows))
         return
     t = Table(show_header=True, box=None)

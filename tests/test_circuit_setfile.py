@@ -1,0 +1,84 @@
+"""`set "FILE"` in a circuit: an overrides file (best.yaml of `npgc tune`) becomes the defaults
+of the circuit's symbols; a bad entry is a diagnostic in the YAML file (E097)."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from npgdsl.diagnostics import render
+from npgdsl.frontend import check_files
+from npgdsl.resources import data_dir
+from npgdsl.symbols import evaluate_symbols
+
+FICTIVE = (data_dir("examples") / "fictive.circuit").read_text()
+INIT = "    init npg.extensor.H.xp = 2      # start in the extensor phase\n"
+
+
+def _circuit(tmp_path, yaml_text: str | None, line: str = '    set "best.yaml"\n'):
+    assert INIT in FICTIVE
+    p = tmp_path / "fict.circuit"
+    p.write_text(FICTIVE.replace(INIT, INIT + line))
+    if yaml_text is not None:
+        (tmp_path / "best.yaml").write_text(yaml_text)
+    return check_files([str(p)])
+
+
+def test_set_file_values_become_defaults_and_dependents_follow(tmp_path):
+    res = _circuit(tmp_path, 'set:\n  "npg.extensor.T1.tau": "0.2245 s"\n  h_to_t1: 2.169\n')
+    assert res.ok, "\n".join(render(d) for d in res.diagnostics)
+    m = res.models[0]
+    v = evaluate_symbols(m)
+    assert v["npg.extensor.T1.tau"] == 0.2245
+    assert v["h_to_t1"] == 2.169 and v["npg.h_to_t1"] == 2.169  # defaults that refer to it follow
+    sym = {s.name: s for s in m.symbols}
+    assert "set by" in sym["h_to_t1"].doc and "best.yaml" in sym["h_to_t1"].doc
+    assert any(s.path.endswith("best.yaml") for s in m.sources)  # provenance of the model
+    # --set still wins over the file
+    assert evaluate_symbols(m, {"h_to_t1": 1.7})["npg.h_to_t1"] == 1.7
+    plain = evaluate_symbols(check_files([str(data_dir("examples") / "fictive.circuit")]).models[0])
+    assert plain["npg.extensor.T1.tau"] != 0.2245 and plain["h_to_t1"] == 1.5
+
+
+def _diags(res):
+    return [(d.code, d.span.path.rsplit("/", 1)[-1], d.span.line, d.span.col) for d in res.diagnostics]
+
+
+def test_bad_entries_are_diagnostics_in_the_yaml_file(tmp_path):
+    res = _circuit(tmp_path, 'set:\n  "npg.extensor.T1.tua": "0.2 s"\n  h_to_t1: 2 s\n  start_pitch: -2 deg\n')
+    assert not res.ok and not res.models
+    assert _diags(res) == [("E097", "best.yaml", 2, 3), ("E097", "best.yaml", 3, 12), ("E097", "best.yaml", 4, 3)]
+    d = res.diagnostics
+    assert "did you mean 'npg.extensor.T1.tau'" in d[0].hint
+    assert "dimensionless" in d[1].message and "--set" not in (d[1].hint or "")
+    assert "scenario parameter" in d[2].message and "set_files" in d[2].hint
+    text = render(d[0])
+    assert "^" in text and "imported by this `set` (" in text and "fict.circuit:" in text
+
+
+def test_missing_or_bad_files(tmp_path):
+    res = _circuit(tmp_path, None, '    set "nope.yaml"\n')
+    assert [(c, f) for c, f, *_ in _diags(res)] == [("E092", "fict.circuit")]
+    assert "nope.yaml" in res.diagnostics[0].message
+    res = _circuit(tmp_path, "- 1\n")
+    assert [(c, f) for c, f, *_ in _diags(res)] == [("E097", "fict.circuit")]
+    assert "`set:`" in res.diagnostics[0].message
+
+
+def test_a_fictive_tune_best_yaml_is_imported_by_the_circuit(tmp_path, monkeypatch):
+    from npgdsl.sweep.spec import load_tune
+    from npgdsl.sweep.tune import _write_outputs
+
+    plan = load_tune(data_dir("examples") / "sweeps" / "fictive_tune.yaml")
+    best = plan.decode(np.full(len(plan.names), 0.3))
+    history = [{"generation": 1, "candidate": 0, "params": best, "objective": 0.5, "runs": [0.5] * len(plan.battery)}]
+    from npgdsl.sweep import tune as T
+
+    monkeypatch.setattr(T, "plot_history", lambda *a, **k: None)  # no figure needed here
+    bf, _ = _write_outputs(plan, history, tmp_path)
+    text = bf.read_text()
+    assert 'set "best.yaml"' in text  # the header says how a circuit imports it
+    res = _circuit(tmp_path, None)
+    assert res.ok, "\n".join(render(d) for d in res.diagnostics)
+    v = evaluate_symbols(res.models[0])
+    for n in plan.names:
+        assert v[n] == best[n], n
