@@ -591,6 +591,28 @@ def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
     return scen, circ
 
 
+def _check_set_file_entries(t: Target, entries) -> None:
+    """Each entry of the --set-file files, checked on its own so that a mistake is reported at
+    its ``file:line:col`` (the run then takes them as --set strings)."""
+    from .errors import UserError
+    from .symbols import parse_override, symbol_table
+
+    table = symbol_table(t.model) if t.model is not None else {}
+    for e in entries:
+        item = f"{e.name}={e.text()}"
+        try:
+            if t.scenario is not None:
+                scen, circ = _split_sets(t, [item])
+                if scen:
+                    t.scenario.with_overrides(scen)
+                else:
+                    parse_override(table, item)
+            else:
+                parse_override(table, item)
+        except UserError as x:
+            raise e.error_from(x) from None
+
+
 def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],
               progress=None):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
@@ -693,10 +715,14 @@ def sim(
             t.add_row(n + (" (default)" if n == DEFAULT_TARGET else ""), d)
         out.print(t)
         return
+    entries = []
     if set_files:  # issue 5: the overrides file of `npgc tune` (npgdsl/sweep)
-        from .sweep.commands import set_file_args
+        from .setfile import read_set_file
 
-        sets = set_file_args(set_files) + list(sets or ())
+        for f in set_files:
+            _require_file(f, "--set-file")
+            entries += read_set_file(f, "E090", "E090")
+        sets = [f"{e.name}={e.text()}" for e in entries] + list(sets or ())
     for s in sets or ():
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
@@ -706,6 +732,7 @@ def sim(
     if inputs is not None:
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
+    _check_set_file_entries(tgt, entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):

@@ -37,6 +37,20 @@ class SetEntry:
             return UserError(code, message, hint)
         return self.src.error(code, ("set", self.name), message, hint, key=key)
 
+    def error_from(self, x: UserError, code: str | None = None, key: bool | None = None) -> UserError:
+        """``x`` (an error about ``--set NAME=VALUE``) at this entry: the message without the
+        ``--set NAME:`` it started with (the place names the entry)."""
+        msg = x.message
+        if msg.startswith("--set "):
+            msg = msg[len("--set "):]
+        for lead in (f"{self.name}={self.text()}: ", f"{self.name}={self.value}: ", f"{self.name}: "):
+            if msg.startswith(lead):
+                msg = msg[len(lead):]
+                break
+        if key is None:
+            key = any(w in msg for w in ("unknown", "neither a parameter", "no parameter named", "not a parameter"))
+        return self.error(code or x.code, msg, x.hint, key=key)
+
     def text(self) -> str:
         """The value as a ``--set`` value."""
         return repr(float(self.value)) if isinstance(self.value, (int, float)) else str(self.value).strip()

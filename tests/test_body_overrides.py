@@ -175,3 +175,23 @@ metrics: [speed_mean, effort, joints.LH.hip.range, joints.LH.knee.range]
     for i in (1, 3):
         fresh = Runtime(plan.info.spec(plan.settle)).run(tasks[i])["metrics"]
         assert all(fresh[k] == m[i][k] for k in keys), i
+
+
+def test_sweep_files_name_bad_body_values_in_the_bodys_words(tmp_path):
+    from npgdsl.sweep.spec import load_sweep
+
+    for name, words in [("body.leg_types.fore.muscles.T.fmax", "no effect in scenario 'hindlegs'"),
+                        ("body.leg_types.hind.muscles.IP.fmx", "unknown body parameter")]:
+        p = tmp_path / "b.yaml"
+        p.write_text(f"sweep: b\ntarget: hindlegs\nparameters:\n  {name}: [10 N, 20 N]\n")
+        with pytest.raises(UserError) as e:
+            load_sweep(p)
+        assert e.value.code == "S012" and "b.yaml:4:3" in e.value.message and words in e.value.message
+    p.write_text(f"sweep: b\ntarget: hindlegs\nparameters:\n  {IP_FMAX}: [10 N, 20 m]\n")
+    with pytest.raises(UserError) as e:
+        load_sweep(p)
+    assert e.value.code == "S011" and "b.yaml:4:" in e.value.message and "expected a force" in e.value.message
+    p.write_text(f"sweep: b\ntarget: fictive\nparameters:\n  {IP_FMAX}: [10 N]\n")
+    with pytest.raises(UserError) as e:
+        load_sweep(p)
+    assert e.value.code == "S012" and "body scenarios" in e.value.hint

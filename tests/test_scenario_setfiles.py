@@ -201,3 +201,18 @@ def test_sweep_of_a_scenario_file_uses_its_set_files(tmp_path):
     r = rt.run(plan.task(plan.runs[0]))
     assert r["status"] == "ok", r["error"]
     assert json.dumps(r["metrics"])
+
+
+def test_npgc_sim_set_file_errors_are_located(tmp_path, capsys):
+    from npgdsl.cli import main
+
+    for text, code, where, words in [
+        ('set:\n  "body.leg_types.hind.muscles.IP.fmx": "55 N"\n', "B054", "bad.yaml:2:3", "did you mean"),
+        ("set:\n  start_pitch: 3 m\n", "B054", "bad.yaml:2:16", "expected a dimensionless"),
+        ("set:\n  moss_gat: 3\n", "E090", "bad.yaml:2:3", "did you mean 'moss_gate'"),
+    ]:
+        _best(tmp_path / "bad.yaml", text)
+        assert main(["sim", "hindlegs", "-t", "0.01", "--set-file", str(tmp_path / "bad.yaml"),
+                     "--out", str(tmp_path / "o")]) == 1
+        err = capsys.readouterr().err
+        assert f"error[{code}]" in err and where in err and words in err, err

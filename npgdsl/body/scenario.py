@@ -171,7 +171,7 @@ class Scenario:
             try:
                 _, v = parse_override(table, f"{name}={e.text()}")
             except UserError as x:
-                raise e.error("B052", x.message.replace("--set ", ""), x.hint) from None
+                raise e.error_from(x, "B052", key=False) from None
             out[name] = v
         return out
 
@@ -291,9 +291,8 @@ def _apply_set_files(sc: Scenario, src: Located, p: Path, files: list[str]) -> S
                 try:
                     sc = sc.with_overrides({e.name: e.value})
                 except UserError as x:
-                    unknown = "unknown" in x.message.split(":", 1)[-1][:40]
-                    raise e.error("B053" if unknown else "B052", x.message.replace("--set ", "", 1), x.hint,
-                                  key=unknown) from None
+                    unknown = "unknown body parameter" in x.message
+                    raise e.error_from(x, "B053" if unknown else "B052") from None
                 circ.pop(e.name, None)
             else:
                 circ[e.name] = e

@@ -277,13 +277,26 @@ def _time(src: Located, kp: tuple, v, what: str) -> float:
     return x
 
 
+def _unknown_param(info: TargetInfo, name: str, value=0) -> tuple[str, str | None]:
+    """(message, hint) for a name that is not a parameter of the target."""
+    msg, hint = f"unknown parameter '{name}' of target '{info.name}'", suggest(name, info.params)
+    if name == "duration":
+        hint = "the duration is the file's top-level `duration`"
+    elif name.startswith("body."):
+        if info.scenario is None:
+            hint = "body values (body.<key path>) are parameters of body scenarios"
+        else:  # the body's own words: unknown key path, or no effect in this scenario
+            try:
+                info.scenario.with_overrides({name: value})
+            except UserError as e:
+                msg, hint = e.message.replace("--set ", "", 1), e.hint
+    return msg, hint
+
+
 def _convert(src: Located, info: TargetInfo, name: str, value, kp: tuple, key_kp: tuple | None = None) -> float:
     if name not in info.params:
-        hint = suggest(name, info.params)
-        if name == "duration":
-            hint = "the duration is the file's top-level `duration`"
-        raise src.error("S012", key_kp or kp, f"unknown parameter '{name}' of target '{info.name}'",
-                        hint, key=key_kp is not None)
+        msg, hint = _unknown_param(info, name, value)
+        raise src.error("S012", key_kp or kp, msg, hint, key=key_kp is not None)
     try:
         v = info.convert(name, value)
     except UserError as e:
@@ -355,12 +368,11 @@ def _common(src: Located, f: _Common, base: Path, body_settle: float = 2.0):
                             f"paths are relative to this file's folder ({base})")
         for e in read_set_file(p):  # errors at the entry's place in the overrides file
             if e.name not in info.params:
-                raise e.error("S012", f"unknown parameter '{e.name}' of target '{info.name}'",
-                              suggest(e.name, info.params), key=True)
+                raise e.error("S012", *_unknown_param(info, e.name, e.value), key=True)
             try:
                 fixed[e.name] = info.convert(e.name, e.value)
             except UserError as x:
-                raise e.error(x.code, x.message, x.hint) from None
+                raise e.error_from(x, key=False) from None
     for k, v in f.set.items():
         fixed[k] = _convert(src, info, k, v, ("set", k), ("set", k))
     if f.dt is not None:
