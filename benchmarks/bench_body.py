@@ -4,9 +4,12 @@ real-time factors. Prints one table of figures from one run.
     .venv/bin/python benchmarks/bench_body.py [--seconds 4]
 
 * coupled step: the whole loop per physics step (getPositions/getVelocities, contact flags,
-  the compiled coupled_step, setForces, world.step, the compiled check + trace sample).
-* bare step: the time inside world.step() during that same run (same states, same contacts),
-  so the ratio is the cost of everything that is not DART.
+  the constraint forces on sampled steps, the one compiled loop_step: muscles, controller,
+  divergence check and trace sample; setForces, world.step), wall time / steps of a run with
+  no timers in the loop.
+* bare step: the time inside world.step() in a second, timed run of the same inputs (runs
+  are deterministic: the same states and contacts), so the ratio is the cost of everything
+  that is not DART.
 * the controller: the generated kernel of circuits/hindlegs.circuit when the front end and
   code generator are importable, otherwise constant excitations (open loop), and says which.
 """
@@ -25,24 +28,37 @@ STAND_SETS = ["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=0cm", "
               "LH.ankle=-60deg", "RH.ankle=-60deg", "start_pitch=-4deg", "support_damping=5N*s/m"]
 
 
-def _row(name, res, dt):
-    per = res.wall / res.steps * 1e6
-    bare = res.meta["world_step_s"] / res.steps * 1e6
-    print(f"{name:<34} dt {dt * 1e3:.2f} ms  coupled {per:6.1f} us/step  bare world.step {bare:6.1f} us/step  "
-          f"ratio {per / bare:4.2f}  RTF {res.realtime_factor:5.1f}x")
-    return per, bare
+def _row(name, run, repeats):
+    """``run(timing)`` -> (SimResult, dt). Untimed and timed runs alternate ``repeats`` times
+    (the machine's speed drifts); each pair gives a ratio; the medians are printed."""
+    pers, bares, ratios, rtfs = [], [], [], []
+    for _ in range(repeats):
+        res, dt = run(False)
+        timed, _ = run(True)
+        assert timed.steps == res.steps and np.array_equal(timed.trace["time"], res.trace["time"])
+        per = res.wall / res.steps * 1e6
+        bare = timed.meta["world_step_s"] / timed.steps * 1e6
+        pers.append(per)
+        bares.append(bare)
+        ratios.append(per / bare)
+        rtfs.append(res.realtime_factor)
+    med = lambda v: float(np.median(v))  # noqa: E731
+    print(f"{name:<34} dt {dt * 1e3:.2f} ms  coupled {med(pers):6.1f} us/step  bare world.step {med(bares):6.1f} "
+          f"us/step  ratio {med(ratios):4.2f} [{min(ratios):.2f}-{max(ratios):.2f}]  RTF {med(rtfs):5.1f}x")
+    return med(pers), med(bares)
 
 
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=4.0)
+    ap.add_argument("--repeats", type=int, default=3, help="untimed/timed pairs per row (medians)")
     a = ap.parse_args()
     from npgdsl.body.bind import bind
     from npgdsl.body.scenario import load_scenario
     from npgdsl.body.sim import open_loop_step, run_circuit, simulate
     from npgdsl.body.world import build_world
 
-    def open_loop(name, exc, sets):
+    def open_loop(name, exc, sets, timing=False):
         sc = load_scenario(name, sets)
         bw = build_world(sc)
         b = bind(bw)
@@ -51,12 +67,12 @@ def main():
             for i, m in enumerate(b.muscles):
                 if m.short == k.split(".", 1)[1]:
                     X[i] = v
-        return simulate(bw, b, open_loop_step, X, duration=a.seconds, timing=True), bw.dt
+        return simulate(bw, b, None, X, duration=a.seconds, timing=timing), bw.dt
 
     open_loop("hindlegs", STAND, STAND_SETS)  # JIT warm-up
-    print(f"npgdsl body benchmark, {a.seconds:g} s simulated per row (one process, one core)")
-    res, dt = open_loop("hindlegs", STAND, STAND_SETS)
-    _row("hindlegs, tonic standing (open loop)", res, dt)
+    print(f"npgdsl body benchmark, {a.seconds:g} s simulated per run, {a.repeats} untimed/timed pairs per row "
+          "(one process, one core); ratio = untimed coupled step / world.step of the timed twin, median [range]")
+    _row("hindlegs, tonic standing (open loop)", lambda t: open_loop("hindlegs", STAND, STAND_SETS, t), a.repeats)
     try:
         from npgdsl.body.bind import body_checker
         from npgdsl.frontend import check_files
@@ -65,18 +81,19 @@ def main():
         model = r.models[0]
         res0, comp = run_circuit(model, "hindlegs", duration=0.01)
         from npgdsl.body.scenario import load_scenario as ls
-        sc = ls("hindlegs")
-        bw = build_world(sc)
-        values, P, X, I, D = comp.arrays(None, dt=bw.dt)
-        lay = comp.layout
-        b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
-        sig = np.zeros(2 * max(lay.n_signals, 1))
-        res = simulate(bw, b, comp.kernel.coupled_step, X, P, I, D, sig, duration=a.seconds, timing=True)
-        _row(f"hindlegs + generated controller ({res.status})", res, bw.dt)
+        def coupled(timing):
+            sc = ls("hindlegs")
+            bw = build_world(sc)
+            values, P, X, I, D = comp.arrays(None, dt=bw.dt)
+            lay = comp.layout
+            b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
+            sig = np.zeros(2 * max(lay.n_signals, 1))
+            return simulate(bw, b, comp.kernel.loop_step, X, P, I, D, sig, duration=a.seconds, timing=timing), bw.dt
+
+        _row(f"hindlegs + generated controller ({res0.status})", coupled, a.repeats)
     except Exception as e:  # the front end / codegen not there yet
         print(f"hindlegs + generated controller: not run ({type(e).__name__}: {e})")
-    res, dt = open_loop("free", {}, ["activation_init=0"])
-    _row("free, passive (open loop)", res, dt)
+    _row("free, passive (open loop)", lambda t: open_loop("free", {}, ["activation_init=0"], t), a.repeats)
 
 
 if __name__ == "__main__":

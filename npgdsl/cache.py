@@ -7,7 +7,7 @@ the cache). The hash covers everything that shapes the compiled code:
 
 * the generated source text,
 * the npgdsl, numba, llvmlite, numpy and Python versions,
-* the source of ``npgdsl/body/muscles.py`` (called from ``coupled_step``;
+* the source of ``npgdsl/body/muscles.py`` and ``loop.py`` (called from ``loop_step``;
   Numba's cache does not see changes in other modules, numba#1833).
 
 The cache directory is ``$NPGDSL_CACHE`` if set, else
@@ -45,13 +45,20 @@ def cache_dir() -> Path:
     return d
 
 
+BODY_SOURCES = ("muscles.py", "loop.py")  # npgdsl/body modules the kernel calls into
+
+
 def body_source_hash() -> str:
-    """sha256 of npgdsl/body/muscles.py, or "absent"."""
-    p = Path(__file__).resolve().parent / "body" / "muscles.py"
-    try:
-        return hashlib.sha256(p.read_bytes()).hexdigest()
-    except FileNotFoundError:
-        return "absent"
+    """sha256 over npgdsl/body/muscles.py and loop.py ("absent" for a missing one)."""
+    h = hashlib.sha256()
+    for name in BODY_SOURCES:
+        p = Path(__file__).resolve().parent / "body" / name
+        try:
+            h.update(p.read_bytes())
+        except FileNotFoundError:
+            h.update(b"absent")
+        h.update(b"\0")
+    return h.hexdigest()
 
 
 def _versions() -> str:
@@ -126,7 +133,7 @@ def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool
                 fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
                 try:
                     with os.fdopen(fd, "w", encoding="utf-8") as f:
-                        f.write(f"# kernel {name}  (hash over source, versions and npgdsl/body/muscles.py)\n")
+                        f.write(f"# kernel {name}  (hash over source, versions and npgdsl/body/muscles.py, loop.py)\n")
                         f.write(text)
                     os.replace(tmp, path)
                     written = True

@@ -139,7 +139,12 @@ MS_VMTU = 6  # MTU speed (m/s), from geometry
 MS_DT = 7  # dt of the last actuate (s); 0 before the first
 MS_XPREV = 8  # fibre length at the previous step (tendon muscles)
 MS_VPREV = 9  # the fibre velocity before the last update (for the velocity rate)
-MS = 10
+MS_EDT = 10  # activation factors exp(-dt/tau) below, cached for this dt ...
+MS_ETA = 11  # ... and this rising ...
+MS_ETD = 12  # ... and falling time constant
+MS_EUP = 13  # exp(-dt / MF_TACT)
+MS_EDOWN = 14  # exp(-dt / MF_TDEACT)
+MS = 15
 
 
 # --------------------------------------------------------------------------
@@ -184,7 +189,10 @@ def _pe1(x, v, lmax, c1, k1, lr1, eta):
 
 @njit(cache=True, inline="always")
 def _pe2(x, c2, k2, lr2):
-    f = c2 * (math.exp(k2 * (x - lr2)) - 1.0)
+    z = k2 * (x - lr2)
+    if z < 0.0 and c2 < 0.0:  # exp(z) <= 1, so f >= 0 below: no exp needed for the answer 0
+        return 0.0
+    f = c2 * (math.exp(z) - 1.0)
     if f > 0.0:
         return 0.0
     return f
@@ -353,8 +361,15 @@ def body_actuate(X, B, BI, BS, tau, dt):
             elif u > 1.0:
                 u = 1.0
         a = BS[s + MS_ACT]
-        tc = B[o + MF_TACT] if u > a else B[o + MF_TDEACT]
-        a = u + (a - u) * math.exp(-dt / tc)
+        ta = B[o + MF_TACT]
+        td = B[o + MF_TDEACT]
+        if BS[s + MS_EDT] != dt or BS[s + MS_ETA] != ta or BS[s + MS_ETD] != td:
+            BS[s + MS_EDT] = dt
+            BS[s + MS_ETA] = ta
+            BS[s + MS_ETD] = td
+            BS[s + MS_EUP] = math.exp(-dt / ta)
+            BS[s + MS_EDOWN] = math.exp(-dt / td)
+        a = u + (a - u) * (BS[s + MS_EUP] if u > a else BS[s + MS_EDOWN])
         BS[s + MS_ACT] = a
         f0 = B[o + MF_FMAX]
         l0 = B[o + MF_L0]

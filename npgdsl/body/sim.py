@@ -3,16 +3,18 @@
 Per step (docs/body.md, "The coupling loop"):
 
     q, dq   = skel.getPositions(), skel.getVelocities()
-    contact = [result.inCollision(foot) for each foot]        (and the per-foot normal force
-                                                               on sampled steps, or every step
-                                                               when a circuit binds 'grf')
-    coupled_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)   # one compiled call
+    cmask   = sum of 2**k over the feet k in collision (result.inCollision(foot)); on sampled
+              steps (or every step when a circuit binds 'grf') one walk over the contacts
+              gives the mask and the per-foot normal forces
+    status  = loop_step(i, cmask, q, dq, F, FI, R, RX)   # one compiled call: muscles,
+              # controller, torques, divergence check, trace sample (npgdsl/body/loop.py)
     skel.setForces(tau); world.step()
-    _post(...)                         # one compiled call: divergence check + trace sample
 
-``coupled_step`` is the generated kernel's (the product path, see docs/internals.md); for
-open-loop runs (tests, benchmarks, standing with tonic excitations) :func:`open_loop_step`
-has the same signature and runs the muscles with ``X`` as the excitations.
+``loop_step`` is the generated kernel's (the product path, see docs/internals.md and
+npgdsl/body/loop.py); open-loop runs (tests, benchmarks, standing with tonic excitations)
+use :func:`npgdsl.body.loop.open_loop`, where ``X`` are the excitations.
+:func:`open_loop_step` is the older per-array form of one step (body_sense + body_actuate),
+kept for tests that drive the muscles by hand.
 """
 from __future__ import annotations
 
@@ -40,73 +42,11 @@ def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
 
 
 # Distance (rad) from a hard limit within which DART enforces it; None: two steps at the
-# divergence bound plus 0.05 rad (see _post). A huge value keeps every limit armed.
+# divergence bound plus 0.05 rad (see loop.post). A huge value keeps every limit armed.
 ARM_MARGIN: float | None = None
-
-
-# columns of the raw sample row
-@njit(cache=True)
-def _post(i, stride, t, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R,
-          lim_dof, lim_lo, lim_hi, margin, armed, want):
-    """Check the state at time t (NaN, |dq| of a leg dof past ``bound``, NaN signal) and,
-    every ``stride`` steps, write one trace row. Returns -1, -2 when a hard limit must be
-    armed or disarmed (``want`` differs from ``armed``), or the index of the first bad
-    value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal values, then [.., + nd) torques.
-
-    Hard limits are DART's position limits, a backstop behind the soft limits. DART's limit
-    constraint costs time on every step for every enforced joint, so a limit is enforced
-    only while its joint is within ``margin`` of it (``want``); a joint slower than the
-    divergence bound cannot cross the margin in one step, so the motion is the same."""
-    nd = q.shape[0]
-    for d in range(nd):
-        if not math.isfinite(q[d]):
-            return d
-    for d in range(nd):
-        v = dq[d]
-        if not math.isfinite(v) or (d >= leg_dof0 and abs(v) > bound):
-            return nd + d
-    ns = sig.shape[0] // 2
-    for k in range(ns):
-        if not math.isfinite(sig[2 * k]):
-            return 2 * nd + k
-    for d in range(nd):
-        if not math.isfinite(tau[d]):
-            return 2 * nd + ns + d
-    if i % stride == 0:
-        j = i // stride
-        if j < R.shape[0]:
-            c = 0
-            R[j, c] = t
-            c += 1
-            for d in range(nd):
-                R[j, c] = q[d]
-                c += 1
-            for d in range(nd):
-                R[j, c] = dq[d]
-                c += 1
-            for k in range(contact.shape[0]):
-                R[j, c] = contact[k]
-                c += 1
-            for k in range(grf.shape[0]):
-                R[j, c] = grf[k]
-                c += 1
-            nm = BI[MK.H_NM]
-            oms = BI[MK.H_OMS]
-            for m in range(nm):
-                o = oms + m * MK.MS
-                R[j, c] = BS[o + MK.MS_ACT]
-                R[j, c + 1] = BS[o + MK.MS_F]
-                R[j, c + 2] = BS[o + MK.MS_X]
-                R[j, c + 3] = BS[o + MK.MS_V]
-                c += 4
-    change = False
-    for k in range(lim_dof.shape[0]):
-        x = q[lim_dof[k]]
-        w = 1 if (x < lim_lo[k] + margin or x > lim_hi[k] - margin) else 0
-        want[k] = w
-        if w != armed[k]:
-            change = True
-    return -2 if change else -1
+# Foot forces from the skeleton's constraint forces (loop.grf_from_constraints) where the body
+# allows it; False: always from the walk over the contact list (the reference; tests).
+GRF_FROM_CONSTRAINTS = True
 
 
 @dataclass
@@ -124,7 +64,60 @@ class SimResult:
         return self.t_end / self.wall if self.wall > 0 else float("inf")
 
 
+class _Feet:
+    """Per-foot contact flags and vertical contact forces from DART's last collision result.
+
+    ``mask(result)`` is the contact bit mask (bit k: foot k in collision), one
+    ``inCollision`` per foot; ``forces(result, grf)`` walks the contact list once and
+    returns the mask too. A contact's collision objects are mapped to feet through a cache
+    keyed by the objects themselves (pybind11 returns the same wrapper for the same object),
+    so ``getShapeFrame`` is called once per object, not once per contact."""
+
+    def __init__(self, feet_bn):
+        self.bn = list(feet_bn)
+        self.shape_to_foot = {bn.getShapeNode(1): k for k, bn in enumerate(self.bn)}  # the toe sphere
+        self.obj = {}
+        self.zero = [0.0] * len(self.bn)
+        if len(self.bn) == 2:
+            f0, f1 = self.bn
+            self.mask = lambda r: r.inCollision(f0) + 2 * r.inCollision(f1)
+        elif len(self.bn) == 4:
+            f0, f1, f2, f3 = self.bn
+            self.mask = lambda r: (r.inCollision(f0) + 2 * r.inCollision(f1) + 4 * r.inCollision(f2)
+                                   + 8 * r.inCollision(f3))
+        else:
+            bits = [(1 << k, bn) for k, bn in enumerate(self.bn)]
+            self.mask = lambda r: sum(b for b, bn in bits if r.inCollision(bn))
+
+    def _foot(self, o):
+        k = self.obj.get(o)
+        if k is None:
+            k = self.shape_to_foot.get(o.getShapeFrame(), -1)
+            self.obj[o] = k
+        return k
+
+    def forces(self, result, grf):
+        m = 0
+        g = self.zero.copy()
+        foot = self._foot
+        for j in range(result.getNumContacts()):
+            c = result.getContact(j)
+            k = foot(c.collisionObject1)
+            if k >= 0:
+                m |= 1 << k
+                g[k] += c.force[2]
+                continue
+            k = foot(c.collisionObject2)
+            if k >= 0:
+                m |= 1 << k
+                g[k] -= c.force[2]
+        grf[:] = g
+        return m
+
+
 def _foot_grf(result, shape_to_foot, out):
+    """The per-foot vertical contact force (N) by a plain walk over the contacts (reference
+    for :class:`_Feet`)."""
     out[:] = 0.0
     for c in result.getContacts():
         k = shape_to_foot.get(c.collisionObject1.getShapeFrame())
@@ -137,17 +130,60 @@ def _foot_grf(result, shape_to_foot, out):
             out[k] += c.force[2]
 
 
-def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=None, I=None, D=None,
+def _foot_chains(bw: BodyWorld):
+    """The tables of :func:`npgdsl.body.loop.grf_from_constraints` (kin, kini, pitch dof), or
+    None when the foot forces must come from the contact list: a root other than the
+    support (a free trunk can roll), or a leg that is not three joints about the y axis."""
+    from . import loop as LP
+
+    if bw.root != "support":
+        return None
+    kin = np.zeros(len(bw.feet) * LP.KF_N)
+    kini = np.zeros(len(bw.feet) * LP.KI_N, dtype=np.int64)
+    for k, (fs, _) in enumerate(bw.feet):
+        leg = bw.scenario.body.legs[fs.leg]
+        by_child = {j.child: j for j in leg.joints}
+        chain, seg = [], fs.segment
+        while seg in by_child:
+            chain.append(by_child[seg])
+            seg = by_child[seg].parent
+        chain.reverse()
+        if len(chain) != 3 or seg != "trunk":
+            return None
+        for j in chain:
+            ax = np.asarray(j.axis, float)
+            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0:
+                return None
+        bf, bi = k * LP.KF_N, k * LP.KI_N
+        kin[bf], kin[bf + 1] = 0.0, -bw.foot_length[k]  # the toe, in the foot's frame
+        kini[bi] = len(chain)
+        for n, j in enumerate(chain):
+            kin[bf + 2 + 3 * n] = j.offset[0]
+            kin[bf + 3 + 3 * n] = j.offset[2]
+            kin[bf + 4 + 3 * n] = j.axis[1]
+            kini[bi + 1 + n] = bw.dof[j.name]
+    return kin, kini, 1  # support root: dof 1 is the trunk pitch
+
+
+def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=None, D=None,
              sig=None, duration: float | None = None, grf_every_step: bool | None = None,
              timing: bool = False, record_x: dict | None = None, progress=None) -> SimResult:
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
-    ``step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)`` is the generated
-    kernel's ``coupled_step`` (or :func:`open_loop_step`). A diverging run stops at the
-    first bad step with ``status == "diverged"`` and a message; the trace keeps every sample
-    up to that point. ``record_x`` (trace key -> index into ``X``) adds those entries of ``X``
-    (the controller's neuron outputs) to the trace at the sampled steps. ``progress(t, T)``,
-    if given, is called about every 0.05 s of simulated time (and once at the end)."""
+    ``step_fn(i, flags, q, dq, cf, jc, F, FI, R, RX)`` is the generated kernel's ``loop_step``, or
+    ``None`` (or :func:`open_loop_step`) for :func:`npgdsl.body.loop.open_loop`, where ``X``
+    holds the muscles' excitations. A diverging run stops at the first bad step with
+    ``status == "diverged"`` and a message; the trace keeps every sample up to that point.
+    ``record_x`` (trace key -> index into ``X``) adds those entries of ``X`` (the
+    controller's neuron outputs) to the trace at the sampled steps. ``progress(t, T)``, if
+    given, is called about every 0.05 s of simulated time (and once at the end). ``X``,
+    ``sig`` and the binding's ``BS`` are left updated, as the step leaves them."""
+    import gc
+
+    from . import loop as LP
+
+    if step_fn is None or step_fn is open_loop_step:
+        step_fn = LP.open_loop
     sc = bw.scenario
     Pm = sc.params
     dt = bw.dt
@@ -157,7 +193,6 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     nf = len(bw.feet)
     nm = len(binding.muscles)
     nd = bw.ndofs
-    ns = len(binding.signals)
     E = np.empty(0)
     X = np.zeros(nm) if X is None else X
     P = E if P is None else P
@@ -166,23 +201,18 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
     if sig is None:
         sig = np.zeros(2 * max(binding.n_signals, 1))
     B, BI, BS = binding.B, binding.BI, binding.BS
-    tau = np.zeros(nd)
-    contact = np.zeros(nf)
-    grf = np.zeros(nf)
     ncol = 1 + 2 * nd + 2 * nf + 4 * nm
     R = np.full((n // stride + 1, ncol), np.nan)
     rx_keys = list(record_x or {})
     rx_idx = np.array([record_x[k] for k in rx_keys], dtype=np.int64)
     RX = np.full((n // stride + 1, len(rx_keys)), np.nan)
-    rec_x = len(rx_keys) > 0
     world, skel = bw.world, bw.skel
-    feet_bn = [bn for _, bn in bw.feet]
-    shape_to_foot = {bn.getShapeNode(1): k for k, bn in enumerate(feet_bn)}  # the toe sphere
+    feet = _Feet([bn for _, bn in bw.feet])
     bound = Pm.get("max_joint_speed", 200.0)
     leg_dof0 = max(bw.root_dofs) + 1 if bw.root_dofs else 0
     if grf_every_step is None:
         grf_every_step = binding.uses_grf
-    # hard limits armed near their stops only (see _post)
+    # hard limits armed near their stops only (see loop.post)
     lim_joints, lim_dof, lim_lo, lim_hi = [], [], [], []
     for jn in range(skel.getNumJoints()):
         J = skel.getJoint(jn)
@@ -191,49 +221,70 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
             lim_dof.append(J.getIndexInSkeleton(0))
             lim_lo.append(J.getPositionLowerLimit(0))
             lim_hi.append(J.getPositionUpperLimit(0))
-    lim_dof = np.array(lim_dof, dtype=np.int64)
-    lim_lo = np.array(lim_lo, dtype=np.float64)
-    lim_hi = np.array(lim_hi, dtype=np.float64)
     margin = ARM_MARGIN if ARM_MARGIN is not None else 2.0 * bound * dt + 0.05
-    armed = np.ones(len(lim_joints), dtype=np.int64)
-    want = np.ones(len(lim_joints), dtype=np.int64)
+    nl = len(lim_joints)
     # initial sense (tendon fibres to equilibrium, signals at time 0)
-    q0 = skel.getPositions()
-    body_sense(q0, skel.getVelocities(), contact, grf, B, BI, BS, sig)
+    contact0 = np.zeros(nf)
+    body_sense(skel.getPositions(), skel.getVelocities(), contact0, np.zeros(nf), B, BI, BS, sig)
     body_init_fibres(B, BI, BS)
+    chains = _foot_chains(bw)
+    kin, kini, pitch_dof = chains if chains is not None else (np.zeros(0), np.zeros(0, np.int64), -1)
+    q0 = skel.getPositions()
+    buf = LP.Buffers(contact=contact0, grf=np.zeros(nf), X=X, P=P, D=D, sig=sig, B=B, BS=BS, tau=np.zeros(nd),
+                     lim_lo=np.array(lim_lo), lim_hi=np.array(lim_hi), fscal=np.array([dt, bound, margin]),
+                     qprev=q0, kin=kin,
+                     I=I, BI=BI, lim_dof=np.array(lim_dof, dtype=np.int64), armed=np.ones(nl, dtype=np.int64),
+                     want=np.ones(nl, dtype=np.int64), rx_idx=rx_idx, iscal=np.array([stride, leg_dof0, pitch_dof]),
+                     kini=kini)
+    F, FI = buf.F, buf.FI
+    grf, tau = buf.view("grf"), buf.view("tau")
+    armed, want = buf.view("armed"), buf.view("want")
+    n_armed = nl
+    use_cf = chains is not None and GRF_FROM_CONSTRAINTS
+    GRF_CF = LP.GRF_FROM_CF
+    no_cf = np.zeros(nd)  # cf, jc when the step's flags do not ask for foot forces
+    getCF, getJI = skel.getConstraintForces, skel.getJointConstraintImpulses
     getP, getV, setF, wstep = skel.getPositions, skel.getVelocities, skel.setForces, world.step
     lastres = world.getLastCollisionResult
+    cmask, forces = feet.mask, feet.forces
     status, message, bad = "ok", None, -1
     i = 0
     t_step = 0.0
     pc = time.perf_counter
+    every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
+    gc_was = gc.isenabled()
+    gc.disable()  # the loop makes no reference cycles; a collection pass costs ~1 us per step
     t0 = time.perf_counter()
     try:
-        every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
         for i in range(n):
             if i % every == 0 and progress is not None:
                 progress(i * dt, n * dt)
             q = getP()
             dq = getV()
-            r = lastres()
-            for k in range(nf):
-                contact[k] = r.inCollision(feet_bn[k])
+            cf = jc = no_cf
             if grf_every_step or i % stride == 0:
-                _foot_grf(r, shape_to_foot, grf)
-            step_fn(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)
-            bad = _post(i, stride, i * dt, q, dq, contact, grf, sig, tau, BS, BI, bound, leg_dof0, R,
-                        lim_dof, lim_lo, lim_hi, margin, armed, want)
-            if bad == -2:
-                for k in range(len(lim_joints)):
-                    if want[k] != armed[k]:
-                        lim_joints[k].setLimitEnforcement(bool(want[k]))
-                        armed[k] = want[k]
-            elif bad >= 0:
-                status = "diverged"
-                message = _divergence_message(bad, i * dt, q, dq, sig, bw, binding, bound)
-                break
-            if rec_x and i % stride == 0:
-                RX[i // stride] = X[rx_idx]
+                if use_cf:  # the foot forces from the last step's constraint forces (loop.py)
+                    m = cmask(lastres()) | GRF_CF
+                    cf = getCF()
+                    if n_armed:
+                        jc = getJI()
+                else:
+                    m = forces(lastres(), grf)
+            else:
+                m = cmask(lastres())
+            bad = step_fn(i, m, q, dq, cf, jc, F, FI, R, RX)
+            if bad != -1:
+                if bad == -2:
+                    for k in range(nl):
+                        if want[k] != armed[k]:
+                            lim_joints[k].setLimitEnforcement(bool(want[k]))
+                            armed[k] = want[k]
+                    n_armed = int(armed.sum())
+                else:
+                    status = "diverged"
+                    buf.copy_back()
+                    message = _divergence_message(bad, i * dt, q, dq, buf.view("sig"), bw, binding, bound)
+                    break
             setF(tau)
             if timing:
                 ts = pc()
@@ -242,9 +293,12 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=open_loop_step, X=None, P=
             else:
                 wstep()
     finally:
+        wall = time.perf_counter() - t0
+        if gc_was:
+            gc.enable()
         for J in lim_joints:  # leave the world as built (worlds are reused by sweeps)
             J.setLimitEnforcement(True)
-    wall = time.perf_counter() - t0
+        buf.copy_back()
     steps = i + 1 if status == "ok" else i
     if progress is not None:
         progress(steps * dt, n * dt)
@@ -383,7 +437,7 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
                 hit = True
         if not hit:
             raise KeyError(f"no muscle {k} in scenario {sc.name}")
-    return simulate(bw, b, open_loop_step, X, duration=duration)
+    return simulate(bw, b, None, X, duration=duration)
 
 
 def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
@@ -409,6 +463,6 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     c.kernel.init_outputs(X, P, I, D, sig)
     paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
     rec = {p: lay.output_index(p) for p in paths}
-    res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=duration, record_x=rec,
+    res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
                    progress=progress)
     return res, c

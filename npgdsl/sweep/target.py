@@ -329,7 +329,7 @@ class Runtime:
             self.scenario = load_scenario(spec.scenario)
             # circuit symbols of the scenario's set_files (the parent checked them)
             self.base_circuit = self.scenario.circuit_overrides(self.model)
-            self.comp.kernel.coupled_step  # noqa: B018 - fail early if the kernel has no coupled step
+            self.comp.kernel.loop_step  # noqa: B018 - fail early if the kernel has no coupled step
         self.init_seconds = time.perf_counter() - t0
         self.host = socket.gethostname()
         self.pid = os.getpid()
@@ -412,7 +412,7 @@ class Runtime:
         body_sense(bw.skel.getPositions(), bw.skel.getVelocities(), np.zeros(nf), np.zeros(nf), b.B, b.BI, b.BS, sig)
         body_init_fibres(b.B, b.BI, b.BS)
         c.kernel.init_outputs(X, P, I, D, sig)
-        res = simulate(bw, b, c.kernel.coupled_step, X, P, I, D, sig, duration=float(task["duration"]))
+        res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=float(task["duration"]))
         out["sim_seconds"] = float(res.wall)
         diverged = res.status != "ok"
         settle = self.spec.settle

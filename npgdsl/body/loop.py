@@ -1,0 +1,281 @@
+"""The compiled half of the coupling loop: one call per physics step.
+
+Every physics step crosses from Python into compiled code once:
+
+    status = loop_step(i, flags, q, dq, cf, jc, F, FI, R, RX)
+
+``flags`` has bit k set when foot k touches the ground (``inCollision``), and bit 40
+(``GRF_FROM_CF``) when ``cf`` and ``jc`` are the skeleton's constraint forces and joint
+constraint impulses of the last step, from which :func:`grf_from_constraints` computes each
+foot's vertical contact force (otherwise ``grf`` stays as Python wrote it); ``q`` and ``dq``
+are the fresh arrays DART returns; every other array of the run (contact
+flags, foot forces, the controller's X, P, D, signals, the body's B and BS, the torques, the
+hard-limit table) is a slice of one float64 buffer ``F``, and every int array (the
+controller's I, the body's BI, limit dofs and flags, recorded neuron indices) a slice of one
+int64 buffer ``FI`` whose header holds the offset and length of each part (:class:`Buffers`).
+A Numba call costs about 70 ns per array argument to unbox, so packing turns ~35 array
+arguments of the two calls per step that this replaced into five.
+
+``loop_step`` is generated into each kernel module (``codegen/kernel.py.tmpl``): body_sense ->
+the controller -> body_actuate -> :func:`post`. :func:`open_loop` is the same step without a
+controller (``X`` are the excitations), for tests, benchmarks and tonic standing.
+
+``post`` checks the state (non-finite q, dq, signal or torque; a leg joint faster than the
+divergence bound), writes a trace row every ``stride`` steps (``R``: time, q, dq, contact, grf,
+and per muscle activation, force, length, velocity; ``RX``: the recorded entries of ``X``) and
+says when a DART hard limit must be armed or disarmed. Return value: -1 go on; -2 go on, but
+re-arm the limits whose ``want`` differs from ``armed``; k >= 0 the index of the first bad
+value: [0, nd) q, [nd, 2nd) dq, [2nd, 2nd + nsig) signal, then [.., + nd) torque.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from . import muscles as MK
+from .muscles import body_actuate, body_sense
+
+# Parts of F (float64) and FI (int64), in order; FI[2k], FI[2k + 1] = offset, length of part k.
+F_PARTS = ("contact", "grf", "X", "P", "D", "sig", "B", "BS", "tau", "lim_lo", "lim_hi", "fscal", "qprev", "kin")
+I_PARTS = ("I", "BI", "lim_dof", "armed", "want", "rx_idx", "iscal", "kini")
+HEADER = 2 * (len(F_PARTS) + len(I_PARTS))
+# fscal: dt, divergence bound (rad/s), arming margin (rad); iscal: stride, first leg dof,
+# the trunk's pitch dof (support root) for the foot forces from constraint forces, or -1
+S_DT, S_BOUND, S_MARGIN = 0, 1, 2
+S_STRIDE, S_LEGDOF0, S_PITCH = 0, 1, 2
+# bit of the step's flags: cf and jc hold the constraint forces of the last step
+GRF_FROM_CF = 1 << 40
+# foot chains for grf_from_constraints: kini per foot [n joints, dof...] (stride KI_N);
+# kin per foot [toe x, toe z, then per joint: offset x, offset z, axis sign] (stride KF_N)
+MAXJ = 6
+KI_N = 1 + MAXJ
+KF_N = 2 + 3 * MAXJ
+
+
+class Buffers:
+    """Packs named arrays into ``F`` and ``FI``; ``view(name)`` is the live slice.
+
+    The caller's arrays are copied in; :meth:`copy_back` copies the state parts (X, sig, BS,
+    tau, contact, grf) back into them, so a caller sees the same arrays updated as if they had
+    been passed one by one."""
+
+    def __init__(self, **parts):
+        self._orig = parts
+        fsize = sum(len(parts[k]) for k in F_PARTS)
+        isize = HEADER + sum(len(parts[k]) for k in I_PARTS)
+        self.F = np.zeros(max(fsize, 1), dtype=np.float64)
+        self.FI = np.zeros(isize, dtype=np.int64)
+        self._views = {}
+        off = 0
+        for k, name in enumerate(F_PARTS):
+            a = np.asarray(parts[name], dtype=np.float64).ravel()
+            self.FI[2 * k], self.FI[2 * k + 1] = off, len(a)
+            self.F[off:off + len(a)] = a
+            self._views[name] = self.F[off:off + len(a)]
+            off += len(a)
+        off = HEADER
+        for k, name in enumerate(I_PARTS, start=len(F_PARTS)):
+            a = np.asarray(parts[name], dtype=np.int64).ravel()
+            self.FI[2 * k], self.FI[2 * k + 1] = off, len(a)
+            self.FI[off:off + len(a)] = a
+            self._views[name] = self.FI[off:off + len(a)]
+            off += len(a)
+
+    def view(self, name: str) -> np.ndarray:
+        return self._views[name]
+
+    def copy_back(self, names=("X", "sig", "BS", "tau", "contact", "grf")) -> None:
+        for n in names:
+            dst = self._orig[n]
+            if isinstance(dst, np.ndarray) and dst.size == self._views[n].size and dst.flags.writeable:
+                dst.ravel()[:] = self._views[n]
+
+
+@njit(cache=True, inline="always")
+def fviews(F, FI):
+    """The F parts, in F_PARTS order, as views."""
+    return (F[FI[0]:FI[0] + FI[1]], F[FI[2]:FI[2] + FI[3]], F[FI[4]:FI[4] + FI[5]],
+            F[FI[6]:FI[6] + FI[7]], F[FI[8]:FI[8] + FI[9]], F[FI[10]:FI[10] + FI[11]],
+            F[FI[12]:FI[12] + FI[13]], F[FI[14]:FI[14] + FI[15]], F[FI[16]:FI[16] + FI[17]],
+            F[FI[18]:FI[18] + FI[19]], F[FI[20]:FI[20] + FI[21]], F[FI[22]:FI[22] + FI[23]],
+            F[FI[24]:FI[24] + FI[25]], F[FI[26]:FI[26] + FI[27]])
+
+
+@njit(cache=True, inline="always")
+def iviews(FI):
+    """The FI parts, in I_PARTS order, as views."""
+    return (FI[FI[28]:FI[28] + FI[29]], FI[FI[30]:FI[30] + FI[31]], FI[FI[32]:FI[32] + FI[33]],
+            FI[FI[34]:FI[34] + FI[35]], FI[FI[36]:FI[36] + FI[37]], FI[FI[38]:FI[38] + FI[39]],
+            FI[FI[40]:FI[40] + FI[41]], FI[FI[42]:FI[42] + FI[43]])
+
+
+@njit(cache=True, inline="always")
+def set_contacts(flags, contact):
+    """The contact flags (0.0 or 1.0) from the bit mask."""
+    for k in range(contact.shape[0]):
+        contact[k] = 1.0 if (flags >> k) & 1 else 0.0
+
+
+@njit(cache=True)
+def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
+    """Each foot's vertical contact force (N, on the foot) from DART's generalised constraint
+    forces of the last step, without a walk over the contact list.
+
+    A foot's contact force f (at an unknown point of the toe) is the only constraint force on
+    its leg's joints besides their hard limits, whose impulses DART reports separately
+    (``jc``). With every joint of the leg turning about the trunk's y axis, joint j feels
+    s_j tau_j = dz_j f_x - dx_j f_z + m, where (dx_j, dz_j) is the toe's position relative to
+    joint j in the trunk frame, s_j the axis sign and m the moment of f about the toe (the
+    same for every joint); three joints give f_x, f_z and m exactly. DART maps the contact
+    impulse, held in the foot's frame, to joint forces with the skeleton's current geometry
+    (``q``, after the step), so the system is built at ``q`` and the force is turned back to
+    the world by the foot's angle at the step's start (``qp``, where the contact was built):
+    trunk pitch plus the leg's joint angles there, minus the leg's angles now."""
+    nfeet = grf.shape[0]
+    for k in range(nfeet):
+        if contact[k] == 0.0:
+            grf[k] = 0.0
+            continue
+        bi = k * KI_N
+        bf = k * KF_N
+        nj = kini[bi]
+        # joint positions and the toe in the trunk frame, at q
+        px = np.empty(MAXJ)
+        pz = np.empty(MAXJ)
+        phi = 0.0
+        x = 0.0
+        z = 0.0
+        alpha = qp[pitch_dof]
+        for j in range(nj):
+            ox = kin[bf + 2 + 3 * j]
+            oz = kin[bf + 3 + 3 * j]
+            x += math.cos(phi) * ox + math.sin(phi) * oz
+            z += -math.sin(phi) * ox + math.cos(phi) * oz
+            px[j] = x
+            pz[j] = z
+            d = kini[bi + 1 + j]
+            sg = kin[bf + 4 + 3 * j]
+            phi += sg * q[d]
+            alpha += sg * (qp[d] - q[d])
+        tx = kin[bf]
+        tz = kin[bf + 1]
+        toex = x + math.cos(phi) * tx + math.sin(phi) * tz
+        toez = z - math.sin(phi) * tx + math.cos(phi) * tz
+        # the 3 x 3 system (nj == 3; bind checks), Gaussian elimination with partial pivoting
+        A = np.empty((3, 4))
+        for j in range(3):
+            sg = kin[bf + 4 + 3 * j]
+            d = kini[bi + 1 + j]
+            A[j, 0] = toez - pz[j]
+            A[j, 1] = -(toex - px[j])
+            A[j, 2] = 1.0
+            A[j, 3] = sg * (cf[d] - jc[d] / dt)
+        for col in range(3):
+            piv = col
+            for r in range(col + 1, 3):
+                if abs(A[r, col]) > abs(A[piv, col]):
+                    piv = r
+            if piv != col:
+                for cc in range(4):
+                    A[col, cc], A[piv, cc] = A[piv, cc], A[col, cc]
+            for r in range(col + 1, 3):
+                f = A[r, col] / A[col, col]
+                for cc in range(col, 4):
+                    A[r, cc] -= f * A[col, cc]
+        m = A[2, 3] / A[2, 2]  # back substitution; unknowns in column order f_x, f_z, m
+        f_z = (A[1, 3] - A[1, 2] * m) / A[1, 1]
+        f_x = (A[0, 3] - A[0, 1] * f_z - A[0, 2] * m) / A[0, 0]
+        grf[k] = -math.sin(alpha) * f_x + math.cos(alpha) * f_z
+
+
+@njit(cache=True, inline="always")
+def sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini):
+    """Contact flags from the mask, and the foot forces from the constraint forces when the
+    flags say they are given."""
+    set_contacts(flags, contact)
+    if flags & GRF_FROM_CF:
+        grf_from_constraints(q, qprev, cf, jc, fs[S_DT], isc[S_PITCH], kin, kini, contact, grf)
+
+
+@njit(cache=True, inline="always")
+def post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs, lim_dof, armed, want,
+         rx_idx, isc, qprev):
+    """Divergence check, trace sample and hard-limit arming after the step's torques are
+    known (see the module docstring for the return value).
+
+    Hard limits are DART's position limits, a backstop behind the soft limits. DART's limit
+    constraint costs time on every step for every enforced joint, so a limit is enforced only
+    while its joint is within the margin of it (``want``); a joint slower than the divergence
+    bound cannot cross the margin in one step, so the motion is the same."""
+    nd = q.shape[0]
+    bound = fs[S_BOUND]
+    leg_dof0 = isc[S_LEGDOF0]
+    for d in range(nd):
+        if not math.isfinite(q[d]):
+            return d
+    for d in range(nd):
+        v = dq[d]
+        if not math.isfinite(v) or (d >= leg_dof0 and abs(v) > bound):
+            return nd + d
+    ns = sig.shape[0] // 2
+    for k in range(ns):
+        if not math.isfinite(sig[2 * k]):
+            return 2 * nd + k
+    for d in range(nd):
+        if not math.isfinite(tau[d]):
+            return 2 * nd + ns + d
+    stride = isc[S_STRIDE]
+    if i % stride == 0:
+        j = i // stride
+        if j < R.shape[0]:
+            c = 0
+            R[j, c] = i * fs[S_DT]
+            c += 1
+            for d in range(nd):
+                R[j, c] = q[d]
+                c += 1
+            for d in range(nd):
+                R[j, c] = dq[d]
+                c += 1
+            for k in range(contact.shape[0]):
+                R[j, c] = contact[k]
+                c += 1
+            for k in range(grf.shape[0]):
+                R[j, c] = grf[k]
+                c += 1
+            nm = BI[MK.H_NM]
+            oms = BI[MK.H_OMS]
+            for m in range(nm):
+                o = oms + m * MK.MS
+                R[j, c] = BS[o + MK.MS_ACT]
+                R[j, c + 1] = BS[o + MK.MS_F]
+                R[j, c + 2] = BS[o + MK.MS_X]
+                R[j, c + 3] = BS[o + MK.MS_V]
+                c += 4
+            for k in range(rx_idx.shape[0]):
+                RX[j, k] = X[rx_idx[k]]
+    for d in range(nd):
+        qprev[d] = q[d]
+    margin = fs[S_MARGIN]
+    change = False
+    for k in range(lim_dof.shape[0]):
+        x = q[lim_dof[k]]
+        w = 1 if (x < lim_lo[k] + margin or x > lim_hi[k] - margin) else 0
+        want[k] = w
+        if w != armed[k]:
+            change = True
+    return -2 if change else -1
+
+
+@njit(cache=True)
+def open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX):
+    """``loop_step`` without a controller: the muscles' excitations are ``X`` as given."""
+    contact, grf, X, P, D, sig, B, BS, tau, lim_lo, lim_hi, fs, qprev, kin = fviews(F, FI)
+    I, BI, lim_dof, armed, want, rx_idx, isc, kini = iviews(FI)
+    sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini)
+    body_sense(q, dq, contact, grf, B, BI, BS, sig)
+    body_actuate(X, B, BI, BS, tau, fs[S_DT])
+    return post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs, lim_dof, armed,
+                want, rx_idx, isc, qprev)
