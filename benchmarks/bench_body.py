@@ -5,11 +5,10 @@ real-time factors. Prints one table of figures from one run.
 
 * coupled step: the whole loop per physics step (getPositions/getVelocities, contact flags,
   the constraint forces on sampled steps, the one compiled loop_step: muscles, controller,
-  divergence check and trace sample; setForces, world.step), wall time / steps of a run with
-  no timers in the loop.
-* bare step: the time inside world.step() in a second, timed run of the same inputs (runs
-  are deterministic: the same states and contacts), so the ratio is the cost of everything
-  that is not DART.
+  divergence check and trace sample; setForces, world.step): the run's wall time per step,
+  less the cost of the timers around world.step (calibrated beside the run).
+* bare step: the time inside world.step() in the same steps (same states, same contacts), so
+  the ratio is the cost of everything that is not DART, and the machine's drift cancels.
 * the controller: the generated kernel of circuits/hindlegs.circuit when the front end and
   code generator are importable, otherwise constant excitations (open loop), and says which.
 """
@@ -28,20 +27,33 @@ STAND_SETS = ["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=0cm", "
               "LH.ankle=-60deg", "RH.ankle=-60deg", "start_pitch=-4deg", "support_damping=5N*s/m"]
 
 
+def _timer_cost(n=200_000):
+    """Wall time (us) the loop's timing adds per step: two perf_counter calls and a sum."""
+    pc = time.perf_counter
+    t_step = 0.0
+    t0 = pc()
+    for _ in range(n):
+        ts = pc()
+        t_step += pc() - ts
+    return (pc() - t0) / n * 1e6
+
+
 def _row(name, run, repeats):
-    """``run(timing)`` -> (SimResult, dt). Untimed and timed runs alternate ``repeats`` times
-    (the machine's speed drifts); each pair gives a ratio; the medians are printed."""
+    """``run(timing)`` -> (SimResult, dt). Each timed run measures the whole step and the time
+    inside world.step() at once, so the machine's drift (which is large here) cancels in the
+    ratio; the coupled step is the timed run's wall time per step less the timers' own cost
+    (calibrated beside it). ``repeats`` runs; medians and the range of the ratio."""
     pers, bares, ratios, rtfs = [], [], [], []
     for _ in range(repeats):
-        res, dt = run(False)
-        timed, _ = run(True)
-        assert timed.steps == res.steps and np.array_equal(timed.trace["time"], res.trace["time"])
-        per = res.wall / res.steps * 1e6
+        cost = _timer_cost()
+        timed, dt = run(True)
+        cost = 0.5 * (cost + _timer_cost())
         bare = timed.meta["world_step_s"] / timed.steps * 1e6
+        per = timed.wall / timed.steps * 1e6 - cost
         pers.append(per)
         bares.append(bare)
         ratios.append(per / bare)
-        rtfs.append(res.realtime_factor)
+        rtfs.append(dt * 1e6 / per)
     med = lambda v: float(np.median(v))  # noqa: E731
     print(f"{name:<34} dt {dt * 1e3:.2f} ms  coupled {med(pers):6.1f} us/step  bare world.step {med(bares):6.1f} "
           f"us/step  ratio {med(ratios):4.2f} [{min(ratios):.2f}-{max(ratios):.2f}]  RTF {med(rtfs):5.1f}x")
@@ -51,7 +63,7 @@ def _row(name, run, repeats):
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--seconds", type=float, default=4.0)
-    ap.add_argument("--repeats", type=int, default=3, help="untimed/timed pairs per row (medians)")
+    ap.add_argument("--repeats", type=int, default=5, help="runs per row (medians)")
     a = ap.parse_args()
     from npgdsl.body.bind import bind
     from npgdsl.body.scenario import load_scenario
@@ -70,8 +82,8 @@ def main():
         return simulate(bw, b, None, X, duration=a.seconds, timing=timing), bw.dt
 
     open_loop("hindlegs", STAND, STAND_SETS)  # JIT warm-up
-    print(f"npgdsl body benchmark, {a.seconds:g} s simulated per run, {a.repeats} untimed/timed pairs per row "
-          "(one process, one core); ratio = untimed coupled step / world.step of the timed twin, median [range]")
+    print(f"npgdsl body benchmark, {a.seconds:g} s simulated per run, {a.repeats} runs per row (one process, one "
+          "core); ratio = coupled step / world.step measured in the same steps, median [range]")
     _row("hindlegs, tonic standing (open loop)", lambda t: open_loop("hindlegs", STAND, STAND_SETS, t), a.repeats)
     try:
         from npgdsl.body.bind import body_checker
