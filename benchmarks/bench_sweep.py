@@ -1,7 +1,9 @@
 """Sweep benchmarks (issue 5), printed as ratios from one run:
 
 1. scaling: the same body sweep (hindlegs, 16 runs of 5 s over support heights of nominal +- 1 cm)
-   on 1 and on 2 local workers (goal >= 1.8x);
+   on 1 and on 2 local workers (goal >= 1.8x), beside the machine's own ceiling: the same runs
+   as 1 and 2 plain processes that share nothing (a machine whose two cores are not
+   independent caps every scaling figure; the engine's share of that ceiling is printed);
 2. per-run overhead against the simulation itself for those 5 s runs (goal <= 10 %): the sweep's wall
    time, minus the one-time start (pool, worker runtimes: measured with a one-run sweep of 10 ms),
    over the time spent in the physics loop;
@@ -13,6 +15,7 @@
 from __future__ import annotations
 
 import argparse
+import statistics
 import json
 import tempfile
 import time
@@ -48,10 +51,46 @@ def _timed_sweep(path: Path, workers: int, out: Path):
     return wall, res.frame
 
 
+def _child(spec, tasks, barrier, out):
+    from npgdsl.sweep.target import runtime_for
+
+    rt = runtime_for(spec)
+    rt.run({**tasks[0], "run_id": "warm", "duration": 0.01})
+    barrier.wait()
+    t0 = time.perf_counter()
+    for t in tasks:
+        rt.run(t)
+    out.put((t0, time.perf_counter()))
+
+
+def _independent(path: Path, procs: int) -> float:
+    """The same runs as plain processes that share nothing (no engine): procs processes each
+    run their share; wall time from the moment all are ready to the last one done. The ratio
+    for 1 and 2 processes is the most this machine's cores give two such processes, the
+    ceiling against which the engine's scaling is read."""
+    import multiprocessing as mp
+
+    from npgdsl.sweep.spec import load_sweep
+
+    plan = load_sweep(path)
+    spec = plan.info.spec(plan.settle)
+    tasks = [plan.task(r) for r in plan.runs]
+    ctx = mp.get_context("spawn")
+    barrier, out = ctx.Barrier(procs), ctx.Queue()
+    ps = [ctx.Process(target=_child, args=(spec, tasks[k::procs], barrier, out)) for k in range(procs)]
+    for p in ps:
+        p.start()
+    times = [out.get() for _ in ps]
+    for p in ps:
+        p.join()
+    return max(t1 for _, t1 in times) - min(t0 for t0, _ in times)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--quick", action="store_true", help="fewer and shorter runs (a smoke test)")
     ap.add_argument("--runs", type=int, default=16, help="runs of the scaling sweep (default 16)")
+    ap.add_argument("--rounds", type=int, default=2, help="rounds of the four scaling measurements (medians)")
     args = ap.parse_args()
     n, dur = (2, "1 s") if args.quick else (args.runs, "5 s")
     import os
@@ -64,11 +103,29 @@ def main() -> None:
         t_start1, _ = _timed_sweep(_body_sweep(tmp, 1, "10 ms"), 1, tmp / "start1")
         t_start2, _ = _timed_sweep(_body_sweep(tmp, 2, "10 ms"), 2, tmp / "start2")
         p = _body_sweep(tmp, n, dur)
-        w1, df1 = _timed_sweep(p, 1, tmp / "w1")
-        w2, df2 = _timed_sweep(p, 2, tmp / "w2")
+        rounds = []
+        for r in range(args.rounds):  # the machine's speed drifts: alternate the order, take medians
+            order = [("w", 1), ("i", 1), ("w", 2), ("i", 2)] if r % 2 == 0 else [("i", 2), ("w", 2), ("i", 1), ("w", 1)]
+            got = {}
+            for kind, k in order:
+                if kind == "w":
+                    got[("w", k)] = _timed_sweep(p, k, tmp / f"w{k}_{r}")
+                else:
+                    got[("i", k)] = _independent(p, k)
+            rounds.append(got)
+        med = lambda v: float(statistics.median(v))  # noqa: E731
+        w1 = med([g[("w", 1)][0] for g in rounds])
+        w2 = med([g[("w", 2)][0] for g in rounds])
+        ind1 = med([g[("i", 1)] for g in rounds])
+        ind2 = med([g[("i", 2)] for g in rounds])
+        df1 = rounds[0][("w", 1)][1]
+        sp = med([(g[("w", 1)][0] - t_start1) / (g[("w", 2)][0] - t_start2) for g in rounds])
+        ceil = med([g[("i", 1)] / g[("i", 2)] for g in rounds])
         sim = float(df1["sim_seconds"].sum())
-        results["scaling"] = {"runs": n, "duration": dur, "wall_1": w1, "wall_2": w2, "speedup": w1 / w2,
-                              "speedup_without_start": (w1 - t_start1) / (w2 - t_start2)}
+        results["scaling"] = {"runs": n, "duration": dur, "rounds": args.rounds, "wall_1": w1, "wall_2": w2,
+                              "speedup": med([g[("w", 1)][0] / g[("w", 2)][0] for g in rounds]),
+                              "speedup_without_start": sp, "independent_1": ind1, "independent_2": ind2,
+                              "machine_ceiling": ceil, "engine_efficiency": sp / ceil}
         results["overhead"] = {"sim_seconds": sim, "start_seconds": t_start1,
                                "per_run_overhead": (w1 - t_start1) / sim - 1.0,
                                "overhead_with_start": w1 / sim - 1.0,
@@ -103,9 +160,13 @@ def main() -> None:
 
     print(f"load average before/after: {results['load_before']:.2f} / {os.getloadavg()[0]:.2f} on "
           f"{os.cpu_count()} cores (other processes on the machine distort the scaling figure)")
-    print(f"engine: body scenario hindlegs, {s['runs']} runs of {s['duration']} (local processes, forkserver)")
+    print(f"engine: body scenario hindlegs, {s['runs']} runs of {s['duration']} (local processes, forkserver); "
+          f"medians of {s['rounds']} rounds")
     print(f"scaling 1 -> 2 workers:      {s['speedup']:.2f}x   (without the one-time start: "
           f"{s['speedup_without_start']:.2f}x; goal >= 1.8x)")
+    print(f"machine ceiling:             {s['machine_ceiling']:.2f}x   (the same runs as 1 and 2 plain processes "
+          f"sharing nothing: {s['independent_1']:.2f} s vs {s['independent_2']:.2f} s); the engine reaches "
+          f"{100 * s['engine_efficiency']:.0f} % of it")
     print(f"per-run overhead:            {100 * o['per_run_overhead']:.1f} %  of the simulation "
           f"(in the worker {100 * o['in_worker_overhead']:.1f} %; with the one-time start of "
           f"{o['start_seconds']:.1f} s: {100 * o['overhead_with_start']:.1f} %; goal <= 10 %)")

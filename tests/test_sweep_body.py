@@ -31,12 +31,15 @@ metrics: [speed_mean, fell, effort, joints.LH.hip.range]
     tasks = [plan.task(r) for r in plan.runs]
     first = [rt.run(t) for t in tasks]
     assert all(r["status"] == "ok" for r in first), [r["error"] for r in first]
-    assert rt.worlds_built == 2  # one per support height; start_speed only resets the world
+    # one world: the support height is set in place (world.IN_PLACE_PARAMS), start_speed
+    # only resets the world
+    assert rt.worlds_built == 1
     again = [rt.run(t) for t in reversed(tasks)][::-1]
-    assert rt.worlds_built == 2
+    assert rt.worlds_built == 1
     for a, b in zip(first, again):
         assert _m(a) == _m(b)
-    fresh = Runtime(plan.info.spec(plan.settle)).run(tasks[3])
-    assert _m(fresh) == _m(first[3])
+    for k in range(len(tasks)):  # each equals a run in a world built for it alone
+        fresh = Runtime(plan.info.spec(plan.settle)).run(tasks[k])
+        assert _m(fresh) == _m(first[k])
     assert first[0]["metrics"]["effort"] > 0 and first[0]["metrics"]["joints.LH.hip.range"] > 0
     assert _m(first[0]) != _m(first[1])

@@ -82,6 +82,22 @@ class BodyWorld:
         return np.array([0.0, 0.0, -L])
 
 
+# Scenario parameters that a built world takes in place (sweeps reuse a world across runs
+# that differ only in these and in the start state; npgdsl/sweep/target.py).
+IN_PLACE_PARAMS = frozenset({"support_height", "support_damping"})
+
+
+def apply_in_place(bw: BodyWorld, sc: Scenario) -> None:
+    """Set the IN_PLACE_PARAMS of ``sc`` on a built world (the support's height and damping)."""
+    if bw.root != "support":
+        return
+    P = sc.params
+    slide = bw.skel.getJoint("support.x")
+    slide.setTransformFromParentBodyNode(_iso((0.0, 0.0, P["support_height"])))
+    slide.setDampingCoefficient(0, P.get("support_damping", 0.0))
+    bw.support_damping = P.get("support_damping", 0.0)
+
+
 def build_world(sc: Scenario) -> BodyWorld:
     import dartpy as dart
 

@@ -304,7 +304,10 @@ def runtime_for(spec: TargetSpec) -> "Runtime":
 
 
 def _world_key(params: Mapping[str, float], body_values: Mapping[str, float] | None = None) -> tuple:
-    return (tuple(sorted((k, float(v)) for k, v in params.items() if "." not in k and k not in NON_WORLD_PARAMS)),
+    from ..body.world import IN_PLACE_PARAMS
+
+    return (tuple(sorted((k, float(v)) for k, v in params.items()
+                         if "." not in k and k not in NON_WORLD_PARAMS and k not in IN_PLACE_PARAMS)),
             tuple(sorted((k, float(v)) for k, v in (body_values or {}).items())))
 
 
@@ -337,7 +340,7 @@ class Runtime:
     # -- worlds ----------------------------------------------------------------
     def world(self, sc):
         """A DART world in the start state of scenario ``sc``: reused when its shape matches."""
-        from ..body.world import build_world, set_start
+        from ..body.world import apply_in_place, build_world, set_start
 
         cache = getattr(self._local, "worlds", None)
         if cache is None:
@@ -355,8 +358,24 @@ class Runtime:
             bw.scenario = sc
             bw.push = sc.params.get("push", 0.0)
             bw.world.reset()
+            apply_in_place(bw, sc)  # support height and damping (world.IN_PLACE_PARAMS)
             set_start(bw)
         return bw
+
+    def _arrays(self, overrides: Mapping[str, float], dt: float):
+        """``Compiled.arrays`` for one run, memoised on (overrides, dt): runs that vary only
+        scenario or body values share the evaluation; each gets its own copies."""
+        cache = getattr(self._local, "arrays", None)
+        if cache is None:
+            cache = self._local.arrays = OrderedDict()
+        key = (tuple(sorted((k, float(v)) for k, v in overrides.items())), float(dt))
+        hit = cache.get(key)
+        if hit is None:
+            hit = cache[key] = self.comp.arrays(overrides, dt=dt)
+            while len(cache) > 16:
+                cache.popitem(last=False)
+        values, P, X, I, D = hit
+        return dict(values), P.copy(), X.copy(), I.copy(), D.copy()
 
     # -- one run ---------------------------------------------------------------
     def run(self, task: Mapping[str, Any]) -> dict[str, Any]:
@@ -405,7 +424,7 @@ class Runtime:
         bw = self.world(sc)
         c = self.comp
         lay = c.layout
-        values, P, X, I, D = c.arrays({**self.base_circuit, **(task.get("circuit") or {})}, dt=bw.dt)
+        values, P, X, I, D = self._arrays({**self.base_circuit, **(task.get("circuit") or {})}, bw.dt)
         b = bind(bw, self.model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
         sig = np.zeros(2 * max(lay.n_signals, 1))
         nf = len(bw.feet)
