@@ -126,10 +126,16 @@ def main() -> None:
                               "speedup": med([g[("w", 1)][0] / g[("w", 2)][0] for g in rounds]),
                               "speedup_without_start": sp, "independent_1": ind1, "independent_2": ind2,
                               "machine_ceiling": ceil, "engine_efficiency": sp / ceil}
+        # overhead from each 1-worker sweep against its own runs' physics-loop time
+        per_round = []
+        for g in rounds:
+            w, df = g[("w", 1)]
+            sim_r = float(df["sim_seconds"].sum())
+            per_round.append(((w - t_start1) / sim_r - 1.0, w / sim_r - 1.0, float(df["wall_time"].sum()) / sim_r - 1.0))
         results["overhead"] = {"sim_seconds": sim, "start_seconds": t_start1,
-                               "per_run_overhead": (w1 - t_start1) / sim - 1.0,
-                               "overhead_with_start": w1 / sim - 1.0,
-                               "in_worker_overhead": float(df1["wall_time"].sum()) / sim - 1.0}
+                               "per_run_overhead": med([o[0] for o in per_round]),
+                               "overhead_with_start": med([o[1] for o in per_round]),
+                               "in_worker_overhead": med([o[2] for o in per_round])}
 
     # fictive: vectorised vs one at a time
     from npgdsl.sweep.target import resolve_target, runtime_for
@@ -160,7 +166,7 @@ def main() -> None:
 
     print(f"load average before/after: {results['load_before']:.2f} / {os.getloadavg()[0]:.2f} on "
           f"{os.cpu_count()} cores (other processes on the machine distort the scaling figure)")
-    print(f"engine: body scenario hindlegs, {s['runs']} runs of {s['duration']} (local processes, forkserver); "
+    print(f"engine: body scenario hindlegs, {s['runs']} runs of {s['duration']} (local processes, fork); "
           f"medians of {s['rounds']} rounds")
     print(f"scaling 1 -> 2 workers:      {s['speedup']:.2f}x   (without the one-time start: "
           f"{s['speedup_without_start']:.2f}x; goal >= 1.8x)")

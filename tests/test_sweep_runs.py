@@ -53,6 +53,7 @@ def test_local_processes_and_local_cluster_give_the_same_table(tmp_path):
     assert list(ta["index"]) == list(range(9))
     assert ta["period"].notna().sum() >= 6  # most points oscillate
     assert set(ta["pid"]) and len(set(ta["pid"])) <= 2
+    assert os.getpid() not in set(ta["pid"]) | set(tb["pid"])  # the runs ran in the workers
     # the vectorised path (the circuit instanced B times, one kernel call) gives the same numbers
     from npgdsl.sweep.target import runtime_for
 

@@ -5,12 +5,17 @@ worlds) and yield each job's results as it finishes, in completion order; the
 caller puts them in order. A failed run is a result with its error, and a
 worker process that dies does not stop the sweep:
 
-* :class:`LocalEngine` -- a ``ProcessPoolExecutor`` (``forkserver`` start method
-  where available, else ``spawn``; ``npgdsl.sweep.worker`` preloaded in the
-  fork server). Its initializer builds each worker's runtime once. When a
-  worker dies (a hard crash of the physics engine), the pool is rebuilt and
-  the unfinished jobs are retried one task at a time; a task that was in flight
-  in two crashes is recorded as ``crashed``.
+* :class:`LocalEngine` -- a ``ProcessPoolExecutor``. Where ``fork`` exists (Linux)
+  its workers are forked from the parent right when the engine is made, before
+  any other thread of the parent starts (ProcessPoolExecutor launches every
+  fork worker before its own manager thread), so each inherits the runtime the
+  parent built in ``warm_up`` (kernel loaded, Numba initialised, a DART world):
+  a worker is ready in milliseconds instead of about a second of imports and
+  loading. Elsewhere, and for a pool rebuilt after a crash, ``forkserver`` (else
+  ``spawn``) with ``npgdsl.sweep.worker`` preloaded; the initializer then builds
+  the runtime once. When a worker dies (a hard crash of the physics engine), the
+  pool is rebuilt and the unfinished jobs are retried one task at a time; a task
+  that was in flight in two crashes is recorded as ``crashed``.
 * :class:`DaskEngine` -- ``distributed.Client`` on ``ADDRESS``, or a
   ``LocalCluster`` (``processes=True``, one thread per worker) for ``local``.
   The target spec is scattered to every worker once; each worker process builds
@@ -51,20 +56,29 @@ def _error_results(job: list[dict], status: str, message: str) -> list[dict]:
 
 
 class LocalEngine:
-    def __init__(self, spec: TargetSpec, workers: int):
+    def __init__(self, spec: TargetSpec, workers: int, method: str | None = None):
         self.spec = spec
         self.workers = max(1, int(workers))
         _single_thread_env()  # inherited by the fork server and the workers it forks
         methods = mp.get_all_start_methods()
-        self.method = "forkserver" if "forkserver" in methods else "spawn"
-        self.ctx = mp.get_context(self.method)
-        if self.method == "forkserver":
-            self.ctx.set_forkserver_preload(["npgdsl.sweep.worker"])
-        self.pool = self._pool()
+        self.method = method or ("fork" if "fork" in methods else self._fresh_method())
+        self.pool = self._pool(self.method)
+        if self.method == "fork":
+            # fork every worker now, while the parent has no thread of its own running (the
+            # progress bar's starts later); the pool would fork them at the first submit
+            for f in [self.pool.submit(worker.ping, spec) for _ in range(self.workers)]:
+                f.result()
         self.description = f"{self.workers} local worker process{'es' if self.workers != 1 else ''} ({self.method})"
 
-    def _pool(self) -> ProcessPoolExecutor:
-        return ProcessPoolExecutor(max_workers=self.workers, mp_context=self.ctx, initializer=worker.init,
+    @staticmethod
+    def _fresh_method() -> str:
+        return "forkserver" if "forkserver" in mp.get_all_start_methods() else "spawn"
+
+    def _pool(self, method: str) -> ProcessPoolExecutor:
+        ctx = mp.get_context(method)
+        if method == "forkserver":
+            ctx.set_forkserver_preload(["npgdsl.sweep.worker"])
+        return ProcessPoolExecutor(max_workers=self.workers, mp_context=ctx, initializer=worker.init,
                                    initargs=(self.spec,))
 
     def run(self, jobs: list[list[dict]]) -> Iterator[list[dict]]:
@@ -95,7 +109,7 @@ class LocalEngine:
                     pending = set()
             if broken:
                 self.pool.shutdown(wait=False, cancel_futures=True)
-                self.pool = self._pool()
+                self.pool = self._pool(self._fresh_method())  # no fork: the parent has threads now
                 retry = []
                 for job, n in queue:
                     if n >= MAX_CRASHES and len(job) == 1:

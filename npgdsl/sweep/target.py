@@ -335,7 +335,6 @@ class Runtime:
             self.comp.kernel.loop_step  # noqa: B018 - fail early if the kernel has no coupled step
         self.init_seconds = time.perf_counter() - t0
         self.host = socket.gethostname()
-        self.pid = os.getpid()
 
     # -- worlds ----------------------------------------------------------------
     def world(self, sc):
@@ -382,7 +381,7 @@ class Runtime:
         """Run one task; never raises (a failure is a result with status 'error')."""
         t0 = time.perf_counter()
         out: dict[str, Any] = {"run_id": task["run_id"], "status": "ok", "error": None, "metrics": {},
-                               "sim_seconds": 0.0, "pid": self.pid, "host": self.host,
+                               "sim_seconds": 0.0, "pid": os.getpid(), "host": self.host,
                                "init_seconds": self.init_seconds}
         try:
             if self.spec.kind == "body":

@@ -14,6 +14,7 @@ the kernel cache. A batch smaller than B is padded with default variants.
 """
 from __future__ import annotations
 
+import os
 import time
 from collections.abc import Mapping, Sequence
 from typing import Any
@@ -132,7 +133,7 @@ def run_batch(rt, tasks: Sequence[Mapping[str, Any]], B: int = DEFAULT_BATCH) ->
                 t1 = time.perf_counter()
                 s = fictive_summary(H[b, 0], dt, rt.spec.settle)
                 r = {"run_id": t["run_id"], "status": "ok", "error": None, "metrics": s.model_dump(),
-                     "sim_seconds": sim_s / len(chunk), "pid": rt.pid, "host": rt.host,
+                     "sim_seconds": sim_s / len(chunk), "pid": os.getpid(), "host": rt.host,
                      "init_seconds": rt.init_seconds}
                 if not s.finite:
                     r["status"], r["error"] = "diverged", f"{rt.spec.npg}.extensor.H is not finite"
