@@ -35,8 +35,9 @@ def test_buffers_pack_views_and_copy_back():
     assert np.array_equal(X, [5.0, 6.0, 7.0])
 
 
-def _walk(scenario, circuit, monkeypatch, from_cf):
-    monkeypatch.setattr(S, "GRF_FROM_CONSTRAINTS", from_cf)
+def _walk(scenario, circuit, monkeypatch, fast):
+    monkeypatch.setattr(S, "GRF_FROM_CONSTRAINTS", fast)
+    monkeypatch.setattr(S, "CONTACTS_FROM_GEOMETRY", fast)
     sc = load_scenario(scenario)
     res = check_files([str(ROOT / "circuits" / circuit)], body_checker=body_checker(sc.body, sc.legs))
     out, _ = S.run_circuit(res.models[0], sc, duration=1.2, neurons=())
@@ -45,10 +46,14 @@ def _walk(scenario, circuit, monkeypatch, from_cf):
 
 
 @pytest.mark.parametrize("scenario,circuit", [("hindlegs", "hindlegs.circuit"), ("forelegs", "forelegs.circuit")])
-def test_foot_forces_from_constraint_forces_equal_the_contact_list(scenario, circuit, monkeypatch):
-    """The generalised constraint forces give each foot's vertical force to round-off, and
-    the rest of the run is bit for bit the reference run's (contact flags from
-    inCollision there, from the contact list in the reference)."""
+def test_fast_contacts_and_forces_equal_dart_s_contact_list(scenario, circuit, monkeypatch):
+    """The toe spheres' geometry gives DART's contact flags, the generalised constraint forces
+    each foot's vertical force to round-off, and the rest of the run is bit for bit the
+    reference run's (flags and forces from DART's contact list there)."""
+    from npgdsl.body.world import build_world
+
+    tables = S._foot_tables(build_world(load_scenario(scenario)))
+    assert tables is not None and tables[3] is True and tables[4] is True  # both fast routes apply
     ref = _walk(scenario, circuit, monkeypatch, False)
     new = _walk(scenario, circuit, monkeypatch, True)
     assert ref.keys() == new.keys()
@@ -60,8 +65,21 @@ def test_foot_forces_from_constraint_forces_equal_the_contact_list(scenario, cir
             assert np.array_equal(ref[k], new[k], equal_nan=True), k
 
 
-def test_free_root_reads_the_contact_list():
-    sc = load_scenario("free")
+def test_free_root_contacts_from_geometry_forces_from_the_contact_list(monkeypatch):
+    """The free cat (FreeJoint trunk, four legs) dropped on its feet: flags from the geometry
+    equal DART's step for step; its foot forces come from the contact list (the trunk can
+    roll, so the constraint-force route does not apply)."""
     from npgdsl.body.world import build_world
 
-    assert S._foot_chains(build_world(sc)) is None  # a free trunk can roll: no constraint-force route
+    sc = load_scenario("free")
+    tables = S._foot_tables(build_world(sc))
+    assert tables is not None and tables[3] is False and tables[4] is True
+    runs = []
+    for fast in (False, True):
+        monkeypatch.setattr(S, "CONTACTS_FROM_GEOMETRY", fast)
+        r = S.run_open_loop("free", {"*.VL": 0.3, "*.Sol": 0.2, "*.T": 0.3, "*.AB": 0.1}, duration=0.6)
+        runs.append(r.trace)
+    ref, new = runs
+    assert sum(ref[f"{leg}.contact"].sum() for leg in ("LH", "RH", "LF", "RF")) > 100  # it landed
+    for k in ref:
+        assert np.array_equal(ref[k], new[k], equal_nan=True), k

@@ -45,13 +45,19 @@ HEADER = 2 * (len(F_PARTS) + len(I_PARTS))
 # the trunk's pitch dof (support root) for the foot forces from constraint forces, or -1
 S_DT, S_BOUND, S_MARGIN = 0, 1, 2
 S_STRIDE, S_LEGDOF0, S_PITCH = 0, 1, 2
-# bit of the step's flags: cf and jc hold the constraint forces of the last step
+# bits of the step's flags: cf and jc hold the constraint forces of the last step; the contact
+# flags are to be computed from the geometry (foot_contacts) instead of the mask
 GRF_FROM_CF = 1 << 40
-# foot chains for grf_from_constraints: kini per foot [n joints, dof...] (stride KI_N);
-# kin per foot [toe x, toe z, then per joint: offset x, offset z, axis sign] (stride KF_N)
+CONTACT_FROM_GEOMETRY = 1 << 41
+# Foot chains (sim._foot_tables). kin: a header of G_N floats (root kind 0 support / 1 free,
+# support height, the support pivot in the trunk frame x y z, the ground box's centre x y z and
+# half sizes x y z), then per foot KF_N floats (the toe sphere's centre in the foot's frame
+# x y z, its radius, then per joint: the offset in the parent's frame x y z and the axis sign,
+# every axis being the parent's y); kini per foot [n joints, dof of each] (stride KI_N).
 MAXJ = 6
+G_N = 11
 KI_N = 1 + MAXJ
-KF_N = 2 + 3 * MAXJ
+KF_N = 4 + 4 * MAXJ
 
 
 class Buffers:
@@ -139,7 +145,7 @@ def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
             grf[k] = 0.0
             continue
         bi = k * KI_N
-        bf = k * KF_N
+        bf = G_N + k * KF_N
         nj = kini[bi]
         # joint positions and the toe in the trunk frame, at q
         px = np.empty(MAXJ)
@@ -149,24 +155,24 @@ def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
         z = 0.0
         alpha = qp[pitch_dof]
         for j in range(nj):
-            ox = kin[bf + 2 + 3 * j]
-            oz = kin[bf + 3 + 3 * j]
+            ox = kin[bf + 4 + 4 * j]
+            oz = kin[bf + 6 + 4 * j]
             x += math.cos(phi) * ox + math.sin(phi) * oz
             z += -math.sin(phi) * ox + math.cos(phi) * oz
             px[j] = x
             pz[j] = z
             d = kini[bi + 1 + j]
-            sg = kin[bf + 4 + 3 * j]
+            sg = kin[bf + 7 + 4 * j]
             phi += sg * q[d]
             alpha += sg * (qp[d] - q[d])
         tx = kin[bf]
-        tz = kin[bf + 1]
+        tz = kin[bf + 2]
         toex = x + math.cos(phi) * tx + math.sin(phi) * tz
         toez = z - math.sin(phi) * tx + math.cos(phi) * tz
         # the 3 x 3 system (nj == 3; bind checks), Gaussian elimination with partial pivoting
         A = np.empty((3, 4))
         for j in range(3):
-            sg = kin[bf + 4 + 3 * j]
+            sg = kin[bf + 7 + 4 * j]
             d = kini[bi + 1 + j]
             A[j, 0] = toez - pz[j]
             A[j, 1] = -(toex - px[j])
@@ -190,11 +196,97 @@ def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
         grf[k] = -math.sin(alpha) * f_x + math.cos(alpha) * f_z
 
 
+@njit(cache=True)
+def foot_contacts(qp, kin, kini, contact):
+    """Each foot's contact flag as DART's collision detector decides it for the toe sphere
+    against the ground box (DARTCollide's sphere-box test: the sphere's centre clamped into the
+    box; in contact when inside, or when the clamped point is no farther than the radius), at
+    ``qp``, the positions of the step's start, where DART ran its detection. The toe's centre
+    comes from the trunk's pose and the leg's joint angles (every axis the parent's y). Equal
+    to ``inCollision`` of DART's last result, step for step (tests/test_body_loop.py)."""
+    # trunk pose: rotation R (row-major 3 x 3) and origin o
+    R = np.empty(9)
+    if kin[0] == 0.0:  # support: slider at (x, 0, h), pitch about y at the pivot
+        th = qp[1]
+        c, s = math.cos(th), math.sin(th)
+        R[0], R[1], R[2] = c, 0.0, s
+        R[3], R[4], R[5] = 0.0, 1.0, 0.0
+        R[6], R[7], R[8] = -s, 0.0, c
+        px, py, pz = -kin[2], -kin[3], -kin[4]
+        ox = qp[0] + R[0] * px + R[1] * py + R[2] * pz
+        oy = R[3] * px + R[4] * py + R[5] * pz
+        oz = kin[1] + R[6] * px + R[7] * py + R[8] * pz
+    else:  # free: q = rotation vector, translation
+        wx, wy, wz = qp[0], qp[1], qp[2]
+        th = math.sqrt(wx * wx + wy * wy + wz * wz)
+        if th < 1e-12:
+            for m in range(9):
+                R[m] = 0.0
+            R[0] = R[4] = R[8] = 1.0
+        else:
+            kx, ky, kz = wx / th, wy / th, wz / th
+            c, s = math.cos(th), math.sin(th)
+            v = 1.0 - c
+            R[0], R[1], R[2] = c + kx * kx * v, kx * ky * v - kz * s, kx * kz * v + ky * s
+            R[3], R[4], R[5] = ky * kx * v + kz * s, c + ky * ky * v, ky * kz * v - kx * s
+            R[6], R[7], R[8] = kz * kx * v - ky * s, kz * ky * v + kx * s, c + kz * kz * v
+        ox, oy, oz = qp[3], qp[4], qp[5]
+    for k in range(contact.shape[0]):
+        bi = k * KI_N
+        bf = G_N + k * KF_N
+        nj = kini[bi]
+        # the toe's centre in the trunk frame: joints about y, so the leg turns in its x-z plane
+        x = 0.0
+        y = 0.0
+        z = 0.0
+        phi = 0.0
+        for j in range(nj):
+            jx = kin[bf + 4 + 4 * j]
+            jz = kin[bf + 6 + 4 * j]
+            x += math.cos(phi) * jx + math.sin(phi) * jz
+            y += kin[bf + 5 + 4 * j]
+            z += -math.sin(phi) * jx + math.cos(phi) * jz
+            phi += kin[bf + 7 + 4 * j] * qp[kini[bi + 1 + j]]
+        tx, tz = kin[bf], kin[bf + 2]
+        x += math.cos(phi) * tx + math.sin(phi) * tz
+        y += kin[bf + 1]
+        z += -math.sin(phi) * tx + math.cos(phi) * tz
+        # world, then the ground box's frame (axis-aligned, centre kin[5:8], half sizes kin[8:11])
+        cx = ox + R[0] * x + R[1] * y + R[2] * z
+        cy = oy + R[3] * x + R[4] * y + R[5] * z
+        cz = oz + R[6] * x + R[7] * y + R[8] * z
+        bx, by, bz = cx - kin[5], cy - kin[6], cz - kin[7]
+        hx, hy, hz = kin[8], kin[9], kin[10]
+        inside = True
+        if bx < -hx:
+            bx, inside = -hx, False
+        if bx > hx:
+            bx, inside = hx, False
+        if by < -hy:
+            by, inside = -hy, False
+        if by > hy:
+            by, inside = hy, False
+        if bz < -hz:
+            bz, inside = -hz, False
+        if bz > hz:
+            bz, inside = hz, False
+        if inside:
+            contact[k] = 1.0
+            continue
+        dx = bx + kin[5] - cx
+        dy = by + kin[6] - cy
+        dz = bz + kin[7] - cz
+        contact[k] = 1.0 if kin[bf + 3] - math.sqrt(dx * dx + dy * dy + dz * dz) >= 0.0 else 0.0
+
+
 @njit(cache=True, inline="always")
 def sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini):
-    """Contact flags from the mask, and the foot forces from the constraint forces when the
-    flags say they are given."""
-    set_contacts(flags, contact)
+    """Contact flags (from the mask, or from the geometry when the flags say so), and the foot
+    forces from the constraint forces when the flags say they are given."""
+    if flags & CONTACT_FROM_GEOMETRY:
+        foot_contacts(qprev, kin, kini, contact)
+    else:
+        set_contacts(flags, contact)
     if flags & GRF_FROM_CF:
         grf_from_constraints(q, qprev, cf, jc, fs[S_DT], isc[S_PITCH], kin, kini, contact, grf)
 

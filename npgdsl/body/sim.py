@@ -47,6 +47,9 @@ ARM_MARGIN: float | None = None
 # Foot forces from the skeleton's constraint forces (loop.grf_from_constraints) where the body
 # allows it; False: always from the walk over the contact list (the reference; tests).
 GRF_FROM_CONSTRAINTS = True
+# Contact flags from the toe spheres' geometry (loop.foot_contacts, DART's sphere-box test on
+# the same positions) where the body allows it; False: from DART's last collision result.
+CONTACTS_FROM_GEOMETRY = True
 
 
 @dataclass
@@ -130,17 +133,27 @@ def _foot_grf(result, shape_to_foot, out):
             out[k] += c.force[2]
 
 
-def _foot_chains(bw: BodyWorld):
-    """The tables of :func:`npgdsl.body.loop.grf_from_constraints` (kin, kini, pitch dof), or
-    None when the foot forces must come from the contact list: a root other than the
-    support (a free trunk can roll), or a leg that is not three joints about the y axis."""
+def _foot_tables(bw: BodyWorld):
+    """The foot-chain tables of npgdsl/body/loop.py: (kin, kini, pitch dof, cf_ok, geo_ok), or
+    None when a leg is not a chain of joints about its parent's y axis from the trunk to the
+    foot (then contacts and forces come from DART's contact list). ``geo_ok``: the contact
+    flags can come from the toe spheres' geometry (loop.foot_contacts); ``cf_ok``: the foot
+    forces from the constraint forces (a support root, whose trunk cannot roll, and three
+    joints per leg)."""
     from . import loop as LP
 
-    if bw.root != "support":
-        return None
-    kin = np.zeros(len(bw.feet) * LP.KF_N)
-    kini = np.zeros(len(bw.feet) * LP.KI_N, dtype=np.int64)
-    for k, (fs, _) in enumerate(bw.feet):
+    nfeet = len(bw.feet)
+    kin = np.zeros(LP.G_N + nfeet * LP.KF_N)
+    kini = np.zeros(nfeet * LP.KI_N, dtype=np.int64)
+    P = bw.scenario.params
+    g = bw.scenario.body.ground
+    kin[0] = 0.0 if bw.root == "support" else 1.0
+    kin[1] = P.get("support_height", 0.0) if bw.root == "support" else 0.0
+    kin[2:5] = bw.pivot
+    kin[5:8] = (0.0, 0.0, -g.size[2] / 2.0)  # world.py: the ground box's top at z = 0
+    kin[8:11] = (g.size[0] / 2.0, g.size[1] / 2.0, g.size[2] / 2.0)
+    three = True
+    for k, (fs, bn) in enumerate(bw.feet):
         leg = bw.scenario.body.legs[fs.leg]
         by_child = {j.child: j for j in leg.joints}
         chain, seg = [], fs.segment
@@ -148,21 +161,24 @@ def _foot_chains(bw: BodyWorld):
             chain.append(by_child[seg])
             seg = by_child[seg].parent
         chain.reverse()
-        if len(chain) != 3 or seg != "trunk":
+        if seg != "trunk" or not 0 < len(chain) <= LP.MAXJ:
             return None
         for j in chain:
             ax = np.asarray(j.axis, float)
             if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0:
                 return None
-        bf, bi = k * LP.KF_N, k * LP.KI_N
-        kin[bf], kin[bf + 1] = 0.0, -bw.foot_length[k]  # the toe, in the foot's frame
+        three = three and len(chain) == 3
+        bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
+        toe = bn.getShapeNode(1)  # the toe sphere (world.py), the foot's only colliding shape
+        kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)
+        kin[bf + 3] = toe.getShape().getRadius()
         kini[bi] = len(chain)
         for n, j in enumerate(chain):
-            kin[bf + 2 + 3 * n] = j.offset[0]
-            kin[bf + 3 + 3 * n] = j.offset[2]
-            kin[bf + 4 + 3 * n] = j.axis[1]
+            kin[bf + 4 + 4 * n:bf + 7 + 4 * n] = j.offset
+            kin[bf + 7 + 4 * n] = j.axis[1]
             kini[bi + 1 + n] = bw.dof[j.name]
-    return kin, kini, 1  # support root: dof 1 is the trunk pitch
+    pitch = 1 if bw.root == "support" else -1  # support root: dof 1 is the trunk pitch
+    return kin, kini, pitch, bw.root == "support" and three, True
 
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=None, D=None,
@@ -227,8 +243,9 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     contact0 = np.zeros(nf)
     body_sense(skel.getPositions(), skel.getVelocities(), contact0, np.zeros(nf), B, BI, BS, sig)
     body_init_fibres(B, BI, BS)
-    chains = _foot_chains(bw)
-    kin, kini, pitch_dof = chains if chains is not None else (np.zeros(0), np.zeros(0, np.int64), -1)
+    tables = _foot_tables(bw)
+    kin, kini, pitch_dof, cf_ok, geo_ok = tables if tables is not None else \
+        (np.zeros(0), np.zeros(0, np.int64), -1, False, False)
     q0 = skel.getPositions()
     buf = LP.Buffers(contact=contact0, grf=np.zeros(nf), X=X, P=P, D=D, sig=sig, B=B, BS=BS, tau=np.zeros(nd),
                      lim_lo=np.array(lim_lo), lim_hi=np.array(lim_hi), fscal=np.array([dt, bound, margin]),
@@ -240,8 +257,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     grf, tau = buf.view("grf"), buf.view("tau")
     armed, want = buf.view("armed"), buf.view("want")
     n_armed = nl
-    use_cf = chains is not None and GRF_FROM_CONSTRAINTS
+    use_cf = cf_ok and GRF_FROM_CONSTRAINTS
+    use_geo = geo_ok and CONTACTS_FROM_GEOMETRY
     GRF_CF = LP.GRF_FROM_CF
+    GEO = LP.CONTACT_FROM_GEOMETRY
     no_cf = np.zeros(nd)  # cf, jc when the step's flags do not ask for foot forces
     getCF, getJI = skel.getConstraintForces, skel.getJointConstraintImpulses
     getP, getV, setF, wstep = skel.getPositions, skel.getVelocities, skel.setForces, world.step
@@ -262,7 +281,18 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             q = getP()
             dq = getV()
             cf = jc = no_cf
-            if grf_every_step or i % stride == 0:
+            if use_geo and i:  # contact flags from the toe spheres at the last step's start
+                if grf_every_step or i % stride == 0:
+                    if use_cf:
+                        m = GEO | GRF_CF
+                        cf = getCF()
+                        if n_armed:
+                            jc = getJI()
+                    else:
+                        m = forces(lastres(), grf)
+                else:
+                    m = GEO
+            elif grf_every_step or i % stride == 0:
                 if use_cf:  # the foot forces from the last step's constraint forces (loop.py)
                     m = cmask(lastres()) | GRF_CF
                     cf = getCF()
