@@ -49,9 +49,6 @@ BODYLESS_SCENARIOS: dict[str, tuple[str, str]] = {
                 "fictive locomotion: one NPG without sensory input (H -> T1 strong enough to oscillate)"),
 }
 
-# The circuit of a body scenario is circuits/<scenario>.circuit, except:
-SCENARIO_CIRCUITS: dict[str, str] = {"free": "cat.circuit"}
-
 DEFAULT_DURATION = 5.0  # s, bodyless runs (a scenario file gives its own)
 DEFAULT_DT = 0.5e-3  # s, bodyless runs
 DEFAULT_OUT = "runs"
@@ -467,10 +464,10 @@ def _find_bodyless_circuit(filename: str) -> Path | None:
 
 def _scenario_circuit(sc) -> Path:
     """The controller a body scenario runs: its file's ``circuit`` key if it has one, else
-    ``circuits/<scenario>.circuit`` (``SCENARIO_CIRCUITS`` maps the exceptions)."""
+    ``circuits/<scenario>.circuit``."""
     from .resources import circuits_dir
 
-    name = getattr(sc, "circuit", None) or SCENARIO_CIRCUITS.get(sc.name, f"{sc.name}.circuit")
+    name = getattr(sc, "circuit", None) or f"{sc.name}.circuit"
     p = Path(name)
     if not p.is_absolute():
         p = circuits_dir() / p

@@ -177,3 +177,13 @@ def test_fictive_summary_of_a_known_wave():
     assert s.cycles == 6 and s.oscillating  # onsets 1.25, 1.65, ..., 3.65 s and s.finite
     assert fictive_summary(np.full(100, 0.2), dt, 0.01).period is None
     assert not fictive_summary(np.array([0.0, np.nan, 1.0]), dt, 0.0).finite
+
+
+def test_free_scenario_names_its_circuit():
+    """A sweep over `free` runs the four-leg controller its scenario file names (circuit:)."""
+    from npgdsl.sweep.target import resolve_target
+
+    info = resolve_target("free", None, Path("."))
+    assert Path(info.circuit_path).name == "cat.circuit"
+    paths = {n.path for n in info.model.neurons}
+    assert all(f"{leg}.npg.extensor.H" in paths for leg in ("LH", "RH", "LF", "RF"))

@@ -2,6 +2,7 @@
 scenario: free
 doc: the whole cat on a FreeJoint, four legs, standing start
 body: bodies/cat.yaml
+circuit: cat.circuit      # the four-leg controller (circuits/cat.circuit); no circuit walks it yet
 legs: [LH, RH, LF, RF]
 root: free
 start:
