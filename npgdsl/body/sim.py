@@ -67,6 +67,11 @@ class SimResult:
         return self.t_end / self.wall if self.wall > 0 else float("inf")
 
 
+def _toe(bn):
+    """A foot's toe sphere: its body's last shape node (world.py), its only colliding shape."""
+    return bn.getShapeNode(bn.getNumShapeNodes() - 1)
+
+
 class _Feet:
     """Per-foot contact flags and vertical contact forces from DART's last collision result.
 
@@ -78,7 +83,7 @@ class _Feet:
 
     def __init__(self, feet_bn):
         self.bn = list(feet_bn)
-        self.shape_to_foot = {bn.getShapeNode(1): k for k, bn in enumerate(self.bn)}  # the toe sphere
+        self.shape_to_foot = {_toe(bn): k for k, bn in enumerate(self.bn)}
         self.obj = {}
         self.zero = [0.0] * len(self.bn)
         if len(self.bn) == 2:
@@ -169,7 +174,7 @@ def _foot_tables(bw: BodyWorld):
                 return None
         three = three and len(chain) == 3
         bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
-        toe = bn.getShapeNode(1)  # the toe sphere (world.py), the foot's only colliding shape
+        toe = _toe(bn)
         kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)
         kin[bf + 3] = toe.getShape().getRadius()
         kini[bi] = len(chain)
