@@ -83,3 +83,9 @@ def test_free_root_contacts_from_geometry_forces_from_the_contact_list(monkeypat
     assert sum(ref[f"{leg}.contact"].sum() for leg in ("LH", "RH", "LF", "RF")) > 100  # it landed
     for k in ref:
         assert np.array_equal(ref[k], new[k], equal_nan=True), k
+
+
+def test_trace_metadata_records_the_body_values():
+    r = S.run_open_loop("hindlegs", {}, ["body.leg_types.hind.muscles.IP.fmax=60N"], duration=0.01)
+    assert r.meta["body_values"] == {"body.leg_types.hind.muscles.IP.fmax": 60.0}
+    assert S.run_open_loop("hindlegs", {}, duration=0.01).meta["body_values"] == {}

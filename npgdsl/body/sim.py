@@ -345,7 +345,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     trace = _trace(bw, binding, R[:nrows])
     for c, k in enumerate(rx_keys):
         trace[k] = RX[:nrows, c].copy()
-    meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm), "steps": steps,
+    meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
+            "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall}
     if timing:
         meta["world_step_s"] = t_step
