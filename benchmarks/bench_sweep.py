@@ -2,7 +2,7 @@
 
 1. scaling: the same body sweep (hindlegs, 16 runs of 5 s over support heights of nominal +- 1 cm)
    on 1 and on 2 local workers (goal >= 1.8x), beside the machine's own ceiling: the same runs
-   as 1 and 2 plain processes that share nothing (a machine whose two cores are not
+   as 1 and 2 plain processes without the engine (a machine whose two cores are not
    independent caps every scaling figure; the engine's share of that ceiling is printed);
 2. per-run overhead against the simulation itself for those 5 s runs (goal <= 10 %): the sweep's wall
    time, minus the one-time start (pool, worker runtimes: measured with a one-run sweep of 10 ms),
@@ -64,18 +64,23 @@ def _child(spec, tasks, barrier, out):
 
 
 def _independent(path: Path, procs: int) -> float:
-    """The same runs as plain processes that share nothing (no engine): procs processes each
-    run their share; wall time from the moment all are ready to the last one done. The ratio
-    for 1 and 2 processes is the most this machine's cores give two such processes, the
-    ceiling against which the engine's scaling is read."""
+    """The same runs as plain processes without the engine (no pool, no scheduling, no result
+    rows), forked from this process with its runtime ready, as the engine's workers are: procs
+    processes each run their share; wall time from the moment all are ready to the last one
+    done. The ratio for 1 and 2 processes is what this machine's cores give two such processes,
+    the ceiling against which the engine's scaling is read."""
     import multiprocessing as mp
 
     from npgdsl.sweep.spec import load_sweep
 
+    from npgdsl.sweep.target import runtime_for
+
     plan = load_sweep(path)
     spec = plan.info.spec(plan.settle)
     tasks = [plan.task(r) for r in plan.runs]
-    ctx = mp.get_context("spawn")
+    runtime_for(spec).run({**tasks[0], "run_id": "warm", "duration": 0.01})
+    # forked from this ready process, as the engine's workers are (where fork exists)
+    ctx = mp.get_context("fork" if "fork" in mp.get_all_start_methods() else "spawn")
     barrier, out = ctx.Barrier(procs), ctx.Queue()
     ps = [ctx.Process(target=_child, args=(spec, tasks[k::procs], barrier, out)) for k in range(procs)]
     for p in ps:
@@ -171,7 +176,7 @@ def main() -> None:
     print(f"scaling 1 -> 2 workers:      {s['speedup']:.2f}x   (without the one-time start: "
           f"{s['speedup_without_start']:.2f}x; goal >= 1.8x)")
     print(f"machine ceiling:             {s['machine_ceiling']:.2f}x   (the same runs as 1 and 2 plain processes "
-          f"sharing nothing: {s['independent_1']:.2f} s vs {s['independent_2']:.2f} s); the engine reaches "
+          f"without the engine: {s['independent_1']:.2f} s vs {s['independent_2']:.2f} s); the engine reaches "
           f"{100 * s['engine_efficiency']:.0f} % of it")
     print(f"per-run overhead:            {100 * o['per_run_overhead']:.1f} %  of the simulation "
           f"(in the worker {100 * o['in_worker_overhead']:.1f} %; with the one-time start of "
