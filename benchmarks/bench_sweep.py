@@ -22,6 +22,13 @@ import time
 from pathlib import Path
 
 
+def _settle(duration: str) -> str:
+    """1 s of settling for runs of seconds (half the run when shorter), none for tiny runs."""
+    if not duration.endswith(" s"):
+        return "0 s"
+    return f"{min(1.0, 0.5 * float(duration.split()[0])):g} s"
+
+
 def _body_sweep(dirpath: Path, n: int, duration: str) -> Path:
     # support heights within the walking range of docs/walking.md (nominal +- 1 cm)
     heights = ", ".join(f"{0.234 - 0.01 + 0.02 * i / max(1, n - 1):.4f} m" for i in range(n))
@@ -30,7 +37,7 @@ def _body_sweep(dirpath: Path, n: int, duration: str) -> Path:
 sweep: bench
 target: hindlegs
 duration: {duration}
-settle: {"1 s" if duration.endswith(" s") else "0 s"}
+settle: {_settle(duration)}
 parameters:
   support_height: [{heights}]
 metrics: [speed_mean, fell, effort]
@@ -156,12 +163,15 @@ def main() -> None:
     rt.run(tasks[0])
     batch_for(rt.comp, B)  # compile (or load) the B-fold kernel outside the timing
     run_batch(rt, tasks[:B], B)
-    t0 = time.perf_counter()
-    one = [rt.run(t) for t in tasks]
-    t_one = time.perf_counter() - t0
-    t0 = time.perf_counter()
-    vec = run_batch(rt, tasks, B)
-    t_vec = time.perf_counter() - t0
+    t_ones, t_vecs = [], []
+    for _ in range(3):  # alternate (the machine drifts); medians
+        t0 = time.perf_counter()
+        one = [rt.run(t) for t in tasks]
+        t_ones.append(time.perf_counter() - t0)
+        t0 = time.perf_counter()
+        vec = run_batch(rt, tasks, B)
+        t_vecs.append(time.perf_counter() - t0)
+    t_one, t_vec = statistics.median(t_ones), statistics.median(t_vecs)
     same = all(a["metrics"] == b["metrics"] for a, b in zip(one, vec))
     results["fictive_vectorised"] = {"variants": nv, "batch": B, "one_at_a_time_per_s": nv / t_one,
                                      "vectorised_per_s": nv / t_vec, "ratio": t_one / t_vec, "identical": same}
