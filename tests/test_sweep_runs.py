@@ -224,3 +224,33 @@ def test_store_cuts_a_torn_line(tmp_path):
     s.append([{"run_id": "b", "status": "ok"}, {"run_id": "a", "status": "ok"}])
     s.close()
     assert [json.loads(x)["run_id"] for x in (tmp_path / "rows.jsonl").read_text().splitlines()] == ["a", "b"]
+
+
+def test_local_engine_forks_only_without_other_threads():
+    """Workers fork from the parent's ready runtime, unless the parent runs other threads
+    (a notebook kernel): then they start from a fork server."""
+    import threading
+
+    from npgdsl.sweep.engine import LocalEngine
+    from npgdsl.sweep.target import resolve_target
+
+    spec = resolve_target("fictive", None, Path(".")).spec(1.0)
+    if threading.active_count() == 1:
+        e = LocalEngine(spec, 1)
+        try:
+            assert e.method == "fork"
+        finally:
+            e.close()
+    stop = threading.Event()
+    t = threading.Thread(target=stop.wait)
+    t.start()
+    try:
+        e = LocalEngine(spec, 1)
+        try:
+            assert e.method in ("forkserver", "spawn")
+            assert e.pool.submit(os.getpid).result() != os.getpid()
+        finally:
+            e.close()
+    finally:
+        stop.set()
+        t.join()

@@ -6,8 +6,8 @@ caller puts them in order. A failed run is a result with its error, and a
 worker process that dies does not stop the sweep:
 
 * :class:`LocalEngine` -- a ``ProcessPoolExecutor``. Where ``fork`` exists (Linux)
-  its workers are forked from the parent right when the engine is made, before
-  any other thread of the parent starts (ProcessPoolExecutor launches every
+  and the parent runs no other thread, its workers are forked from the parent
+  right when the engine is made, before any other thread of the parent starts (ProcessPoolExecutor launches every
   fork worker before its own manager thread), so each inherits the runtime the
   parent built in ``warm_up`` (kernel loaded, Numba initialised, a DART world):
   a worker is ready in milliseconds instead of about a second of imports and
@@ -26,6 +26,7 @@ from __future__ import annotations
 import logging
 import multiprocessing as mp
 import os
+import threading
 from collections.abc import Iterator
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -61,7 +62,10 @@ class LocalEngine:
         self.workers = max(1, int(workers))
         _single_thread_env()  # inherited by the fork server and the workers it forks
         methods = mp.get_all_start_methods()
-        self.method = method or ("fork" if "fork" in methods else self._fresh_method())
+        # fork only from a process with no other thread (a notebook's kernel has several: forking
+        # there can deadlock a child on a lock some thread held)
+        can_fork = "fork" in methods and threading.active_count() == 1
+        self.method = method or ("fork" if can_fork else self._fresh_method())
         self.pool = self._pool(self.method)
         if self.method == "fork":
             # fork every worker now, while the parent has no thread of its own running (the
