@@ -67,7 +67,7 @@ def main():
     a = ap.parse_args()
     from npgdsl.body.bind import bind
     from npgdsl.body.scenario import load_scenario
-    from npgdsl.body.sim import open_loop_step, run_circuit, simulate
+    from npgdsl.body.sim import run_circuit, simulate
     from npgdsl.body.world import build_world
 
     def open_loop(name, exc, sets, timing=False):

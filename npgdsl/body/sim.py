@@ -18,7 +18,6 @@ kept for tests that drive the muscles by hand.
 """
 from __future__ import annotations
 
-import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
