@@ -124,6 +124,32 @@ def set_contacts(flags, contact):
         contact[k] = 1.0 if (flags >> k) & 1 else 0.0
 
 
+@njit(cache=True, inline="always")
+def _leg(q, kin, kini, k, px, pz):
+    """Leg k at positions q, in the trunk frame: its joints' x and z (into px, pz) and the
+    centre of its toe sphere (returned as x, y, z). Every joint turns about its parent's y,
+    so the leg turns in its x-z plane; y only adds the offsets."""
+    bi = k * KI_N
+    bf = G_N + k * KF_N
+    x = 0.0
+    y = 0.0
+    z = 0.0
+    phi = 0.0
+    for j in range(kini[bi]):
+        jx = kin[bf + 4 + 4 * j]
+        jz = kin[bf + 6 + 4 * j]
+        x += math.cos(phi) * jx + math.sin(phi) * jz
+        y += kin[bf + 5 + 4 * j]
+        z += -math.sin(phi) * jx + math.cos(phi) * jz
+        px[j] = x
+        pz[j] = z
+        phi += kin[bf + 7 + 4 * j] * q[kini[bi + 1 + j]]
+    tx = kin[bf]
+    tz = kin[bf + 2]
+    return (x + math.cos(phi) * tx + math.sin(phi) * tz, y + kin[bf + 1],
+            z - math.sin(phi) * tx + math.cos(phi) * tz)
+
+
 @njit(cache=True)
 def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
     """Each foot's vertical contact force (N, on the foot) from DART's generalised constraint
@@ -139,38 +165,21 @@ def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
     (``q``, after the step), so the system is built at ``q`` and the force is turned back to
     the world by the foot's angle at the step's start (``qp``, where the contact was built):
     trunk pitch plus the leg's joint angles there, minus the leg's angles now."""
-    nfeet = grf.shape[0]
-    for k in range(nfeet):
+    px = np.empty(MAXJ)
+    pz = np.empty(MAXJ)
+    A = np.empty((3, 4))
+    for k in range(grf.shape[0]):
         if contact[k] == 0.0:
             grf[k] = 0.0
             continue
         bi = k * KI_N
         bf = G_N + k * KF_N
-        nj = kini[bi]
-        # joint positions and the toe in the trunk frame, at q
-        px = np.empty(MAXJ)
-        pz = np.empty(MAXJ)
-        phi = 0.0
-        x = 0.0
-        z = 0.0
+        toex, _, toez = _leg(q, kin, kini, k, px, pz)
         alpha = qp[pitch_dof]
-        for j in range(nj):
-            ox = kin[bf + 4 + 4 * j]
-            oz = kin[bf + 6 + 4 * j]
-            x += math.cos(phi) * ox + math.sin(phi) * oz
-            z += -math.sin(phi) * ox + math.cos(phi) * oz
-            px[j] = x
-            pz[j] = z
+        for j in range(kini[bi]):
             d = kini[bi + 1 + j]
-            sg = kin[bf + 7 + 4 * j]
-            phi += sg * q[d]
-            alpha += sg * (qp[d] - q[d])
-        tx = kin[bf]
-        tz = kin[bf + 2]
-        toex = x + math.cos(phi) * tx + math.sin(phi) * tz
-        toez = z - math.sin(phi) * tx + math.cos(phi) * tz
-        # the 3 x 3 system (nj == 3; bind checks), Gaussian elimination with partial pivoting
-        A = np.empty((3, 4))
+            alpha += kin[bf + 7 + 4 * j] * (qp[d] - q[d])
+        # the 3 x 3 system (three joints: sim._foot_tables), Gaussian elimination, partial pivoting
         for j in range(3):
             sg = kin[bf + 7 + 4 * j]
             d = kini[bi + 1 + j]
@@ -194,6 +203,16 @@ def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
         f_z = (A[1, 3] - A[1, 2] * m) / A[1, 1]
         f_x = (A[0, 3] - A[0, 1] * f_z - A[0, 2] * m) / A[0, 0]
         grf[k] = -math.sin(alpha) * f_x + math.cos(alpha) * f_z
+
+
+@njit(cache=True, inline="always")
+def _clamp(v, h):
+    """v clamped into [-h, h], and whether it was inside."""
+    if v < -h:
+        return -h, False
+    if v > h:
+        return h, False
+    return v, True
 
 
 @njit(cache=True)
@@ -231,52 +250,26 @@ def foot_contacts(qp, kin, kini, contact):
             R[3], R[4], R[5] = ky * kx * v + kz * s, c + ky * ky * v, ky * kz * v - kx * s
             R[6], R[7], R[8] = kz * kx * v - ky * s, kz * ky * v + kx * s, c + kz * kz * v
         ox, oy, oz = qp[3], qp[4], qp[5]
+    px = np.empty(MAXJ)
+    pz = np.empty(MAXJ)
     for k in range(contact.shape[0]):
-        bi = k * KI_N
-        bf = G_N + k * KF_N
-        nj = kini[bi]
-        # the toe's centre in the trunk frame: joints about y, so the leg turns in its x-z plane
-        x = 0.0
-        y = 0.0
-        z = 0.0
-        phi = 0.0
-        for j in range(nj):
-            jx = kin[bf + 4 + 4 * j]
-            jz = kin[bf + 6 + 4 * j]
-            x += math.cos(phi) * jx + math.sin(phi) * jz
-            y += kin[bf + 5 + 4 * j]
-            z += -math.sin(phi) * jx + math.cos(phi) * jz
-            phi += kin[bf + 7 + 4 * j] * qp[kini[bi + 1 + j]]
-        tx, tz = kin[bf], kin[bf + 2]
-        x += math.cos(phi) * tx + math.sin(phi) * tz
-        y += kin[bf + 1]
-        z += -math.sin(phi) * tx + math.cos(phi) * tz
+        x, y, z = _leg(qp, kin, kini, k, px, pz)
         # world, then the ground box's frame (axis-aligned, centre kin[5:8], half sizes kin[8:11])
         cx = ox + R[0] * x + R[1] * y + R[2] * z
         cy = oy + R[3] * x + R[4] * y + R[5] * z
         cz = oz + R[6] * x + R[7] * y + R[8] * z
         bx, by, bz = cx - kin[5], cy - kin[6], cz - kin[7]
         hx, hy, hz = kin[8], kin[9], kin[10]
-        inside = True
-        if bx < -hx:
-            bx, inside = -hx, False
-        if bx > hx:
-            bx, inside = hx, False
-        if by < -hy:
-            by, inside = -hy, False
-        if by > hy:
-            by, inside = hy, False
-        if bz < -hz:
-            bz, inside = -hz, False
-        if bz > hz:
-            bz, inside = hz, False
-        if inside:
+        bx, inx = _clamp(bx, hx)
+        by, iny = _clamp(by, hy)
+        bz, inz = _clamp(bz, hz)
+        if inx and iny and inz:
             contact[k] = 1.0
             continue
         dx = bx + kin[5] - cx
         dy = by + kin[6] - cy
         dz = bz + kin[7] - cz
-        contact[k] = 1.0 if kin[bf + 3] - math.sqrt(dx * dx + dy * dy + dz * dz) >= 0.0 else 0.0
+        contact[k] = 1.0 if kin[G_N + k * KF_N + 3] - math.sqrt(dx * dx + dy * dy + dz * dz) >= 0.0 else 0.0
 
 
 @njit(cache=True, inline="always")

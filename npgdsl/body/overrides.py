@@ -42,7 +42,7 @@ from ..model import Dim
 from ..units import DIMENSIONLESS
 from . import muscles as MK
 from .schema import SI, BodyFile, BodySpec, Muscle, resolve
-from .yamlsrc import Located, suggest
+from .yamlsrc import Located, _data_path, suggest
 
 __all__ = ["PREFIX", "BodyParam", "body_params", "apply_overrides", "is_body_name", "body_value", "relevance"]
 
@@ -317,19 +317,6 @@ def _put(data: dict, kp: tuple, value, defaults: BodyFile) -> None:
         d[last] = value
 
 
-def _path_of(err_loc: tuple, data) -> tuple:
-    """The data keys of a pydantic error location (model tags dropped)."""
-    out, cur = [], data
-    for part in err_loc:
-        if isinstance(cur, dict) and str(part) in cur:
-            out.append(str(part))
-            cur = cur[str(part)]
-        elif isinstance(cur, list) and isinstance(part, int) and 0 <= part < len(cur):
-            out.append(part)
-            cur = cur[part]
-    return tuple(out)
-
-
 def _show(v) -> str:
     return f"{float(v)!r} (SI)" if isinstance(v, SI) else str(v)
 
@@ -354,7 +341,7 @@ def apply_overrides(body: BodySpec, values: Mapping[str, Any]) -> BodySpec:
         bf = BodyFile.model_validate(data)
     except ValidationError as e:
         err = next((x for x in e.errors()), None)
-        kp = _path_of(tuple(err["loc"]), data) if err else ()
+        kp = _data_path(data, tuple(err["loc"])) if err else ()
         cands = [n for n in values] + [n for n in merged if n not in values]
         name = next((n for n in cands if table[n].keypath[: len(kp)] == kp or kp[: len(table[n].keypath)] == table[n].keypath),
                     cands[0])

@@ -122,21 +122,6 @@ class _Feet:
         return m
 
 
-def _foot_grf(result, shape_to_foot, out):
-    """The per-foot vertical contact force (N) by a plain walk over the contacts (reference
-    for :class:`_Feet`)."""
-    out[:] = 0.0
-    for c in result.getContacts():
-        k = shape_to_foot.get(c.collisionObject1.getShapeFrame())
-        if k is None:
-            k = shape_to_foot.get(c.collisionObject2.getShapeFrame())
-            if k is None:
-                continue
-            out[k] -= c.force[2]
-        else:
-            out[k] += c.force[2]
-
-
 def _foot_tables(bw: BodyWorld):
     """The foot-chain tables of npgdsl/body/loop.py: (kin, kini, pitch dof, cf_ok, geo_ok), or
     None when a leg is not a chain of joints about its parent's y axis from the trunk to the
@@ -285,27 +270,18 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             q = getP()
             dq = getV()
             cf = jc = no_cf
-            if use_geo and i:  # contact flags from the toe spheres at the last step's start
-                if grf_every_step or i % stride == 0:
-                    if use_cf:
-                        m = GEO | GRF_CF
-                        cf = getCF()
-                        if n_armed:
-                            jc = getJI()
-                    else:
-                        m = forces(lastres(), grf)
-                else:
-                    m = GEO
-            elif grf_every_step or i % stride == 0:
-                if use_cf:  # the foot forces from the last step's constraint forces (loop.py)
-                    m = cmask(lastres()) | GRF_CF
+            sampled = grf_every_step or i % stride == 0
+            if sampled and not use_cf:  # flags and foot forces from DART's contact list
+                m = forces(lastres(), grf)
+            else:
+                # flags from the toe spheres at the last step's start (loop.foot_contacts), or
+                # DART's last collision result (and always on the first step: no detection yet)
+                m = GEO if use_geo and i else cmask(lastres())
+                if sampled:  # the foot forces from the last step's constraint forces (loop.py)
+                    m |= GRF_CF
                     cf = getCF()
                     if n_armed:
                         jc = getJI()
-                else:
-                    m = forces(lastres(), grf)
-            else:
-                m = cmask(lastres())
             bad = step_fn(i, m, q, dq, cf, jc, F, FI, R, RX)
             if bad != -1:
                 if bad == -2:
