@@ -45,11 +45,11 @@ def cache_dir() -> Path:
     return d
 
 
-BODY_SOURCES = ("muscles.py", "loop.py")  # npgdsl/body modules the kernel calls into
+BODY_SOURCES = ("muscles.py", "loop.py", "native.py")  # npgdsl/body modules the kernel calls into
 
 
 def body_source_hash() -> str:
-    """sha256 over npgdsl/body/muscles.py and loop.py ("absent" for a missing one)."""
+    """sha256 over the npgdsl/body modules in BODY_SOURCES ("absent" for a missing one)."""
     h = hashlib.sha256()
     for name in BODY_SOURCES:
         p = Path(__file__).resolve().parent / "body" / name

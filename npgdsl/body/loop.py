@@ -35,6 +35,7 @@ import numpy as np
 from numba import njit
 
 from . import muscles as MK
+from . import native as NT
 from .muscles import body_actuate, body_sense
 
 # Parts of F (float64) and FI (int64), in order; FI[2k], FI[2k + 1] = offset, length of part k.
@@ -364,3 +365,70 @@ def open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX):
     body_actuate(X, B, BI, BS, tau, fs[S_DT])
     return post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs, lim_dof, armed,
                 want, rx_idx, isc, qprev)
+
+
+# ----------------------------------------------------------------------------------------
+# The loop without Python (npgdsl/body/native.py): DART's own functions called from here.
+# ----------------------------------------------------------------------------------------
+
+
+@njit(cache=True, inline="always")
+def native_read(NP, NF, nd, sampled, n_armed):
+    """The step's q and dq into NF (DegreeOfFreedom::getPosition/getVelocity), and on sampled
+    steps the constraint forces (Skeleton::getConstraintForces) and, while a hard limit is
+    armed, the joint constraint impulses (else zeros), as the Python loop reads them."""
+    fp, fv = NP[NT.NP_GETP], NP[NT.NP_GETV]
+    for k in range(nd):
+        dof = NP[NT.NP_DOF0 + k]
+        NF[k] = NT.call_d_p(fp, dof)
+        NF[nd + k] = NT.call_d_p(fv, dof)
+    if sampled:
+        v = NT.call_p_p(NP[NT.NP_GETCF], NP[NT.NP_SKEL])
+        data = NT.load_i64(v)  # Eigen::VectorXd: data pointer, then size
+        for k in range(min(nd, NT.load_i64(v + 8))):
+            NF[2 * nd + k] = NT.load_f64(data + 8 * k)
+        fc = NP[NT.NP_GETCI]
+        for k in range(nd):
+            NF[3 * nd + k] = NT.call_d_p(fc, NP[NT.NP_DOF0 + k]) if n_armed else 0.0
+
+
+@njit(cache=True, inline="always")
+def _clock(NP):
+    ts = NP.ctypes.data + 8 * NT.NP_TS
+    NT.call_i_ip(NP[NT.NP_CLOCK], NT.CLOCK_MONOTONIC, ts)
+    return NT.load_i64(ts) + 1e-9 * NT.load_i64(ts + 8)
+
+
+@njit(cache=True, inline="always")
+def native_step(NP, NF, tau, nd, timing):
+    """The torques (DegreeOfFreedom::setForce), then World::step; timed runs add the seconds
+    spent in World::step to NF's last slot."""
+    fs = NP[NT.NP_SETF]
+    for k in range(nd):
+        NT.call_v_pd(fs, NP[NT.NP_DOF0 + k], tau[k])
+    if timing:
+        t0 = _clock(NP)
+        NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
+        NF[4 * nd] += _clock(NP) - t0
+    else:
+        NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
+
+
+@njit(cache=True, nogil=True)
+def open_native(i0, i1, n_armed, grf_every, timing, F, FI, R, RX, NP, NF):
+    """Steps i0 .. i1 - 1 of :func:`open_loop` with DART called from here (the generated
+    ``native_steps`` is the same with the controller). Returns (i, status): (i1, -1) when all
+    ran, else the step whose ``post`` returned status != -1, before its torques were set."""
+    nd = NP[NT.NP_ND]
+    q, dq, cf, jc = NF[0:nd], NF[nd:2 * nd], NF[2 * nd:3 * nd], NF[3 * nd:4 * nd]
+    tau = fviews(F, FI)[8]
+    stride = iviews(FI)[6][S_STRIDE]
+    for i in range(i0, i1):
+        sampled = grf_every or i % stride == 0
+        native_read(NP, NF, nd, sampled, n_armed)
+        flags = CONTACT_FROM_GEOMETRY | (GRF_FROM_CF if sampled else 0)
+        bad = open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX)
+        if bad != -1:
+            return i, bad
+        native_step(NP, NF, tau, nd, timing)
+    return i1, -1

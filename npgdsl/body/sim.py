@@ -26,6 +26,7 @@ import numpy as np
 from numba import njit
 
 from . import muscles as MK
+from . import native as NT
 from .bind import Binding, bind
 from .muscles import body_actuate, body_init_fibres, body_sense
 from .scenario import Scenario, load_scenario
@@ -49,6 +50,22 @@ GRF_FROM_CONSTRAINTS = True
 # Contact flags from the toe spheres' geometry (loop.foot_contacts, DART's sphere-box test on
 # the same positions) where the body allows it; False: from DART's last collision result.
 CONTACTS_FROM_GEOMETRY = True
+# The loop without Python where DART's functions can be bound (npgdsl/body/native.py): many
+# steps per compiled call, bit-for-bit the motion of the Python loop; False: the Python loop.
+NATIVE_LOOP = True
+
+
+def _native_driver(step_fn):
+    """The compiled multi-step driver for ``step_fn``: loop.open_native for the open loop, the
+    kernel module's ``native_steps`` for its loop_step; None when there is none (a kernel
+    generated before it, or a plain Python step function)."""
+    from . import loop as LP
+
+    if step_fn is LP.open_loop:
+        return LP.open_native
+    g = getattr(getattr(step_fn, "py_func", None), "__globals__", None) or {}
+    drive = g.get("native_steps")
+    return drive if drive is not None and g.get("loop_step") is step_fn else None
 
 
 @dataclass
@@ -260,11 +277,27 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     t_step = 0.0
     pc = time.perf_counter
     every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
+    # the loop without Python (native.py) when DART's functions can be bound for this world
+    drive = _native_driver(step_fn) if (NATIVE_LOOP and use_cf and use_geo) else None
+    nat = NT.bind_native(world, skel) if drive is not None else None
+    n_py = min(n, 1) if nat is not None else n  # step 0 reads DART's collision result
+
+    rearms = 0
+
+    def rearm():
+        nonlocal n_armed, rearms
+        rearms += 1
+        for k in range(nl):
+            if want[k] != armed[k]:
+                lim_joints[k].setLimitEnforcement(bool(want[k]))
+                armed[k] = want[k]
+        n_armed = int(armed.sum())
+
     gc_was = gc.isenabled()
     gc.disable()  # the loop makes no reference cycles; a collection pass costs ~1 us per step
     t0 = time.perf_counter()
     try:
-        for i in range(n):
+        for i in range(n_py):
             if i % every == 0 and progress is not None:
                 progress(i * dt, n * dt)
             q = getP()
@@ -285,11 +318,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             bad = step_fn(i, m, q, dq, cf, jc, F, FI, R, RX)
             if bad != -1:
                 if bad == -2:
-                    for k in range(nl):
-                        if want[k] != armed[k]:
-                            lim_joints[k].setLimitEnforcement(bool(want[k]))
-                            armed[k] = want[k]
-                    n_armed = int(armed.sum())
+                    rearm()
                 else:
                     status = "diverged"
                     buf.copy_back()
@@ -302,6 +331,38 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 t_step += pc() - ts
             else:
                 wstep()
+        if nat is not None and n > 1 and status == "ok":
+            NP, NF = nat.NP, nat.NF
+            chunk = min(every, max(1, int(round(0.05 / dt))))  # back in Python (Ctrl-C, progress)
+            i = 1
+            while i < n:
+                if progress is not None and i % every == 0:
+                    progress(i * dt, n * dt)
+                j, bad = drive(i, min(n, (i // chunk + 1) * chunk), n_armed, grf_every_step, timing,
+                               F, FI, R, RX, NP, NF)
+                if bad == -1:
+                    i = j
+                    continue
+                if bad == -2:  # re-arm in Python, then this step's torques and DART step
+                    rearm()
+                    setF(tau)
+                    if timing:
+                        ts = pc()
+                        wstep()
+                        t_step += pc() - ts
+                    else:
+                        wstep()
+                    i = j + 1
+                    continue
+                i = j
+                status = "diverged"
+                buf.copy_back()
+                message = _divergence_message(bad, i * dt, nat.view(NT.NF_Q), nat.view(NT.NF_DQ),
+                                              buf.view("sig"), bw, binding, bound)
+                break
+            if status == "ok":
+                i = n - 1
+            t_step += NF[-1]
     finally:
         wall = time.perf_counter() - t0
         if gc_was:
@@ -322,7 +383,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         trace[k] = RX[:nrows, c].copy()
     meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
-            "status": status, "message": message or "", "wall_s": wall}
+            "status": status, "message": message or "", "wall_s": wall,
+            "loop": "native" if nat is not None else "python", "limit_rearms": rearms}
     if timing:
         meta["world_step_s"] = t_step
     return SimResult(trace, status, message, steps * dt, steps, wall, meta)
