@@ -3,10 +3,12 @@ real-time factors. Prints one table of figures from one run.
 
     .venv/bin/python benchmarks/bench_body.py [--seconds 4]
 
-* coupled step: the whole loop per physics step (getPositions/getVelocities, contact flags,
-  the constraint forces on sampled steps, the one compiled loop_step: muscles, controller,
-  divergence check and trace sample; setForces, world.step): the run's wall time per step,
-  less the cost of the timers around world.step (calibrated beside the run).
+* coupled step: the whole loop per physics step (read q and dq, contact flags, the constraint
+  forces on sampled steps, loop_step: muscles, controller, divergence check and trace sample;
+  the torques, World::step): the run's wall time per step, less the cost of the timers around
+  World::step (calibrated beside the run). The native loop (npgdsl/body/native.py) calls
+  DART's functions from compiled code, many steps per call; the Python loop (its fallback) is
+  one Python iteration with dartpy calls per step. The controller row runs both.
 * bare step: the time inside world.step() in the same steps (same states, same contacts), so
   the ratio is the cost of everything that is not DART, and the machine's drift cancels.
 * the controller: the generated kernel of circuits/hindlegs.circuit when the front end and
@@ -27,8 +29,19 @@ STAND_SETS = ["start_speed=0m/s", "LH.hip.speed=0rad/s", "RH.foot_height=0cm", "
               "LH.ankle=-60deg", "RH.ankle=-60deg", "start_pitch=-4deg", "support_damping=5N*s/m"]
 
 
-def _timer_cost(n=200_000):
-    """Wall time (us) the loop's timing adds per step: two perf_counter calls and a sum."""
+def _timer_cost(native: bool, n=200_000):
+    """Wall time (us) the loop's timing adds per step: two clock reads and a sum, in compiled
+    code (the native loop, npgdsl/body/native.py) or in Python (the Python loop)."""
+    if native:
+        from npgdsl.body.loop import clock_cost
+        from npgdsl.body.native import bind_native
+        from npgdsl.body.scenario import load_scenario
+        from npgdsl.body.world import build_world
+
+        if "NP" not in _NATIVE:
+            bw = build_world(load_scenario("hindlegs"))
+            _NATIVE.update(NP=bind_native(bw.world, bw.skel).NP, keep=bw)
+        return clock_cost(_NATIVE["NP"], n) * 1e6
     pc = time.perf_counter
     t_step = 0.0
     t0 = pc()
@@ -38,16 +51,20 @@ def _timer_cost(n=200_000):
     return (pc() - t0) / n * 1e6
 
 
+_NATIVE: dict = {}
+
+
 def _row(name, run, repeats):
     """``run(timing)`` -> (SimResult, dt). Each timed run measures the whole step and the time
     inside world.step() at once, so the machine's drift (which is large here) cancels in the
     ratio; the coupled step is the timed run's wall time per step less the timers' own cost
     (calibrated beside it). ``repeats`` runs; medians and the range of the ratio."""
     pers, bares, ratios, rtfs = [], [], [], []
+    loop = run(True)[0].meta.get("loop", "python")  # which loop runs (its timers are calibrated)
     for _ in range(repeats):
-        cost = _timer_cost()
+        cost = _timer_cost(loop == "native")
         timed, dt = run(True)
-        cost = 0.5 * (cost + _timer_cost())
+        cost = 0.5 * (cost + _timer_cost(loop == "native"))
         bare = timed.meta["world_step_s"] / timed.steps * 1e6
         per = timed.wall / timed.steps * 1e6 - cost
         pers.append(per)
@@ -55,7 +72,8 @@ def _row(name, run, repeats):
         ratios.append(per / bare)
         rtfs.append(dt * 1e6 / per)
     med = lambda v: float(np.median(v))  # noqa: E731
-    print(f"{name:<34} dt {dt * 1e3:.2f} ms  coupled {med(pers):6.1f} us/step  bare world.step {med(bares):6.1f} "
+    name = f"{name}, {loop} loop"
+    print(f"{name:<52} dt {dt * 1e3:.2f} ms  coupled {med(pers):6.1f} us/step  bare world.step {med(bares):6.1f} "
           f"us/step  ratio {med(ratios):4.2f} [{min(ratios):.2f}-{max(ratios):.2f}]  RTF {med(rtfs):5.1f}x")
     return med(pers), med(bares)
 
@@ -103,6 +121,11 @@ def main():
             return simulate(bw, b, comp.kernel.loop_step, X, P, I, D, sig, duration=a.seconds, timing=timing), bw.dt
 
         _row(f"hindlegs + generated controller ({res0.status})", coupled, a.repeats)
+        import npgdsl.body.sim as S
+
+        S.NATIVE_LOOP = False  # the same, one Python-level iteration per step (the fallback)
+        _row(f"hindlegs + generated controller ({res0.status})", coupled, a.repeats)
+        S.NATIVE_LOOP = True
     except Exception as e:  # the front end / codegen not there yet
         print(f"hindlegs + generated controller: not run ({type(e).__name__}: {e})")
     _row("free, passive (open loop)", lambda t: open_loop("free", {}, ["activation_init=0"], t), a.repeats)

@@ -39,7 +39,8 @@ from . import native as NT
 from .muscles import body_actuate, body_sense
 
 # Parts of F (float64) and FI (int64), in order; FI[2k], FI[2k + 1] = offset, length of part k.
-F_PARTS = ("contact", "grf", "X", "P", "D", "sig", "B", "BS", "tau", "lim_lo", "lim_hi", "fscal", "qprev", "kin")
+F_PARTS = ("contact", "grf", "X", "P", "D", "sig", "B", "BS", "tau", "lim_lo", "lim_hi", "fscal", "qprev", "kin",
+           "scr")
 I_PARTS = ("I", "BI", "lim_dof", "armed", "want", "rx_idx", "iscal", "kini")
 HEADER = 2 * (len(F_PARTS) + len(I_PARTS))
 # fscal: dt, divergence bound (rad/s), arming margin (rad); iscal: stride, first leg dof,
@@ -59,6 +60,10 @@ MAXJ = 6
 G_N = 11
 KI_N = 1 + MAXJ
 KF_N = 4 + 4 * MAXJ
+# scr: scratch of the contact and foot-force maths (no allocation per step): a rotation
+# (9), joint x and z of one leg (MAXJ each), a 3 x 4 system
+SCR_R, SCR_PX, SCR_PZ, SCR_A = 0, 9, 9 + MAXJ, 9 + 2 * MAXJ
+SCR_N = SCR_A + 12
 
 
 class Buffers:
@@ -107,15 +112,15 @@ def fviews(F, FI):
             F[FI[6]:FI[6] + FI[7]], F[FI[8]:FI[8] + FI[9]], F[FI[10]:FI[10] + FI[11]],
             F[FI[12]:FI[12] + FI[13]], F[FI[14]:FI[14] + FI[15]], F[FI[16]:FI[16] + FI[17]],
             F[FI[18]:FI[18] + FI[19]], F[FI[20]:FI[20] + FI[21]], F[FI[22]:FI[22] + FI[23]],
-            F[FI[24]:FI[24] + FI[25]], F[FI[26]:FI[26] + FI[27]])
+            F[FI[24]:FI[24] + FI[25]], F[FI[26]:FI[26] + FI[27]], F[FI[28]:FI[28] + FI[29]])
 
 
 @njit(cache=True, inline="always")
 def iviews(FI):
     """The FI parts, in I_PARTS order, as views."""
-    return (FI[FI[28]:FI[28] + FI[29]], FI[FI[30]:FI[30] + FI[31]], FI[FI[32]:FI[32] + FI[33]],
-            FI[FI[34]:FI[34] + FI[35]], FI[FI[36]:FI[36] + FI[37]], FI[FI[38]:FI[38] + FI[39]],
-            FI[FI[40]:FI[40] + FI[41]], FI[FI[42]:FI[42] + FI[43]])
+    return (FI[FI[30]:FI[30] + FI[31]], FI[FI[32]:FI[32] + FI[33]], FI[FI[34]:FI[34] + FI[35]],
+            FI[FI[36]:FI[36] + FI[37]], FI[FI[38]:FI[38] + FI[39]], FI[FI[40]:FI[40] + FI[41]],
+            FI[FI[42]:FI[42] + FI[43]], FI[FI[44]:FI[44] + FI[45]])
 
 
 @njit(cache=True, inline="always")
@@ -151,8 +156,8 @@ def _leg(q, kin, kini, k, px, pz):
             z - math.sin(phi) * tx + math.cos(phi) * tz)
 
 
-@njit(cache=True)
-def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
+@njit(cache=True, _nrt=False)
+def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf, scr):
     """Each foot's vertical contact force (N, on the foot) from DART's generalised constraint
     forces of the last step, without a walk over the contact list.
 
@@ -166,9 +171,9 @@ def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf):
     (``q``, after the step), so the system is built at ``q`` and the force is turned back to
     the world by the foot's angle at the step's start (``qp``, where the contact was built):
     trunk pitch plus the leg's joint angles there, minus the leg's angles now."""
-    px = np.empty(MAXJ)
-    pz = np.empty(MAXJ)
-    A = np.empty((3, 4))
+    px = scr[SCR_PX:SCR_PX + MAXJ]
+    pz = scr[SCR_PZ:SCR_PZ + MAXJ]
+    A = scr[SCR_A:SCR_A + 12].reshape((3, 4))
     for k in range(grf.shape[0]):
         if contact[k] == 0.0:
             grf[k] = 0.0
@@ -216,8 +221,8 @@ def _clamp(v, h):
     return v, True
 
 
-@njit(cache=True)
-def foot_contacts(qp, kin, kini, contact):
+@njit(cache=True, _nrt=False)
+def foot_contacts(qp, kin, kini, contact, scr):
     """Each foot's contact flag as DART's collision detector decides it for the toe sphere
     against the ground box (DARTCollide's sphere-box test: the sphere's centre clamped into the
     box; in contact when inside, or when the clamped point is no farther than the radius), at
@@ -225,7 +230,7 @@ def foot_contacts(qp, kin, kini, contact):
     comes from the trunk's pose and the leg's joint angles (every axis the parent's y). Equal
     to ``inCollision`` of DART's last result, step for step (tests/test_body_loop.py)."""
     # trunk pose: rotation R (row-major 3 x 3) and origin o
-    R = np.empty(9)
+    R = scr[SCR_R:SCR_R + 9]
     if kin[0] == 0.0:  # support: slider at (x, 0, h), pitch about y at the pivot
         th = qp[1]
         c, s = math.cos(th), math.sin(th)
@@ -251,8 +256,8 @@ def foot_contacts(qp, kin, kini, contact):
             R[3], R[4], R[5] = ky * kx * v + kz * s, c + ky * ky * v, ky * kz * v - kx * s
             R[6], R[7], R[8] = kz * kx * v - ky * s, kz * ky * v + kx * s, c + kz * kz * v
         ox, oy, oz = qp[3], qp[4], qp[5]
-    px = np.empty(MAXJ)
-    pz = np.empty(MAXJ)
+    px = scr[SCR_PX:SCR_PX + MAXJ]
+    pz = scr[SCR_PZ:SCR_PZ + MAXJ]
     for k in range(contact.shape[0]):
         x, y, z = _leg(qp, kin, kini, k, px, pz)
         # world, then the ground box's frame (axis-aligned, centre kin[5:8], half sizes kin[8:11])
@@ -274,15 +279,15 @@ def foot_contacts(qp, kin, kini, contact):
 
 
 @njit(cache=True, inline="always")
-def sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini):
+def sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini, scr):
     """Contact flags (from the mask, or from the geometry when the flags say so), and the foot
     forces from the constraint forces when the flags say they are given."""
     if flags & CONTACT_FROM_GEOMETRY:
-        foot_contacts(qprev, kin, kini, contact)
+        foot_contacts(qprev, kin, kini, contact, scr)
     else:
         set_contacts(flags, contact)
     if flags & GRF_FROM_CF:
-        grf_from_constraints(q, qprev, cf, jc, fs[S_DT], isc[S_PITCH], kin, kini, contact, grf)
+        grf_from_constraints(q, qprev, cf, jc, fs[S_DT], isc[S_PITCH], kin, kini, contact, grf, scr)
 
 
 @njit(cache=True, inline="always")
@@ -355,12 +360,12 @@ def post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs,
     return -2 if change else -1
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX):
     """``loop_step`` without a controller: the muscles' excitations are ``X`` as given."""
-    contact, grf, X, P, D, sig, B, BS, tau, lim_lo, lim_hi, fs, qprev, kin = fviews(F, FI)
+    contact, grf, X, P, D, sig, B, BS, tau, lim_lo, lim_hi, fs, qprev, kin, scr = fviews(F, FI)
     I, BI, lim_dof, armed, want, rx_idx, isc, kini = iviews(FI)
-    sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini)
+    sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini, scr)
     body_sense(q, dq, contact, grf, B, BI, BS, sig)
     body_actuate(X, B, BI, BS, tau, fs[S_DT])
     return post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs, lim_dof, armed,
@@ -414,7 +419,7 @@ def native_step(NP, NF, tau, nd, timing):
         NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, nogil=True, _nrt=False)
 def open_native(i0, i1, n_armed, grf_every, timing, F, FI, R, RX, NP, NF):
     """Steps i0 .. i1 - 1 of :func:`open_loop` with DART called from here (the generated
     ``native_steps`` is the same with the controller). Returns (i, status): (i1, -1) when all
@@ -432,3 +437,15 @@ def open_native(i0, i1, n_armed, grf_every, timing, F, FI, R, RX, NP, NF):
             return i, bad
         native_step(NP, NF, tau, nd, timing)
     return i1, -1
+
+
+@njit(cache=True)
+def clock_cost(NP, n):
+    """Seconds one timed World::step adds per step in :func:`native_step` (two clock reads and
+    a sum), measured over n pairs: benchmarks subtract it."""
+    acc = 0.0
+    t0 = _clock(NP)
+    for _ in range(n):
+        ts = _clock(NP)
+        acc += _clock(NP) - ts
+    return (_clock(NP) - t0) / n if acc >= 0.0 else -1.0

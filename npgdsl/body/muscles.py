@@ -224,7 +224,7 @@ def _fibre_force(a, x, v, B, o):
 # --------------------------------------------------------------------------
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def body_sense(q, dq, contact, grf, B, BI, BS, sig):
     nm = BI[H_NM]
     ns = BI[H_NS]
@@ -329,7 +329,7 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
             sig[2 * k + 1] = 0.0
 
 
-@njit(cache=True)
+@njit(cache=True, _nrt=False)
 def body_actuate(X, B, BI, BS, tau, dt):
     nm = BI[H_NM]
     ns = BI[H_NS]

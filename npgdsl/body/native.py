@@ -256,6 +256,11 @@ def _bind(world, skel):
         clock = _addr(libc, "clock_gettime")
     except (OSError, AttributeError) as e:
         return None, f"a symbol is missing ({e})"
+    try:
+        if not world.hasSkeleton(skel):
+            return None, "the skeleton is not in this world"
+    except TypeError:
+        return None, "not a dartpy World and Skeleton"
     maps = _maps()
     pw = cpp_address(world, vt["World"], maps)
     ps = cpp_address(skel, vt["Skeleton"], maps)

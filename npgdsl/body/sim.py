@@ -255,7 +255,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     q0 = skel.getPositions()
     buf = LP.Buffers(contact=contact0, grf=np.zeros(nf), X=X, P=P, D=D, sig=sig, B=B, BS=BS, tau=np.zeros(nd),
                      lim_lo=np.array(lim_lo), lim_hi=np.array(lim_hi), fscal=np.array([dt, bound, margin]),
-                     qprev=q0, kin=kin,
+                     qprev=q0, kin=kin, scr=np.zeros(LP.SCR_N),
                      I=I, BI=BI, lim_dof=np.array(lim_dof, dtype=np.int64), armed=np.ones(nl, dtype=np.int64),
                      want=np.ones(nl, dtype=np.int64), rx_idx=rx_idx, iscal=np.array([stride, leg_dof0, pitch_dof]),
                      kini=kini)

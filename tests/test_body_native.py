@@ -1,0 +1,139 @@
+"""The coupling loop without Python (npgdsl/body/native.py): DART's own functions called from
+compiled code give bit for bit the Python loop's runs, and every address is checked first."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import npgdsl.body.sim as S
+from npgdsl.body import native as NT
+from npgdsl.body.bind import body_checker
+from npgdsl.body.scenario import load_scenario
+from npgdsl.body.sim import run_open_loop
+from npgdsl.body.world import build_world
+from npgdsl.frontend import check_files
+
+ROOT = Path(__file__).resolve().parents[1]
+HIND = "hindlegs"
+
+
+def _same(a, b):
+    assert a.status == b.status and a.steps == b.steps and a.message == b.message
+    assert a.trace.keys() == b.trace.keys()
+    for k in a.trace:
+        assert np.array_equal(a.trace[k], b.trace[k], equal_nan=True), k
+
+
+def _both(monkeypatch, run):
+    monkeypatch.setattr(S, "NATIVE_LOOP", True)
+    nat = run()
+    monkeypatch.setattr(S, "NATIVE_LOOP", False)
+    py = run()
+    assert nat.meta["loop"] == "native" and py.meta["loop"] == "python"
+    return nat, py
+
+
+def test_binds_the_pinned_dartpy_and_reads_the_same_state():
+    bw = build_world(load_scenario(HIND))
+    assert NT.why_not(bw.world, bw.skel) is None
+    nat = NT.bind_native(bw.world, bw.skel)
+    nd = bw.skel.getNumDofs()
+    assert nat.nd == nd and len(nat.NP) == NT.NP_DOF0 + nd and np.all(nat.NP[NT.NP_DOF0:] != 0)
+    # the checks read back each dof's index, position and velocity through the addresses
+    chk = np.zeros(3 * nd + 1)
+    NT._probe(nat.NP, NT._addr(NT._library()[0], NT.SYMBOLS["dofidx"]),
+              NT._addr(NT._library()[0], NT.SYMBOLS["ndofs"]), chk)
+    assert np.array_equal(chk[:nd], np.arange(nd)) and chk[-1] == nd
+    assert np.array_equal(chk[nd:2 * nd], bw.skel.getPositions())
+
+
+def test_addresses_that_cannot_be_confirmed_are_refused():
+    bw = build_world(load_scenario(HIND))
+    lib = NT._library()[0]
+    world_vt = (NT._addr(lib, NT.VTABLES["World"][0]), NT.VTABLES["World"][1])
+    skel_vt = (NT._addr(lib, NT.VTABLES["Skeleton"][0]), NT.VTABLES["Skeleton"][1])
+    assert NT.cpp_address(bw.world, world_vt) is not None
+    assert NT.cpp_address(bw.skel, skel_vt) is not None
+    assert NT.cpp_address(bw.skel, world_vt) is None  # a Skeleton is not a World
+    assert NT.cpp_address(bw.world, skel_vt) is None
+    assert NT.cpp_address(1.5) is None  # too small to be a pybind11 instance
+    assert NT.cpp_address(np.zeros(3), world_vt) is None  # a numpy array: no such vtable
+    assert not NT._readable(0, NT._maps()) and not NT._readable(12345, NT._maps())
+    # the world and skeleton must belong together
+    other = build_world(load_scenario("forelegs"))
+    assert NT.why_not(bw.world, 42) == "not a dartpy World and Skeleton"
+    assert NT.why_not(bw.world, other.skel) == "the skeleton is not in this world"
+
+
+def test_refused_on_another_dartpy(monkeypatch):
+    bw = build_world(load_scenario(HIND))
+    monkeypatch.setattr(NT, "DARTPY_VERSION", "0.0.0")
+    assert "not 0.0.0" in NT.why_not(bw.world, bw.skel)
+    r = run_open_loop(HIND, {"*.VL": 0.3}, duration=0.01)
+    assert r.status == "ok" and r.meta["loop"] == "python"  # falls back to the Python loop
+
+
+@pytest.mark.parametrize("scenario,circuit,T", [("hindlegs", "hindlegs.circuit", 1.0),
+                                                ("forelegs", "forelegs.circuit", 0.6)])
+def test_walks_are_bit_for_bit_the_python_loop_s(scenario, circuit, T, monkeypatch):
+    sc = load_scenario(scenario)
+    model = check_files([str(ROOT / "circuits" / circuit)], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    _, comp = S.run_circuit(model, sc, duration=0.002)
+    nat, py = _both(monkeypatch, lambda: S.run_circuit(model, sc, duration=T, compiled=comp)[0])
+    assert nat.status == "ok"
+    _same(nat, py)
+
+
+def test_hard_limit_rearming_and_the_open_loop_are_the_same(monkeypatch):
+    """A wide arming margin makes the limits toggle often: each toggle leaves the compiled loop
+    for Python and comes back; the run is the Python loop's."""
+    monkeypatch.setattr(S, "ARM_MARGIN", 0.6)
+    run = lambda: run_open_loop(HIND, {"*.Sol": 0.3, "LH.IP": 0.6, "RH.TA": 0.5}, duration=0.6)  # noqa: E731
+    nat, py = _both(monkeypatch, run)
+    assert nat.meta["limit_rearms"] > 0 and nat.meta["limit_rearms"] == py.meta["limit_rearms"]
+    _same(nat, py)
+
+
+def test_divergence_in_the_compiled_loop_keeps_the_message_and_partial_trace(monkeypatch):
+    run = lambda: run_open_loop(HIND, {"RH.IP": 1.0}, sets=["max_joint_speed=10rad/s"], duration=1.0)  # noqa: E731
+    nat, py = _both(monkeypatch, run)
+    assert nat.status == "diverged" and "max_joint_speed" in nat.message
+    _same(nat, py)
+    nan = lambda: run_open_loop(HIND, {"LH.Sol": float("nan")}, duration=0.2)  # noqa: E731
+    nat, py = _both(monkeypatch, nan)
+    assert nat.status == "diverged" and "not finite" in nat.message
+    _same(nat, py)
+
+
+def test_progress_and_timing_in_the_compiled_loop():
+    from npgdsl.body.bind import bind
+
+    seen = []
+    bw = build_world(load_scenario(HIND))
+    r = S.simulate(bw, bind(bw), None, np.full(14, 0.1), duration=0.3, progress=lambda t, T: seen.append(t))
+    assert r.meta["loop"] == "native"
+    assert seen[0] == 0.0 and seen[-1] == pytest.approx(0.3) and len(seen) >= 6
+    assert np.all(np.diff(seen) > 0)
+    bw = build_world(load_scenario(HIND))
+    t = S.simulate(bw, bind(bw), None, np.full(14, 0.1), duration=0.2, timing=True)
+    assert t.meta["loop"] == "native" and 0 < t.meta["world_step_s"] < t.wall
+
+
+def test_free_and_plain_step_functions_use_the_python_loop():
+    r = run_open_loop("free", {}, sets=["activation_init=0"], duration=0.01)
+    assert r.meta["loop"] == "python"  # free's foot forces come from DART's contact list
+    from npgdsl.body import loop as LP
+
+    bw = build_world(load_scenario(HIND))
+    from npgdsl.body.bind import bind
+
+    calls = []
+
+    def spy(*a):
+        calls.append(a[0])
+        return LP.open_loop(*a)
+
+    r = S.simulate(bw, bind(bw), spy, np.zeros(14), duration=0.01)
+    assert r.meta["loop"] == "python" and calls == list(range(20))
