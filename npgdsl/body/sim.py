@@ -55,6 +55,18 @@ CONTACTS_FROM_GEOMETRY = True
 NATIVE_LOOP = True
 
 
+def _native_world(bw):
+    """The world's bound addresses (native.bind_native), bound once per world (sweeps reuse
+    worlds) and kept in ``bw.extra``; None when they cannot be bound. Scratch zeroed."""
+    old = bw.extra.get("native", False)
+    if old is False or (old is not None and (old.world is not bw.world or old.skel is not bw.skel)):
+        bw.extra["native"] = NT.bind_native(bw.world, bw.skel)
+    nat = bw.extra["native"]
+    if nat is not None:
+        nat.NF[:] = 0.0
+    return nat
+
+
 def _native_driver(step_fn):
     """The compiled multi-step driver for ``step_fn``: loop.open_native for the open loop, the
     kernel module's ``native_steps`` for its loop_step; None when there is none (a kernel
@@ -279,7 +291,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
     # the loop without Python (native.py) when DART's functions can be bound for this world
     drive = _native_driver(step_fn) if (NATIVE_LOOP and use_cf and use_geo) else None
-    nat = NT.bind_native(world, skel) if drive is not None else None
+    nat = _native_world(bw) if drive is not None else None
     n_py = min(n, 1) if nat is not None else n  # step 0 reads DART's collision result
 
     rearms = 0
