@@ -124,3 +124,32 @@ def test_dt_convergence_justifies_half_a_millisecond():
     h1, q1 = err("1ms", "0.25ms")
     assert h05 < 1e-3 and q05 < np.radians(1.0), (h05, np.degrees(q05))
     assert h05 <= h1 + 1e-9
+
+
+def test_dart_never_puts_the_body_to_sleep():
+    """DART's deactivation is off in every scenario's world (a muscle-driven body is never to
+    be frozen); on a quiet tonic stand longer than DART's 0.5 s sleep delay it changes nothing."""
+    import npgdsl.body.sim as S
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.body.world import build_world
+
+    for name in ("hindlegs", "forelegs", "free"):
+        assert build_world(load_scenario(name)).world.getDeactivationOptions().mEnabled is False
+    stand = {"*.VL": 0.3, "*.Sol": 0.15, "*.AB": 0.08}
+    off = run_open_loop(HIND, stand, sets=["start_speed=0m/s"], duration=0.8)
+    orig = S.build_world
+
+    def sleepy(sc):
+        bw = orig(sc)
+        o = bw.world.getDeactivationOptions()
+        o.mEnabled = True
+        bw.world.setDeactivationOptions(o)
+        return bw
+
+    S.build_world = sleepy
+    try:
+        on = run_open_loop(HIND, stand, sets=["start_speed=0m/s"], duration=0.8)
+    finally:
+        S.build_world = orig
+    for k in off.trace:
+        assert np.array_equal(off.trace[k], on.trace[k], equal_nan=True), k

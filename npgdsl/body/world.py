@@ -8,6 +8,8 @@
 * Passive joint damping and springs are DART's implicit joint damping/springs; hard
   limits are DART position limits (a backstop); soft exponential limits are computed in
   the muscle kernel (``body_sense``).
+* DART's deactivation (sleeping of resting skeletons) off: a muscle-driven body is never
+  frozen, and the step skips its rest-detection pass.
 * Root: ``support`` = prismatic x (fixed height, implicit damping c on forward motion) ->
   1 g slider -> revolute pitch at the support point -> trunk (roll and yaw locked);
   ``free`` = FreeJoint.
@@ -109,6 +111,13 @@ def build_world(sc: Scenario) -> BodyWorld:
     world.setTimeStep(dt)
     world.setGravity([0.0, 0.0, -9.81])
     world.getConstraintSolver().setCollisionDetector(dart.collision.DARTCollisionDetector())
+    # DART 6.20 puts skeletons that move slower than 1 cm/s for 0.5 s to sleep (frozen until
+    # disturbed), and pays a rest-detection pass every step for it (about 8 % of the walk's
+    # World::step). A body driven by muscles is never to be frozen: off. Every walk, standing
+    # run and drop measured gives the same trace bit for bit either way (docs/body.md).
+    deact = world.getDeactivationOptions()
+    deact.mEnabled = False
+    world.setDeactivationOptions(deact)
 
     skel = D.Skeleton(sc.name)
     tr = body.trunk
