@@ -229,11 +229,11 @@ def build_world(sc: Scenario) -> BodyWorld:
 
 
 def _lowest(bn, L, r):
+    """Height of the foot's lowest point: the toe sphere's centre, at (0, 0, -L) in the foot's
+    frame, less its radius (the toe sphere is the only colliding shape of a foot). The world z
+    of that centre is p_z + R_zz * (-L) (the other two terms of R @ (0, 0, -L) are zeros)."""
     T = bn.getWorldTransform()
-    p0 = np.asarray(T.translation())
-    R = np.asarray(T.rotation())
-    p1 = p0 + R @ np.array([0.0, 0.0, -L])
-    return p1[2] - r  # the toe sphere (the only colliding shape of a foot)
+    return T.translation()[2] + T.rotation()[2, 2] * (-L) - r
 
 
 def set_start(bw: BodyWorld) -> None:
@@ -292,6 +292,8 @@ def set_start(bw: BodyWorld) -> None:
         fa = vals[m]
         for _ in range(60):
             c = 0.5 * (a + b)
+            if c == a or c == b:  # adjacent doubles: every further step would change nothing
+                break
             fc = f(c)
             if (fc < 0) == (fa < 0):
                 a, fa = c, fc
