@@ -36,7 +36,9 @@ def test_buffers_pack_views_and_copy_back():
 
 
 def _walk(scenario, circuit, monkeypatch, fast):
-    monkeypatch.setattr(S, "GRF_FROM_CONSTRAINTS", fast)
+    """fast: the loop without Python (flags from the geometry, forces from the feet's
+    impulses); else the Python loop with flags and forces from DART's contact list."""
+    monkeypatch.setattr(S, "NATIVE_LOOP", fast)
     monkeypatch.setattr(S, "CONTACTS_FROM_GEOMETRY", fast)
     sc = load_scenario(scenario)
     res = check_files([str(ROOT / "circuits" / circuit)], body_checker=body_checker(sc.body, sc.legs))
@@ -47,13 +49,12 @@ def _walk(scenario, circuit, monkeypatch, fast):
 
 @pytest.mark.parametrize("scenario,circuit", [("hindlegs", "hindlegs.circuit"), ("forelegs", "forelegs.circuit")])
 def test_fast_contacts_and_forces_equal_dart_s_contact_list(scenario, circuit, monkeypatch):
-    """The toe spheres' geometry gives DART's contact flags, the generalised constraint forces
+    """The toe spheres' geometry gives DART's contact flags, the feet's constraint impulses
     each foot's vertical force to round-off, and the rest of the run is bit for bit the
     reference run's (flags and forces from DART's contact list there)."""
     from npgdsl.body.world import build_world
 
-    tables = S._foot_tables(build_world(load_scenario(scenario)))
-    assert tables is not None and tables[3] is True and tables[4] is True  # both fast routes apply
+    assert S._foot_tables(build_world(load_scenario(scenario))) is not None  # the fast routes apply
     ref = _walk(scenario, circuit, monkeypatch, False)
     new = _walk(scenario, circuit, monkeypatch, True)
     assert ref.keys() == new.keys()
@@ -65,24 +66,32 @@ def test_fast_contacts_and_forces_equal_dart_s_contact_list(scenario, circuit, m
             assert np.array_equal(ref[k], new[k], equal_nan=True), k
 
 
-def test_free_root_contacts_from_geometry_forces_from_the_contact_list(monkeypatch):
-    """The free cat (FreeJoint trunk, four legs) dropped on its feet: flags from the geometry
-    equal DART's step for step; its foot forces come from the contact list (the trunk can
-    roll, so the constraint-force route does not apply)."""
+def test_free_root_contacts_and_forces_in_3d(monkeypatch):
+    """The free cat (FreeJoint trunk that rolls and yaws, four legs) dropped on its feet: flags
+    from the geometry equal DART's step for step, the feet's impulses turned by the feet's full
+    3D orientation give the contact list's forces to round-off, the motion bit for bit."""
     from npgdsl.body.world import build_world
 
     sc = load_scenario("free")
-    tables = S._foot_tables(build_world(sc))
-    assert tables is not None and tables[3] is False and tables[4] is True
+    assert S._foot_tables(build_world(sc)) is not None
     runs = []
     for fast in (False, True):
         monkeypatch.setattr(S, "CONTACTS_FROM_GEOMETRY", fast)
-        r = S.run_open_loop("free", {"*.VL": 0.3, "*.Sol": 0.2, "*.T": 0.3, "*.AB": 0.1}, duration=0.6)
+        monkeypatch.setattr(S, "NATIVE_LOOP", fast)
+        # one-sided excitations: the cat tips over sideways (roll about 2 rad) on its toes
+        r = S.run_open_loop("free", {"LH.VL": 0.3, "LF.T": 0.3, "*.Sol": 0.2, "RH.AB": 0.1}, duration=0.6)
+        assert r.meta["loop"] == ("native" if fast else "python")
         runs.append(r.trace)
     ref, new = runs
     assert sum(ref[f"{leg}.contact"].sum() for leg in ("LH", "RH", "LF", "RF")) > 100  # it landed
+    assert np.max(np.abs(ref["trunk.roll"])) > 0.5 and np.max(np.abs(ref["trunk.yaw"])) > 0.05  # 3D
+    assert max(np.max(ref[f"{leg}.grf"]) for leg in ("LH", "RH", "LF", "RF")) > 10.0
     for k in ref:
-        assert np.array_equal(ref[k], new[k], equal_nan=True), k
+        if k.endswith(".grf"):
+            scale = max(1.0, float(np.max(np.abs(ref[k]))))
+            assert np.max(np.abs(ref[k] - new[k])) < 1e-9 * scale, k
+        else:
+            assert np.array_equal(ref[k], new[k], equal_nan=True), k
 
 
 def test_trace_metadata_records_the_body_values():

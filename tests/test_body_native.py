@@ -20,10 +20,15 @@ HIND = "hindlegs"
 
 
 def _same(a, b):
+    """The same run: the motion and everything else bit for bit; the foot forces (the native
+    loop's from the feet's impulses, the Python loop's from DART's contact list) to 1e-9 N."""
     assert a.status == b.status and a.steps == b.steps and a.message == b.message
     assert a.trace.keys() == b.trace.keys()
     for k in a.trace:
-        assert np.array_equal(a.trace[k], b.trace[k], equal_nan=True), k
+        if k.endswith(".grf"):
+            assert np.allclose(a.trace[k], b.trace[k], rtol=1e-12, atol=1e-9, equal_nan=True), k
+        else:
+            assert np.array_equal(a.trace[k], b.trace[k], equal_nan=True), k
 
 
 def _both(monkeypatch, run):
@@ -35,18 +40,25 @@ def _both(monkeypatch, run):
     return nat, py
 
 
+def _feet(bw):
+    return [bn for _, bn in bw.feet]
+
+
 def test_binds_the_pinned_dartpy_and_reads_the_same_state():
     bw = build_world(load_scenario(HIND))
-    assert NT.why_not(bw.world, bw.skel) is None
-    nat = NT.bind_native(bw.world, bw.skel)
-    nd = bw.skel.getNumDofs()
-    assert nat.nd == nd and len(nat.NP) == NT.NP_DOF0 + nd and np.all(nat.NP[NT.NP_DOF0:] != 0)
-    # the checks read back each dof's index, position and velocity through the addresses
-    chk = np.zeros(3 * nd + 1)
-    NT._probe(nat.NP, NT._addr(NT._library()[0], NT.SYMBOLS["dofidx"]),
-              NT._addr(NT._library()[0], NT.SYMBOLS["ndofs"]), chk)
+    assert NT.why_not(bw.world, bw.skel, _feet(bw)) is None
+    nat = NT.bind_native(bw.world, bw.skel, _feet(bw))
+    nd, nf = bw.skel.getNumDofs(), 2
+    assert nat.nd == nd and nat.nf == nf and len(nat.NP) == NT.NP_DOF0 + nd + nf
+    assert np.all(nat.NP[NT.NP_DOF0:] != 0)
+    # the checks read back each dof's and foot's index, and the positions, through the addresses
+    lib = NT._library()[0]
+    chk = np.zeros(3 * nd + nf + 1)
+    NT._probe(nat.NP, NT._addr(lib, NT.SYMBOLS["dofidx"]), NT._addr(lib, NT.SYMBOLS["bodyidx"]),
+              NT._addr(lib, NT.SYMBOLS["ndofs"]), chk)
     assert np.array_equal(chk[:nd], np.arange(nd)) and chk[-1] == nd
     assert np.array_equal(chk[nd:2 * nd], bw.skel.getPositions())
+    assert list(chk[3 * nd:3 * nd + nf]) == [bn.getIndexInSkeleton() for bn in _feet(bw)]
 
 
 def test_addresses_that_cannot_be_confirmed_are_refused():
@@ -58,6 +70,9 @@ def test_addresses_that_cannot_be_confirmed_are_refused():
     assert NT.cpp_address(bw.skel, skel_vt) is not None
     assert NT.cpp_address(bw.skel, world_vt) is None  # a Skeleton is not a World
     assert NT.cpp_address(bw.world, skel_vt) is None
+    body_vt = (NT._addr(lib, NT.VTABLES["BodyNode"][0]), NT.VTABLES["BodyNode"][1])
+    assert NT.cpp_address(_feet(bw)[0], body_vt) is not None
+    assert NT.cpp_address(bw.skel, body_vt) is None  # a Skeleton is not a BodyNode
     assert NT.cpp_address(1.5) is None  # too small to be a pybind11 instance
     assert NT.cpp_address(np.zeros(3), world_vt) is None  # a numpy array: no such vtable
     assert not NT._readable(0, NT._maps()) and not NT._readable(12345, NT._maps())
@@ -65,6 +80,7 @@ def test_addresses_that_cannot_be_confirmed_are_refused():
     other = build_world(load_scenario("forelegs"))
     assert NT.why_not(bw.world, 42) == "not a dartpy World and Skeleton"
     assert NT.why_not(bw.world, other.skel) == "the skeleton is not in this world"
+    assert "foot 0" in NT.why_not(bw.world, bw.skel, _feet(other))  # another skeleton's feet
 
 
 def test_refused_on_another_dartpy(monkeypatch):
@@ -121,9 +137,9 @@ def test_progress_and_timing_in_the_compiled_loop():
     assert t.meta["loop"] == "native" and 0 < t.meta["world_step_s"] < t.wall
 
 
-def test_free_and_plain_step_functions_use_the_python_loop():
+def test_plain_step_functions_use_the_python_loop():
     r = run_open_loop("free", {}, sets=["activation_init=0"], duration=0.01)
-    assert r.meta["loop"] == "python"  # free's foot forces come from DART's contact list
+    assert r.meta["loop"] == "native"  # every scenario's legs are chains about y
     from npgdsl.body import loop as LP
 
     bw = build_world(load_scenario(HIND))

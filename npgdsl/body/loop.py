@@ -1,20 +1,23 @@
 """The compiled half of the coupling loop: one call per physics step.
 
-Every physics step crosses from Python into compiled code once:
+Every physics step crosses from Python into compiled code once (the Python loop), or many
+steps run in one compiled call (``native_steps``, npgdsl/body/native.py):
 
-    status = loop_step(i, flags, q, dq, cf, jc, F, FI, R, RX)
+    status = loop_step(i, flags, q, dq, imp, F, FI, R, RX)
 
-``flags`` has bit k set when foot k touches the ground (``inCollision``), and bit 40
-(``GRF_FROM_CF``) when ``cf`` and ``jc`` are the skeleton's constraint forces and joint
-constraint impulses of the last step, from which :func:`grf_from_constraints` computes each
-foot's vertical contact force (otherwise ``grf`` stays as Python wrote it); ``q`` and ``dq``
-are the fresh arrays DART returns; every other array of the run (contact
-flags, foot forces, the controller's X, P, D, signals, the body's B and BS, the torques, the
-hard-limit table) is a slice of one float64 buffer ``F``, and every int array (the
-controller's I, the body's BI, limit dofs and flags, recorded neuron indices) a slice of one
-int64 buffer ``FI`` whose header holds the offset and length of each part (:class:`Buffers`).
-A Numba call costs about 70 ns per array argument to unbox, so packing turns ~35 array
-arguments of the two calls per step that this replaced into five.
+``flags`` has bit k set when foot k touches the ground (DART's ``inCollision``), bit 41
+(``CONTACT_FROM_GEOMETRY``) when the flags are to be computed from the toe spheres' geometry
+instead (:func:`foot_contacts`), and bit 40 (``GRF_FROM_IMPULSES``) when ``imp`` holds the
+feet's constraint impulses of the last step (6 per foot, in the foot's frame), from which
+:func:`grf_from_impulses` computes each foot's vertical contact force (otherwise ``grf`` stays
+as Python wrote it from DART's contact list); ``q`` and ``dq`` are the step's state; every
+other array of the run (contact flags, foot forces, the controller's X, P, D, signals, the
+body's B and BS, the torques, the hard-limit table, scratch) is a slice of one float64
+buffer ``F``, and every int array (the controller's I, the body's BI, limit dofs and flags,
+recorded neuron indices) a slice of one int64 buffer ``FI`` whose header holds the offset
+and length of each part (:class:`Buffers`). A Numba call costs about 0.1 µs per array
+argument to unbox, so packing turns the ~35 array arguments of the two calls per step that
+this replaced into seven.
 
 ``loop_step`` is generated into each kernel module (``codegen/kernel.py.tmpl``): body_sense ->
 the controller -> body_actuate -> :func:`post`. :func:`open_loop` is the same step without a
@@ -43,13 +46,12 @@ F_PARTS = ("contact", "grf", "X", "P", "D", "sig", "B", "BS", "tau", "lim_lo", "
            "scr")
 I_PARTS = ("I", "BI", "lim_dof", "armed", "want", "rx_idx", "iscal", "kini")
 HEADER = 2 * (len(F_PARTS) + len(I_PARTS))
-# fscal: dt, divergence bound (rad/s), arming margin (rad); iscal: stride, first leg dof,
-# the trunk's pitch dof (support root) for the foot forces from constraint forces, or -1
+# fscal: dt, divergence bound (rad/s), arming margin (rad); iscal: stride, first leg dof
 S_DT, S_BOUND, S_MARGIN = 0, 1, 2
-S_STRIDE, S_LEGDOF0, S_PITCH = 0, 1, 2
-# bits of the step's flags: cf and jc hold the constraint forces of the last step; the contact
-# flags are to be computed from the geometry (foot_contacts) instead of the mask
-GRF_FROM_CF = 1 << 40
+S_STRIDE, S_LEGDOF0 = 0, 1
+# bits of the step's flags: imp holds the feet's constraint impulses of the last step; the
+# contact flags are to be computed from the geometry (foot_contacts) instead of the mask
+GRF_FROM_IMPULSES = 1 << 40
 CONTACT_FROM_GEOMETRY = 1 << 41
 # Foot chains (sim._foot_tables). kin: a header of G_N floats (root kind 0 support / 1 free,
 # support height, the support pivot in the trunk frame x y z, the ground box's centre x y z and
@@ -60,10 +62,10 @@ MAXJ = 6
 G_N = 11
 KI_N = 1 + MAXJ
 KF_N = 4 + 4 * MAXJ
-# scr: scratch of the contact and foot-force maths (no allocation per step): a rotation
-# (9), joint x and z of one leg (MAXJ each), a 3 x 4 system
-SCR_R, SCR_PX, SCR_PZ, SCR_A = 0, 9, 9 + MAXJ, 9 + 2 * MAXJ
-SCR_N = SCR_A + 12
+# scr: scratch of the contact and foot-force maths (no allocation per step): the trunk's
+# rotation (9), joint x and z of one leg (MAXJ each)
+SCR_R, SCR_PX, SCR_PZ = 0, 9, 9 + MAXJ
+SCR_N = SCR_PZ + MAXJ
 
 
 class Buffers:
@@ -156,61 +158,6 @@ def _leg(q, kin, kini, k, px, pz):
             z - math.sin(phi) * tx + math.cos(phi) * tz)
 
 
-@njit(cache=True, _nrt=False)
-def grf_from_constraints(q, qp, cf, jc, dt, pitch_dof, kin, kini, contact, grf, scr):
-    """Each foot's vertical contact force (N, on the foot) from DART's generalised constraint
-    forces of the last step, without a walk over the contact list.
-
-    A foot's contact force f (at an unknown point of the toe) is the only constraint force on
-    its leg's joints besides their hard limits, whose impulses DART reports separately
-    (``jc``). With every joint of the leg turning about the trunk's y axis, joint j feels
-    s_j tau_j = dz_j f_x - dx_j f_z + m, where (dx_j, dz_j) is the toe's position relative to
-    joint j in the trunk frame, s_j the axis sign and m the moment of f about the toe (the
-    same for every joint); three joints give f_x, f_z and m exactly. DART maps the contact
-    impulse, held in the foot's frame, to joint forces with the skeleton's current geometry
-    (``q``, after the step), so the system is built at ``q`` and the force is turned back to
-    the world by the foot's angle at the step's start (``qp``, where the contact was built):
-    trunk pitch plus the leg's joint angles there, minus the leg's angles now."""
-    px = scr[SCR_PX:SCR_PX + MAXJ]
-    pz = scr[SCR_PZ:SCR_PZ + MAXJ]
-    A = scr[SCR_A:SCR_A + 12].reshape((3, 4))
-    for k in range(grf.shape[0]):
-        if contact[k] == 0.0:
-            grf[k] = 0.0
-            continue
-        bi = k * KI_N
-        bf = G_N + k * KF_N
-        toex, _, toez = _leg(q, kin, kini, k, px, pz)
-        alpha = qp[pitch_dof]
-        for j in range(kini[bi]):
-            d = kini[bi + 1 + j]
-            alpha += kin[bf + 7 + 4 * j] * (qp[d] - q[d])
-        # the 3 x 3 system (three joints: sim._foot_tables), Gaussian elimination, partial pivoting
-        for j in range(3):
-            sg = kin[bf + 7 + 4 * j]
-            d = kini[bi + 1 + j]
-            A[j, 0] = toez - pz[j]
-            A[j, 1] = -(toex - px[j])
-            A[j, 2] = 1.0
-            A[j, 3] = sg * (cf[d] - jc[d] / dt)
-        for col in range(3):
-            piv = col
-            for r in range(col + 1, 3):
-                if abs(A[r, col]) > abs(A[piv, col]):
-                    piv = r
-            if piv != col:
-                for cc in range(4):
-                    A[col, cc], A[piv, cc] = A[piv, cc], A[col, cc]
-            for r in range(col + 1, 3):
-                f = A[r, col] / A[col, col]
-                for cc in range(col, 4):
-                    A[r, cc] -= f * A[col, cc]
-        m = A[2, 3] / A[2, 2]  # back substitution; unknowns in column order f_x, f_z, m
-        f_z = (A[1, 3] - A[1, 2] * m) / A[1, 1]
-        f_x = (A[0, 3] - A[0, 1] * f_z - A[0, 2] * m) / A[0, 0]
-        grf[k] = -math.sin(alpha) * f_x + math.cos(alpha) * f_z
-
-
 @njit(cache=True, inline="always")
 def _clamp(v, h):
     """v clamped into [-h, h], and whether it was inside."""
@@ -221,16 +168,11 @@ def _clamp(v, h):
     return v, True
 
 
-@njit(cache=True, _nrt=False)
-def foot_contacts(qp, kin, kini, contact, scr):
-    """Each foot's contact flag as DART's collision detector decides it for the toe sphere
-    against the ground box (DARTCollide's sphere-box test: the sphere's centre clamped into the
-    box; in contact when inside, or when the clamped point is no farther than the radius), at
-    ``qp``, the positions of the step's start, where DART ran its detection. The toe's centre
-    comes from the trunk's pose and the leg's joint angles (every axis the parent's y). Equal
-    to ``inCollision`` of DART's last result, step for step (tests/test_body_loop.py)."""
-    # trunk pose: rotation R (row-major 3 x 3) and origin o
-    R = scr[SCR_R:SCR_R + 9]
+@njit(cache=True, inline="always")
+def _trunk_pose(qp, kin, R):
+    """The trunk's rotation (row-major 3 x 3, into R) and origin (returned) at positions qp:
+    support root (a slider at (x, 0, h), pitch about y at the pivot) or free (rotation
+    vector, translation)."""
     if kin[0] == 0.0:  # support: slider at (x, 0, h), pitch about y at the pivot
         th = qp[1]
         c, s = math.cos(th), math.sin(th)
@@ -256,6 +198,19 @@ def foot_contacts(qp, kin, kini, contact, scr):
             R[3], R[4], R[5] = ky * kx * v + kz * s, c + ky * ky * v, ky * kz * v - kx * s
             R[6], R[7], R[8] = kz * kx * v - ky * s, kz * ky * v + kx * s, c + kz * kz * v
         ox, oy, oz = qp[3], qp[4], qp[5]
+    return ox, oy, oz
+
+
+@njit(cache=True, _nrt=False)
+def foot_contacts(qp, kin, kini, contact, scr):
+    """Each foot's contact flag as DART's collision detector decides it for the toe sphere
+    against the ground box (DARTCollide's sphere-box test: the sphere's centre clamped into the
+    box; in contact when inside, or when the clamped point is no farther than the radius), at
+    ``qp``, the positions of the step's start, where DART ran its detection. The toe's centre
+    comes from the trunk's pose and the leg's joint angles (every axis the parent's y). Equal
+    to ``inCollision`` of DART's last result, step for step (tests/test_body_loop.py)."""
+    R = scr[SCR_R:SCR_R + 9]
+    ox, oy, oz = _trunk_pose(qp, kin, R)
     px = scr[SCR_PX:SCR_PX + MAXJ]
     pz = scr[SCR_PZ:SCR_PZ + MAXJ]
     for k in range(contact.shape[0]):
@@ -278,16 +233,45 @@ def foot_contacts(qp, kin, kini, contact, scr):
         contact[k] = 1.0 if kin[G_N + k * KF_N + 3] - math.sqrt(dx * dx + dy * dy + dz * dz) >= 0.0 else 0.0
 
 
+@njit(cache=True, _nrt=False)
+def grf_from_impulses(qp, imp, dt, kin, kini, contact, grf, scr):
+    """Each foot's vertical contact force (N, on the foot) from the constraint impulse DART
+    applied to the foot's body in the last step (``imp``: 6 per foot, torque then force, in
+    the foot's frame): the toe's ground contact is the only constraint that acts on a foot's
+    body (hard limits act on joints). DART builds the contact at the step's start, so the
+    force is turned into the world by the foot's orientation there (``qp``): the trunk's
+    rotation, then the leg's joint angles about the parent's y axis. Equal to the force of
+    DART's contact list to round-off (tests/test_body_loop.py, for every root)."""
+    R = scr[SCR_R:SCR_R + 9]
+    _trunk_pose(qp, kin, R)
+    for k in range(grf.shape[0]):
+        if contact[k] == 0.0:
+            grf[k] = 0.0
+            continue
+        bi = k * KI_N
+        bf = G_N + k * KF_N
+        phi = 0.0
+        for j in range(kini[bi]):
+            phi += kin[bf + 7 + 4 * j] * qp[kini[bi + 1 + j]]
+        fx = imp[6 * k + 3] / dt
+        fy = imp[6 * k + 4] / dt
+        fz = imp[6 * k + 5] / dt
+        c, sn = math.cos(phi), math.sin(phi)
+        gx = c * fx + sn * fz  # R_y(phi) f: in the trunk's frame
+        gz = -sn * fx + c * fz
+        grf[k] = R[6] * gx + R[7] * fy + R[8] * gz
+
+
 @njit(cache=True, inline="always")
-def sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini, scr):
+def sense(flags, imp, contact, grf, fs, qprev, kin, kini, scr):
     """Contact flags (from the mask, or from the geometry when the flags say so), and the foot
-    forces from the constraint forces when the flags say they are given."""
+    forces from the feet's constraint impulses when the flags say they are given."""
     if flags & CONTACT_FROM_GEOMETRY:
         foot_contacts(qprev, kin, kini, contact, scr)
     else:
         set_contacts(flags, contact)
-    if flags & GRF_FROM_CF:
-        grf_from_constraints(q, qprev, cf, jc, fs[S_DT], isc[S_PITCH], kin, kini, contact, grf, scr)
+    if flags & GRF_FROM_IMPULSES:
+        grf_from_impulses(qprev, imp, fs[S_DT], kin, kini, contact, grf, scr)
 
 
 @njit(cache=True, inline="always")
@@ -361,11 +345,11 @@ def post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs,
 
 
 @njit(cache=True, _nrt=False)
-def open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX):
+def open_loop(i, flags, q, dq, imp, F, FI, R, RX):
     """``loop_step`` without a controller: the muscles' excitations are ``X`` as given."""
     contact, grf, X, P, D, sig, B, BS, tau, lim_lo, lim_hi, fs, qprev, kin, scr = fviews(F, FI)
     I, BI, lim_dof, armed, want, rx_idx, isc, kini = iviews(FI)
-    sense(flags, q, cf, jc, contact, grf, fs, isc, qprev, kin, kini, scr)
+    sense(flags, imp, contact, grf, fs, qprev, kin, kini, scr)
     body_sense(q, dq, contact, grf, B, BI, BS, sig)
     body_actuate(X, B, BI, BS, tau, fs[S_DT])
     return post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs, lim_dof, armed,
@@ -378,23 +362,20 @@ def open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX):
 
 
 @njit(cache=True, inline="always")
-def native_read(NP, NF, nd, sampled, n_armed):
+def native_read(NP, NF, nd, nf, sampled):
     """The step's q and dq into NF (DegreeOfFreedom::getPosition/getVelocity), and on sampled
-    steps the constraint forces (Skeleton::getConstraintForces) and, while a hard limit is
-    armed, the joint constraint impulses (else zeros), as the Python loop reads them."""
+    steps each foot's constraint impulse (BodyNode::getConstraintImpulse: 6 doubles)."""
     fp, fv = NP[NT.NP_GETP], NP[NT.NP_GETV]
     for k in range(nd):
         dof = NP[NT.NP_DOF0 + k]
         NF[k] = NT.call_d_p(fp, dof)
         NF[nd + k] = NT.call_d_p(fv, dof)
     if sampled:
-        v = NT.call_p_p(NP[NT.NP_GETCF], NP[NT.NP_SKEL])
-        data = NT.load_i64(v)  # Eigen::VectorXd: data pointer, then size
-        for k in range(min(nd, NT.load_i64(v + 8))):
-            NF[2 * nd + k] = NT.load_f64(data + 8 * k)
-        fc = NP[NT.NP_GETCI]
-        for k in range(nd):
-            NF[3 * nd + k] = NT.call_d_p(fc, NP[NT.NP_DOF0 + k]) if n_armed else 0.0
+        fi = NP[NT.NP_GETIMP]
+        for f in range(nf):
+            v = NT.call_p_p(fi, NP[NT.NP_DOF0 + nd + f])  # const Eigen::Vector6d&
+            for c in range(6):
+                NF[2 * nd + 6 * f + c] = NT.load_f64(v + 8 * c)
 
 
 @njit(cache=True, inline="always")
@@ -414,25 +395,25 @@ def native_step(NP, NF, tau, nd, timing):
     if timing:
         t0 = _clock(NP)
         NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
-        NF[4 * nd] += _clock(NP) - t0
+        NF[NF.shape[0] - 1] += _clock(NP) - t0
     else:
         NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
 
 
 @njit(cache=True, nogil=True, _nrt=False)
-def open_native(i0, i1, n_armed, grf_every, timing, F, FI, R, RX, NP, NF):
+def open_native(i0, i1, grf_every, timing, F, FI, R, RX, NP, NF):
     """Steps i0 .. i1 - 1 of :func:`open_loop` with DART called from here (the generated
     ``native_steps`` is the same with the controller). Returns (i, status): (i1, -1) when all
     ran, else the step whose ``post`` returned status != -1, before its torques were set."""
-    nd = NP[NT.NP_ND]
-    q, dq, cf, jc = NF[0:nd], NF[nd:2 * nd], NF[2 * nd:3 * nd], NF[3 * nd:4 * nd]
+    nd, nf = NP[NT.NP_ND], NP[NT.NP_NF]
+    q, dq, imp = NF[0:nd], NF[nd:2 * nd], NF[2 * nd:2 * nd + 6 * nf]
     tau = fviews(F, FI)[8]
     stride = iviews(FI)[6][S_STRIDE]
     for i in range(i0, i1):
         sampled = grf_every or i % stride == 0
-        native_read(NP, NF, nd, sampled, n_armed)
-        flags = CONTACT_FROM_GEOMETRY | (GRF_FROM_CF if sampled else 0)
-        bad = open_loop(i, flags, q, dq, cf, jc, F, FI, R, RX)
+        native_read(NP, NF, nd, nf, sampled)
+        flags = CONTACT_FROM_GEOMETRY | (GRF_FROM_IMPULSES if sampled else 0)
+        bad = open_loop(i, flags, q, dq, imp, F, FI, R, RX)
         if bad != -1:
             return i, bad
         native_step(NP, NF, tau, nd, timing)

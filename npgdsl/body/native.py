@@ -1,22 +1,25 @@
 """DART's own C++ functions, called from compiled code: the coupling loop without Python.
 
-Each physics step of the Python loop (sim.simulate) makes five to seven dartpy calls
-(getPositions, getVelocities, getConstraintForces, getJointConstraintImpulses, setForces,
-step) and one Numba call; their argument conversion, the fresh numpy arrays and the
-interpreter cost about half of everything that is not DART. The functions those calls
-end in are exported by dartpy's extension module (a C++ member function is a plain
-function whose first argument is the object), so compiled code can call them itself:
+Each physics step of the Python loop (sim.simulate) makes four to five dartpy calls
+(getPositions, getVelocities, setForces, step, and on sampled steps getLastCollisionResult
+with a walk over its contacts) and one Numba call; their argument conversion, the fresh
+numpy arrays and the interpreter cost about half of everything that is not DART. The
+functions those calls end in are exported by dartpy's extension module (a C++ member
+function is a plain function whose first argument is the object), so compiled code can
+call them itself:
 
-    DegreeOfFreedom::getPosition() const, getVelocity() const, getConstraintImpulse() const
-    DegreeOfFreedom::setForce(double)
-    Skeleton::getConstraintForces() const        (returns a reference to its cached vector)
+    DegreeOfFreedom::getPosition() const, getVelocity() const, setForce(double)
+    BodyNode::getConstraintImpulse() const   (the spatial impulse of the constraints on the
+                                              body, in its frame: a foot's ground contact)
     World::step(bool)
 
-These are the very functions the dartpy calls run (dartpy's wrappers convert the same
-values to and from numpy), so the motion is bit-for-bit the same; tests/test_body_native.py
-checks that on whole walks. ``native_steps`` (generated into every kernel module) and
-:func:`npgdsl.body.loop.open_native` then run many physics steps per call, and the loop
-returns to Python only to re-arm a hard limit, on a divergence, and for the progress bar.
+The state is read and the torques set by the very functions the dartpy calls run, so the
+motion is bit-for-bit the Python loop's; the foot forces, which the Python loop takes from
+DART's contact list, come from the foot bodies' constraint impulses and agree with it to
+round-off (tests/test_body_native.py). ``native_steps`` (generated into every kernel module)
+and :func:`npgdsl.body.loop.open_native` then run many physics steps per call, and the loop
+returns to Python only to re-arm a hard limit, on a divergence, and every 0.05 s of
+simulated time (Ctrl-C, the progress bar).
 
 What this relies on, and how each point is checked before it is used (otherwise
 :func:`bind_native` returns None with the reason, and the Python loop runs):
@@ -24,11 +27,12 @@ What this relies on, and how each point is checked before it is used (otherwise
 * dartpy exactly 6.20.0 (the pinned version) on x86-64 Linux: the symbol names below are
   its mangled names, and the System V calling convention is what the intrinsics emit.
 * pybind11's instance layout: the C++ object's address is the first word after the Python
-  object header. Checked on the World and the Skeleton: the word there must point into
-  mapped memory whose first word (the C++ object's vtable pointer) lies inside the class's
-  vtable, whose address and size come from the module's symbol table.
-* each degree of freedom's object: ``getIndexInSkeleton`` called on it must give its index,
-  and its position and velocity must equal ``getPositions`` and ``getVelocities``.
+  object header. Checked on the World, the Skeleton and each foot's BodyNode: the word there
+  must point into mapped memory whose first word (the C++ object's vtable pointer) lies
+  inside the class's vtable, whose address and size come from the module's symbol table.
+* each degree of freedom's and foot's object: ``getIndexInSkeleton`` called on it must give
+  its index, and the dofs' positions and velocities must equal ``getPositions`` and
+  ``getVelocities``.
 
 The calls go through int64 addresses (``NP``, built per world), so the compiled functions
 hold no process-specific constant and stay in Numba's on-disk cache.
@@ -52,31 +56,32 @@ SYMBOLS = {
     "getp": "_ZNK4dart8dynamics15DegreeOfFreedom11getPositionEv",
     "getv": "_ZNK4dart8dynamics15DegreeOfFreedom11getVelocityEv",
     "setf": "_ZN4dart8dynamics15DegreeOfFreedom8setForceEd",
-    "getci": "_ZNK4dart8dynamics15DegreeOfFreedom20getConstraintImpulseEv",
-    "getcf": "_ZNK4dart8dynamics8Skeleton19getConstraintForcesEv",
+    "getimp": "_ZNK4dart8dynamics8BodyNode20getConstraintImpulseEv",
     "dofidx": "_ZNK4dart8dynamics15DegreeOfFreedom18getIndexInSkeletonEv",
+    "bodyidx": "_ZNK4dart8dynamics8BodyNode18getIndexInSkeletonEv",
     "ndofs": "_ZNK4dart8dynamics8Skeleton10getNumDofsEv",
 }
 # vtables (symbol, size in bytes, from the module's dynamic symbol table)
 VTABLES = {
     "World": ("_ZTVN4dart10simulation5WorldE", 0x50),
     "Skeleton": ("_ZTVN4dart8dynamics8SkeletonE", 0x728),
+    "BodyNode": ("_ZTVN4dart8dynamics8BodyNodeE", 0x880),
 }
 
-# NP (int64): function addresses, object addresses, then one address per dof
-NP_STEP, NP_GETP, NP_GETV, NP_SETF, NP_GETCI, NP_GETCF, NP_CLOCK = 0, 1, 2, 3, 4, 5, 6
-NP_WORLD, NP_SKEL, NP_ND = 7, 8, 9
+# NP (int64): function addresses, object addresses, then one address per dof and per foot
+NP_STEP, NP_GETP, NP_GETV, NP_SETF, NP_GETIMP, NP_CLOCK = 0, 1, 2, 3, 4, 5
+NP_WORLD, NP_SKEL, NP_ND, NP_NF = 6, 7, 8, 9
 NP_TS = 10  # two words: a struct timespec for clock_gettime
-NP_DOF0 = 12
+NP_DOF0 = 12  # then nd dof addresses, then nf foot BodyNode addresses
 CLOCK_MONOTONIC = 1  # what time.perf_counter reads on Linux
 
-# NF (float64): the step's q, dq, constraint forces and joint constraint impulses (nd each),
-# then the seconds spent in World::step (timed runs)
-NF_Q, NF_DQ, NF_CF, NF_JC = 0, 1, 2, 3  # times nd
+# NF (float64): the step's q and dq (nd each), the feet's constraint impulses (6 per foot:
+# torque then force, in the foot's frame), then the seconds spent in World::step (timed runs)
+NF_Q, NF_DQ = 0, 1  # times nd
 
 
-def nf_size(nd: int) -> int:
-    return 4 * nd + 1
+def nf_size(nd: int, nf: int) -> int:
+    return 2 * nd + 6 * nf + 1
 
 
 _I8P = ir.IntType(8).as_pointer()
@@ -164,12 +169,13 @@ class NativeWorld:
     """The addresses a compiled loop needs for one world (``NP``) and its scratch ``NF``.
     Holds the world and skeleton, so the objects outlive the addresses."""
 
-    def __init__(self, world, skel, NP: np.ndarray):
-        self.world, self.skel, self.NP = world, skel, NP
-        self.nd = int(NP[NP_ND])
-        self.NF = np.zeros(nf_size(self.nd))
+    def __init__(self, world, skel, feet, NP: np.ndarray):
+        self.world, self.skel, self.feet, self.NP = world, skel, tuple(feet), NP
+        self.nd, self.nf = int(NP[NP_ND]), int(NP[NP_NF])
+        self.NF = np.zeros(nf_size(self.nd, self.nf))
 
     def view(self, part: int) -> np.ndarray:
+        """q (NF_Q) or dq (NF_DQ) of the last step read."""
         return self.NF[part * self.nd:(part + 1) * self.nd]
 
 
@@ -228,18 +234,18 @@ def cpp_address(obj, vtable: tuple[int, int] | None = None, maps=None) -> int | 
     return p
 
 
-def why_not(world, skel) -> str | None:
+def why_not(world, skel, feet=()) -> str | None:
     """None when :func:`bind_native` can bind this world, else the reason it cannot."""
-    return _bind(world, skel)[1]
+    return _bind(world, skel, feet)[1]
 
 
-def bind_native(world, skel) -> NativeWorld | None:
-    """The compiled loop's addresses for ``world`` and its one skeleton ``skel``, each checked
-    (module docstring), or None when any check fails."""
-    return _bind(world, skel)[0]
+def bind_native(world, skel, feet=()) -> NativeWorld | None:
+    """The compiled loop's addresses for ``world``, its skeleton ``skel`` and the feet's
+    BodyNodes, each checked (module docstring), or None when any check fails."""
+    return _bind(world, skel, feet)[0]
 
 
-def _bind(world, skel):
+def _bind(world, skel, feet):
     if sys.platform != "linux" or platform.machine() != "x86_64":
         return None, f"not x86-64 Linux ({sys.platform}, {platform.machine()})"
     try:
@@ -266,33 +272,42 @@ def _bind(world, skel):
     ps = cpp_address(skel, vt["Skeleton"], maps)
     if pw is None or ps is None:
         return None, "the World or Skeleton object's layout is not pybind11's simple layout"
-    nd = skel.getNumDofs()
-    NP = np.zeros(NP_DOF0 + nd, dtype=np.int64)
+    nd, nf = skel.getNumDofs(), len(feet)
+    NP = np.zeros(NP_DOF0 + nd + nf, dtype=np.int64)
     NP[NP_STEP], NP[NP_GETP], NP[NP_GETV], NP[NP_SETF] = fn["step"], fn["getp"], fn["getv"], fn["setf"]
-    NP[NP_GETCI], NP[NP_GETCF], NP[NP_CLOCK] = fn["getci"], fn["getcf"], clock
-    NP[NP_WORLD], NP[NP_SKEL], NP[NP_ND] = pw, ps, nd
+    NP[NP_GETIMP], NP[NP_CLOCK] = fn["getimp"], clock
+    NP[NP_WORLD], NP[NP_SKEL], NP[NP_ND], NP[NP_NF] = pw, ps, nd, nf
     for k in range(nd):
         p = cpp_address(skel.getDof(k), None, maps)
         if p is None:
             return None, f"dof {k}'s object address is not readable"
         NP[NP_DOF0 + k] = p
-    chk = np.zeros(3 * nd + 1)
-    _probe(NP, fn["dofidx"], fn["ndofs"], chk)
-    if int(chk[3 * nd]) != nd:
+    for k, bn in enumerate(feet):
+        p = cpp_address(bn, vt["BodyNode"], maps)
+        if p is None or bn.getSkeleton().getName() != skel.getName():
+            return None, f"foot {k}'s BodyNode address cannot be confirmed"
+        NP[NP_DOF0 + nd + k] = p
+    chk = np.zeros(3 * nd + nf + 1)
+    _probe(NP, fn["dofidx"], fn["bodyidx"], fn["ndofs"], chk)
+    if int(chk[-1]) != nd:
         return None, "Skeleton::getNumDofs through the address disagrees"
     if not np.array_equal(chk[:nd], np.arange(nd)):
         return None, "DegreeOfFreedom::getIndexInSkeleton through the addresses disagrees"
+    if not np.array_equal(chk[3 * nd:3 * nd + nf], [bn.getIndexInSkeleton() for bn in feet]):
+        return None, "BodyNode::getIndexInSkeleton through the addresses disagrees"
     if not (np.array_equal(chk[nd:2 * nd], skel.getPositions())
             and np.array_equal(chk[2 * nd:3 * nd], skel.getVelocities())):
         return None, "positions or velocities through the addresses disagree"
-    return NativeWorld(world, skel, NP), None
+    return NativeWorld(world, skel, feet, NP), None
 
 
 @njit(cache=True)
-def _probe(NP, fidx, fnd, out):
-    nd = NP[NP_ND]
+def _probe(NP, fidx, fbidx, fnd, out):
+    nd, nf = NP[NP_ND], NP[NP_NF]
     for k in range(nd):
         out[k] = call_i_p(fidx, NP[NP_DOF0 + k])
         out[nd + k] = call_d_p(NP[NP_GETP], NP[NP_DOF0 + k])
         out[2 * nd + k] = call_d_p(NP[NP_GETV], NP[NP_DOF0 + k])
-    out[3 * nd] = call_i_p(fnd, NP[NP_SKEL])
+    for k in range(nf):
+        out[3 * nd + k] = call_i_p(fbidx, NP[NP_DOF0 + nd + k])
+    out[3 * nd + nf] = call_i_p(fnd, NP[NP_SKEL])

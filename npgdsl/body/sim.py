@@ -1,20 +1,25 @@
-"""The coupling loop: DART <-> muscles <-> controller, one compiled call per physics step.
+"""The coupling loop: DART <-> muscles <-> controller.
 
-Per step (docs/body.md, "The coupling loop"):
+Per physics step (docs/body.md, "The coupling loop"): read q and dq; the contact flags and,
+on sampled steps (every record_dt, or every step when a circuit binds 'grf'), the foot
+forces; ``loop_step`` (one compiled function: muscles, controller, torques, divergence check,
+trace sample; npgdsl/body/loop.py); set the torques; World::step.
 
-    q, dq   = skel.getPositions(), skel.getVelocities()
-    cmask   = sum of 2**k over the feet k in collision (result.inCollision(foot)); on sampled
-              steps (or every step when a circuit binds 'grf') one walk over the contacts
-              gives the mask and the per-foot normal forces
-    status  = loop_step(i, cmask, q, dq, F, FI, R, RX)   # one compiled call: muscles,
-              # controller, torques, divergence check, trace sample (npgdsl/body/loop.py)
-    skel.setForces(tau); world.step()
+Two loops run it, with the same motion bit for bit:
 
-``loop_step`` is the generated kernel's (the product path, see docs/internals.md and
-npgdsl/body/loop.py); open-loop runs (tests, benchmarks, standing with tonic excitations)
-use :func:`npgdsl.body.loop.open_loop`, where ``X`` are the excitations.
-:func:`open_loop_step` is the older per-array form of one step (body_sense + body_actuate),
-kept for tests that drive the muscles by hand.
+* the loop without Python (the default; npgdsl/body/native.py): the generated
+  ``native_steps`` calls DART's own functions from compiled code, many steps per call; the
+  foot forces come from the feet's constraint impulses (loop.grf_from_impulses);
+* the Python loop (the fallback when DART's functions cannot be bound, or ``NATIVE_LOOP =
+  False``): ``skel.getPositions()``, ``getVelocities()``, ``loop_step``, ``setForces``,
+  ``world.step()`` per step; on sampled steps one walk over DART's contact list gives the
+  contact flags and the foot forces.
+
+``loop_step`` is the generated kernel's (the product path, see docs/internals.md); open-loop
+runs (tests, benchmarks, standing with tonic excitations) use
+:func:`npgdsl.body.loop.open_loop`, where ``X`` are the excitations. :func:`open_loop_step` is
+the older per-array form of one step (body_sense + body_actuate), kept for tests that drive
+the muscles by hand.
 """
 from __future__ import annotations
 
@@ -44,14 +49,13 @@ def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
 # Distance (rad) from a hard limit within which DART enforces it; None: two steps at the
 # divergence bound plus 0.05 rad (see loop.post). A huge value keeps every limit armed.
 ARM_MARGIN: float | None = None
-# Foot forces from the skeleton's constraint forces (loop.grf_from_constraints) where the body
-# allows it; False: always from the walk over the contact list (the reference; tests).
-GRF_FROM_CONSTRAINTS = True
-# Contact flags from the toe spheres' geometry (loop.foot_contacts, DART's sphere-box test on
-# the same positions) where the body allows it; False: from DART's last collision result.
+# The Python loop's contact flags on steps without foot forces: from the toe spheres' geometry
+# (loop.foot_contacts, DART's sphere-box test on the same positions) where the body allows it;
+# False: from DART's last collision result (the reference; tests).
 CONTACTS_FROM_GEOMETRY = True
-# The loop without Python where DART's functions can be bound (npgdsl/body/native.py): many
-# steps per compiled call, bit-for-bit the motion of the Python loop; False: the Python loop.
+# The loop without Python where DART's functions can be bound and the feet's geometry is known
+# (npgdsl/body/native.py): many steps per compiled call, the motion of the Python loop bit for
+# bit and its foot forces to round-off; False: the Python loop.
 NATIVE_LOOP = True
 
 
@@ -60,7 +64,7 @@ def _native_world(bw):
     worlds) and kept in ``bw.extra``; None when they cannot be bound. Scratch zeroed."""
     old = bw.extra.get("native", False)
     if old is False or (old is not None and (old.world is not bw.world or old.skel is not bw.skel)):
-        bw.extra["native"] = NT.bind_native(bw.world, bw.skel)
+        bw.extra["native"] = NT.bind_native(bw.world, bw.skel, [bn for _, bn in bw.feet])
     nat = bw.extra["native"]
     if nat is not None:
         nat.NF[:] = 0.0
@@ -152,12 +156,11 @@ class _Feet:
 
 
 def _foot_tables(bw: BodyWorld):
-    """The foot-chain tables of npgdsl/body/loop.py: (kin, kini, pitch dof, cf_ok, geo_ok), or
-    None when a leg is not a chain of joints about its parent's y axis from the trunk to the
-    foot (then contacts and forces come from DART's contact list). ``geo_ok``: the contact
-    flags can come from the toe spheres' geometry (loop.foot_contacts); ``cf_ok``: the foot
-    forces from the constraint forces (a support root, whose trunk cannot roll, and three
-    joints per leg)."""
+    """The foot-chain tables of npgdsl/body/loop.py, (kin, kini), or None when a leg is not a
+    chain of joints about its parent's y axis from the trunk to the foot: then the contact
+    flags cannot come from the toe spheres' geometry (loop.foot_contacts) nor the foot forces
+    from the feet's impulses (loop.grf_from_impulses), and the Python loop walks DART's
+    contact list."""
     from . import loop as LP
 
     nfeet = len(bw.feet)
@@ -170,7 +173,6 @@ def _foot_tables(bw: BodyWorld):
     kin[2:5] = bw.pivot
     kin[5:8] = (0.0, 0.0, -g.size[2] / 2.0)  # world.py: the ground box's top at z = 0
     kin[8:11] = (g.size[0] / 2.0, g.size[1] / 2.0, g.size[2] / 2.0)
-    three = True
     for k, (fs, bn) in enumerate(bw.feet):
         leg = bw.scenario.body.legs[fs.leg]
         by_child = {j.child: j for j in leg.joints}
@@ -185,7 +187,6 @@ def _foot_tables(bw: BodyWorld):
             ax = np.asarray(j.axis, float)
             if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0:
                 return None
-        three = three and len(chain) == 3
         bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
         toe = _toe(bn)
         kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)
@@ -195,8 +196,7 @@ def _foot_tables(bw: BodyWorld):
             kin[bf + 4 + 4 * n:bf + 7 + 4 * n] = j.offset
             kin[bf + 7 + 4 * n] = j.axis[1]
             kini[bi + 1 + n] = bw.dof[j.name]
-    pitch = 1 if bw.root == "support" else -1  # support root: dof 1 is the trunk pitch
-    return kin, kini, pitch, bw.root == "support" and three, True
+    return kin, kini
 
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=None, D=None,
@@ -262,25 +262,21 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     body_sense(skel.getPositions(), skel.getVelocities(), contact0, np.zeros(nf), B, BI, BS, sig)
     body_init_fibres(B, BI, BS)
     tables = _foot_tables(bw)
-    kin, kini, pitch_dof, cf_ok, geo_ok = tables if tables is not None else \
-        (np.zeros(0), np.zeros(0, np.int64), -1, False, False)
+    geo_ok = tables is not None
+    kin, kini = tables if geo_ok else (np.zeros(0), np.zeros(0, np.int64))
     q0 = skel.getPositions()
     buf = LP.Buffers(contact=contact0, grf=np.zeros(nf), X=X, P=P, D=D, sig=sig, B=B, BS=BS, tau=np.zeros(nd),
                      lim_lo=np.array(lim_lo), lim_hi=np.array(lim_hi), fscal=np.array([dt, bound, margin]),
                      qprev=q0, kin=kin, scr=np.zeros(LP.SCR_N),
                      I=I, BI=BI, lim_dof=np.array(lim_dof, dtype=np.int64), armed=np.ones(nl, dtype=np.int64),
-                     want=np.ones(nl, dtype=np.int64), rx_idx=rx_idx, iscal=np.array([stride, leg_dof0, pitch_dof]),
+                     want=np.ones(nl, dtype=np.int64), rx_idx=rx_idx, iscal=np.array([stride, leg_dof0]),
                      kini=kini)
     F, FI = buf.F, buf.FI
     grf, tau = buf.view("grf"), buf.view("tau")
     armed, want = buf.view("armed"), buf.view("want")
-    n_armed = nl
-    use_cf = cf_ok and GRF_FROM_CONSTRAINTS
     use_geo = geo_ok and CONTACTS_FROM_GEOMETRY
-    GRF_CF = LP.GRF_FROM_CF
     GEO = LP.CONTACT_FROM_GEOMETRY
-    no_cf = np.zeros(nd)  # cf, jc when the step's flags do not ask for foot forces
-    getCF, getJI = skel.getConstraintForces, skel.getJointConstraintImpulses
+    no_imp = np.zeros(6 * nf)  # the Python loop's foot forces come from the contact list
     getP, getV, setF, wstep = skel.getPositions, skel.getVelocities, skel.setForces, world.step
     lastres = world.getLastCollisionResult
     cmask, forces = feet.mask, feet.forces
@@ -290,20 +286,19 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     pc = time.perf_counter
     every = max(1, int(round(0.05 / dt))) if progress is not None else n + 1
     # the loop without Python (native.py) when DART's functions can be bound for this world
-    drive = _native_driver(step_fn) if (NATIVE_LOOP and use_cf and use_geo) else None
+    drive = _native_driver(step_fn) if (NATIVE_LOOP and geo_ok) else None
     nat = _native_world(bw) if drive is not None else None
-    n_py = min(n, 1) if nat is not None else n  # step 0 reads DART's collision result
+    n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
 
     rearms = 0
 
     def rearm():
-        nonlocal n_armed, rearms
+        nonlocal rearms
         rearms += 1
         for k in range(nl):
             if want[k] != armed[k]:
                 lim_joints[k].setLimitEnforcement(bool(want[k]))
                 armed[k] = want[k]
-        n_armed = int(armed.sum())
 
     gc_was = gc.isenabled()
     gc.disable()  # the loop makes no reference cycles; a collection pass costs ~1 us per step
@@ -314,20 +309,13 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 progress(i * dt, n * dt)
             q = getP()
             dq = getV()
-            cf = jc = no_cf
-            sampled = grf_every_step or i % stride == 0
-            if sampled and not use_cf:  # flags and foot forces from DART's contact list
+            if grf_every_step or i % stride == 0:  # flags and foot forces from DART's contact list
                 m = forces(lastres(), grf)
             else:
                 # flags from the toe spheres at the last step's start (loop.foot_contacts), or
                 # DART's last collision result (and always on the first step: no detection yet)
                 m = GEO if use_geo and i else cmask(lastres())
-                if sampled:  # the foot forces from the last step's constraint forces (loop.py)
-                    m |= GRF_CF
-                    cf = getCF()
-                    if n_armed:
-                        jc = getJI()
-            bad = step_fn(i, m, q, dq, cf, jc, F, FI, R, RX)
+            bad = step_fn(i, m, q, dq, no_imp, F, FI, R, RX)
             if bad != -1:
                 if bad == -2:
                     rearm()
@@ -350,8 +338,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             while i < n:
                 if progress is not None and i % every == 0:
                     progress(i * dt, n * dt)
-                j, bad = drive(i, min(n, (i // chunk + 1) * chunk), n_armed, grf_every_step, timing,
-                               F, FI, R, RX, NP, NF)
+                j, bad = drive(i, min(n, (i // chunk + 1) * chunk), grf_every_step, timing, F, FI, R, RX, NP, NF)
                 if bad == -1:
                     i = j
                     continue
