@@ -204,7 +204,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
              timing: bool = False, record_x: dict | None = None, progress=None) -> SimResult:
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
-    ``step_fn(i, flags, q, dq, cf, jc, F, FI, R, RX)`` is the generated kernel's ``loop_step``, or
+    ``step_fn(i, flags, q, dq, imp, F, FI, R, RX)`` is the generated kernel's ``loop_step``, or
     ``None`` (or :func:`open_loop_step`) for :func:`npgdsl.body.loop.open_loop`, where ``X``
     holds the muscles' excitations. A diverging run stops at the first bad step with
     ``status == "diverged"`` and a message; the trace keeps every sample up to that point.
