@@ -3,7 +3,7 @@ real-time factors. Prints one table of figures from one run.
 
     .venv/bin/python benchmarks/bench_body.py [--seconds 4]
 
-* coupled step: the whole loop per physics step (read q and dq, contact flags, the constraint
+* coupled step: the whole loop per physics step (read q and dq, contact flags, the foot
   forces on sampled steps, loop_step: muscles, controller, divergence check and trace sample;
   the torques, World::step): the run's wall time per step, less the cost of the timers around
   World::step (calibrated beside the run). The native loop (npgdsl/body/native.py) calls
