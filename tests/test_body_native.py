@@ -153,3 +153,12 @@ def test_plain_step_functions_use_the_python_loop():
 
     r = S.simulate(bw, bind(bw), spy, np.zeros(14), duration=0.01)
     assert r.meta["loop"] == "python" and calls == list(range(20))
+
+
+def test_feet_of_a_twin_world_are_refused():
+    """Two worlds of one scenario have skeletons of the same name and feet of the same index:
+    the feet must still be this skeleton's own objects."""
+    a = build_world(load_scenario(HIND))
+    b = build_world(load_scenario(HIND))
+    assert NT.why_not(a.world, a.skel, _feet(a)) is None
+    assert "not this skeleton's" in NT.why_not(a.world, a.skel, _feet(b))

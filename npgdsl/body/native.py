@@ -284,8 +284,8 @@ def _bind(world, skel, feet):
         NP[NP_DOF0 + k] = p
     for k, bn in enumerate(feet):
         p = cpp_address(bn, vt["BodyNode"], maps)
-        if p is None or bn.getSkeleton().getName() != skel.getName():
-            return None, f"foot {k}'s BodyNode address cannot be confirmed"
+        if p is None or cpp_address(bn.getSkeleton(), vt["Skeleton"], maps) != ps:
+            return None, f"foot {k}'s BodyNode address cannot be confirmed, or it is not this skeleton's"
         NP[NP_DOF0 + nd + k] = p
     chk = np.zeros(3 * nd + nf + 1)
     _probe(NP, fn["dofidx"], fn["bodyidx"], fn["ndofs"], chk)
