@@ -71,6 +71,15 @@ def _native_world(bw):
     return nat
 
 
+def _warm(fn, args) -> None:
+    """Compile a Numba function for these arguments' types, or load it from the disk cache,
+    without running it (a plain Python function is left alone)."""
+    if hasattr(fn, "compile") and hasattr(fn, "signatures"):
+        from numba import typeof
+
+        fn.compile(tuple(typeof(a) for a in args))
+
+
 def _native_driver(step_fn):
     """The compiled multi-step driver for ``step_fn``: loop.open_native for the open loop, the
     kernel module's ``native_steps`` for its loop_step; None when there is none (a kernel
@@ -290,6 +299,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     nat = _native_world(bw) if drive is not None else None
     n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
 
+    # compile (or load from Numba's cache) before the clock starts: the wall time is the loop's
+    _warm(step_fn, (0, 0, q0, q0, no_imp, F, FI, R, RX))
+    if nat is not None:
+        _warm(drive, (1, 1, bool(grf_every_step), bool(timing), F, FI, R, RX, nat.NP, nat.NF))
     rearms = 0
 
     def rearm():
@@ -338,7 +351,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             while i < n:
                 if progress is not None and i % every == 0:
                     progress(i * dt, n * dt)
-                j, bad = drive(i, min(n, (i // chunk + 1) * chunk), grf_every_step, timing, F, FI, R, RX, NP, NF)
+                j, bad = drive(i, min(n, (i // chunk + 1) * chunk), bool(grf_every_step), bool(timing),
+                               F, FI, R, RX, NP, NF)
                 if bad == -1:
                     i = j
                     continue
