@@ -5,7 +5,7 @@ on sampled steps (every record_dt, or every step when a circuit binds 'grf'), th
 forces; ``loop_step`` (one compiled function: muscles, controller, torques, divergence check,
 trace sample; npgdsl/body/loop.py); set the torques; World::step.
 
-Two loops run it, with the same motion bit for bit:
+Two loops run it, with the same motion bit for bit (the foot forces agree to round-off):
 
 * the loop without Python (the default; npgdsl/body/native.py): the generated
   ``native_steps`` calls DART's own functions from compiled code, many steps per call; the
@@ -313,6 +313,17 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 lim_joints[k].setLimitEnforcement(bool(want[k]))
                 armed[k] = want[k]
 
+    def dart_step():
+        """The step's torques into DART, then World::step (timed in timed runs)."""
+        nonlocal t_step
+        setF(tau)
+        if timing:
+            ts = pc()
+            wstep()
+            t_step += pc() - ts
+        else:
+            wstep()
+
     gc_was = gc.isenabled()
     gc.disable()  # the loop makes no reference cycles; a collection pass costs ~1 us per step
     t0 = time.perf_counter()
@@ -337,13 +348,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                     buf.copy_back()
                     message = _divergence_message(bad, i * dt, q, dq, buf.view("sig"), bw, binding, bound)
                     break
-            setF(tau)
-            if timing:
-                ts = pc()
-                wstep()
-                t_step += pc() - ts
-            else:
-                wstep()
+            dart_step()
         if nat is not None and n > 1 and status == "ok":
             NP, NF = nat.NP, nat.NF
             chunk = min(every, max(1, int(round(0.05 / dt))))  # back in Python (Ctrl-C, progress)
@@ -358,13 +363,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                     continue
                 if bad == -2:  # re-arm in Python, then this step's torques and DART step
                     rearm()
-                    setF(tau)
-                    if timing:
-                        ts = pc()
-                        wstep()
-                        t_step += pc() - ts
-                    else:
-                        wstep()
+                    dart_step()
                     i = j + 1
                     continue
                 i = j
