@@ -8,15 +8,15 @@ from the arrays. See docs/internals.md for the step semantics and the ABI.
 from __future__ import annotations
 
 import keyword
-import math
 import string
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
 from . import __version__
-from .lower import KindBlock, Layout, expr_refs
-from .model import Binary, Call, Expr, KindDef, Num, Ref, Span, Unary
+from .lang.expr import refs, render
+from .lower import KindBlock, Layout
+from .model import Expr, KindDef, Num, Span
 from .resources import circuits_dir, codegen_dir
 
 __all__ = ["KernelSource", "generate", "expr_source"]
@@ -35,123 +35,14 @@ class KernelSource:
 # Expressions
 # --------------------------------------------------------------------------
 
-# precedence, loosest first (Python's, which the language follows)
-_PREC = {"or": 1, "and": 2, "not": 3, "<": 4, "<=": 4, ">": 4, ">=": 4, "==": 4, "!=": 4,
-         "+": 5, "-": 5, "*": 6, "/": 6, "neg": 7, "^": 8}
-_ATOM = 9
-_CMP = {"<", "<=", ">", ">=", "==", "!="}
-
-
-def _num_py(v: float) -> str:
-    if math.isnan(v):
-        return "math.nan"
-    if math.isinf(v):
-        return "math.inf" if v > 0 else "-math.inf"
-    return repr(float(v))
-
-
-def _num_src(v: float) -> str:
-    if math.isfinite(v) and v == int(v) and abs(v) < 1e15:
-        return str(int(v))
-    return repr(v)
-
-
-def _render(e: Expr, name, num, pow_as_call: bool) -> tuple[str, int]:
-    """(text, precedence) of an expression; ``name(ref)`` gives a Ref's text."""
-    if isinstance(e, Num):
-        t = num(e.value)
-        return t, (_PREC["neg"] if t.startswith("-") else _ATOM)
-    if isinstance(e, Ref):
-        return name(e), _ATOM
-    if isinstance(e, Unary):
-        p = _PREC[e.op]
-        a, ap = _render(e.arg, name, num, pow_as_call)
-        if ap < p or (e.op == "neg" and a.startswith("-")):
-            a = f"({a})"
-        return (f"-{a}" if e.op == "neg" else f"not {a}"), p
-    if isinstance(e, Binary):
-        if e.op == "^" and pow_as_call:
-            a, _ = _render(e.left, name, num, pow_as_call)
-            b, _ = _render(e.right, name, num, pow_as_call)
-            return f"math.pow({a}, {b})", _ATOM
-        p = _PREC[e.op]
-        a, ap = _render(e.left, name, num, pow_as_call)
-        b, bp = _render(e.right, name, num, pow_as_call)
-        # left-associative evaluation: a parenthesis on the left only when looser
-        # (or a comparison, which Python would chain); always on the right when
-        # not tighter, so that the float operations keep the tree's order
-        if ap < p or (ap == p and (e.op in _CMP or e.op == "^")):
-            a = f"({a})"
-        if bp <= p:
-            b = f"({b})"
-        return f"{a} {e.op} {b}", p
-    if isinstance(e, Call):
-        args = ", ".join(_render(a, name, num, pow_as_call)[0] for a in e.args)
-        return f"{e.fn}({args})", _ATOM
-    raise TypeError(f"not an expression: {e!r}")  # pragma: no cover
-
-
 def expr_source(e: Expr) -> str:
     """An expression in the language's own syntax (for comments)."""
-
-    def name(r: Ref) -> str:
-        return f"d({r.name})/dt" if r.role == "signal_rate" else r.name
-
-    return _render(e, name, _num_src, pow_as_call=False)[0]
-
-
-_PY_FUNCS = {"exp": "math.exp", "log": "math.log", "sqrt": "math.sqrt", "tanh": "math.tanh",
-             "abs": "abs", "min": "min", "max": "max"}
+    return render(e, "source")
 
 
 def _py(e: Expr, names: dict[tuple[str, str], str]) -> str:
     """An expression as numba-compatible Python over the kind's local names."""
-
-    def name(r: Ref) -> str:
-        return names[(r.role, r.name)]
-
-    def render(x: Expr) -> tuple[str, int]:
-        if isinstance(x, Call):
-            args = [render(a)[0] for a in x.args]
-            if x.fn in _PY_FUNCS:
-                fn = _PY_FUNCS[x.fn]
-                if x.fn in ("min", "max") and len(args) == 1:
-                    return args[0], _ATOM
-                return f"{fn}({', '.join(args)})", _ATOM
-            if x.fn == "clip":
-                if len(args) != 3:
-                    raise ValueError("clip takes 3 arguments")
-                return f"min(max({args[0]}, {args[1]}), {args[2]})", _ATOM
-            if x.fn == "select":
-                if len(args) != 3:
-                    raise ValueError("select takes 3 arguments")
-                return f"({args[1]} if {args[0]} else {args[2]})", _ATOM
-            raise ValueError(f"unknown function {x.fn!r}")
-        if isinstance(x, Unary):
-            p = _PREC[x.op]
-            a, ap = render(x.arg)
-            if ap < p or (x.op == "neg" and a.startswith("-")):
-                a = f"({a})"
-            return (f"-{a}" if x.op == "neg" else f"not {a}"), p
-        if isinstance(x, Binary):
-            if x.op == "^":
-                return f"math.pow({render(x.left)[0]}, {render(x.right)[0]})", _ATOM
-            p = _PREC[x.op]
-            a, ap = render(x.left)
-            b, bp = render(x.right)
-            if ap < p or (ap == p and x.op in _CMP):
-                a = f"({a})"
-            if bp <= p:
-                b = f"({b})"
-            return f"{a} {x.op} {b}", p
-        if isinstance(x, Num):
-            t = _num_py(x.value)
-            return t, (_PREC["neg"] if t.startswith("-") else _ATOM)
-        if isinstance(x, Ref):
-            return name(x), _ATOM
-        raise TypeError(f"not an expression: {x!r}")  # pragma: no cover
-
-    return render(e)[0]
+    return render(e, "numba", lambda r: names[(r.role, r.name)])
 
 
 # --------------------------------------------------------------------------
@@ -210,7 +101,7 @@ class _Names:
 def _uses(kd: KindDef, exprs) -> set[tuple[str, str]]:
     out: set[tuple[str, str]] = set()
     for e in exprs:
-        out |= {(r, n) for n, r in expr_refs(e)}
+        out |= {(r.role, r.name) for r in refs(e)}
     return out
 
 

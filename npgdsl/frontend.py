@@ -27,6 +27,8 @@ from typing import Any, Callable, Iterable, Sequence
 from . import model as M
 from . import syntax as S
 from .diagnostics import Diagnostic, did_you_mean
+from .lang.builtins import BUILTINS, CONSTANTS, EvalError
+from .lang.expr import evaluate
 from .resources import circuits_dir
 from .units import DIMENSIONS, DIMENSIONLESS, FORCE, FREQUENCY, UNITS, describe_dim, format_dim
 
@@ -51,9 +53,8 @@ SIGNAL_QUANTITIES: dict[str, M.Dim] = {
 }
 FOOT_QUANTITIES = ("contact", "grf")
 
-BUILTIN_FUNCS = {"exp": 1, "log": 1, "sqrt": 1, "abs": 1, "tanh": 1, "min": -2, "max": -2,
-                 "clip": 3, "select": 3}
-BUILTIN_CONSTS = {"inf": math.inf, "pi": math.pi}
+BUILTIN_FUNCS = BUILTINS  # the one registry (npgdsl.lang.builtins)
+BUILTIN_CONSTS = CONSTANTS
 SYNERGY_ROLES = ("window", "feedforward", "sensory", "gain")
 
 
@@ -308,11 +309,9 @@ class _KindResolver:
                 self.diags.append(Diagnostic("E015", f"unknown function '{e.fn}'", e.fn_span,
                                              did_you_mean(e.fn, BUILTIN_FUNCS)))
                 return M.Num(value=0.0)
-            arity = BUILTIN_FUNCS[e.fn]
-            n = len(e.args)
-            if (arity > 0 and n != arity) or (arity < 0 and n < -arity):
-                want = f"{arity}" if arity > 0 else f"at least {-arity}"
-                self.diags.append(Diagnostic("E030", f"{e.fn}() takes {want} argument(s), got {n}", e.span))
+            arity_error = _arity_error(e)
+            if arity_error is not None:
+                self.diags.append(arity_error)
             for a in e.args:
                 if a.name is not None:
                     self.diags.append(Diagnostic("E032", f"{e.fn}() takes no keyword arguments", a.span))
@@ -586,9 +585,9 @@ def resolve(parsed: Parsed) -> tuple[Program, tuple[Diagnostic, ...]]:
 
 @dataclass(frozen=True)
 class Num:
-    """A numeric value during elaboration: an SExpr with its dimension."""
+    """A numeric value during elaboration: a symbol expression (an Expr) with its dimension."""
 
-    sexpr: M.SExpr
+    sexpr: M.Expr
     dim: Any  # XD, or ZERO_DIM for a bare 0
     span: M.Span
 
@@ -685,39 +684,27 @@ class _Elaborator:
     def err(self, code, msg, span, hint=None, notes=()):
         self.diags.append(Diagnostic(code, msg, span, hint, tuple(notes)))
 
-    def add_symbol(self, name, dim: XD | None, default: M.SExpr, origin, span, doc=""):
+    def add_symbol(self, name, dim: XD | None, default: M.Expr, origin, span, doc=""):
         d = (dim or ONE).base() if isinstance(dim, XD) else DIMENSIONLESS
         self.symbols[name] = M.Symbol(name=name, dim=d, default=default, origin=origin, span=span, doc=doc)
 
-    def fold(self, e: M.SExpr) -> float:
-        """The default value of a symbol expression (for compile-time sign checks)."""
-        if isinstance(e, M.SNum):
-            return e.value
-        if isinstance(e, M.SRef):
-            sym = self.symbols.get(e.name)
-            if sym is None or e.name in self._folding:
-                return math.nan
-            self._folding.add(e.name)
+    def fold(self, e: M.Expr) -> float:
+        """The default value of a symbol expression (for compile-time sign checks):
+        NaN where it is not a finite number, refers to an unknown symbol or to a cycle."""
+        def lookup(r: M.Ref) -> float:
+            sym = self.symbols.get(r.name)
+            if sym is None or r.name in self._folding:
+                raise EvalError(f"{r.name} has no value here")
+            self._folding.add(r.name)
             try:
-                return self.fold(sym.default)
+                return evaluate(sym.default, lookup, mode="strict")
             finally:
-                self._folding.discard(e.name)
-        if isinstance(e, M.SUnary):
-            return -self.fold(e.arg)
-        if isinstance(e, M.SBinary):
-            a, b = self.fold(e.left), self.fold(e.right)
-            try:
-                return {"+": a + b, "-": a - b, "*": a * b}[e.op] if e.op in "+-*" else (
-                    a / b if e.op == "/" else a ** b)
-            except (ZeroDivisionError, OverflowError):
-                return math.nan
-        if isinstance(e, M.SCall):
-            args = [self.fold(a) for a in e.args]
-            try:
-                return _call_builtin(e.fn, args)
-            except (ValueError, OverflowError):
-                return math.nan
-        raise AssertionError(e)
+                self._folding.discard(r.name)
+
+        try:
+            return float(evaluate(e, lookup, mode="strict"))
+        except EvalError:
+            return math.nan
 
     # ------------------------------------------------------------ structure
     def build(self) -> Netlist:
@@ -904,7 +891,7 @@ class _Elaborator:
         elif first in self.prog.params:
             v = self._global_param(first, path.span)
         elif first in BUILTIN_CONSTS and len(path.parts) == 1:
-            return Num(M.SNum(value=BUILTIN_CONSTS[first]), ONE, path.span)
+            return Num(M.Num(value=BUILTIN_CONSTS[first]), ONE, path.span)
         else:
             self.err("E010", f"unknown name '{first}'", path.span, did_you_mean(first, self._names_visible(inst)))
             return None
@@ -945,7 +932,7 @@ class _Elaborator:
                 self.add_symbol(name, dim, val.sexpr, "param", decl.span, decl.doc)
         sym = self.symbols.get(name)
         dim = XD.of(sym.dim) if sym else ONE
-        return Num(M.SRef(name=name), dim, span)
+        return Num(M.Ref(name=name, role="symbol"), dim, span)
 
     def _declared_dim(self, dimt, val: Num | None, what: str) -> XD:
         if dimt is not None:
@@ -973,7 +960,7 @@ class _Elaborator:
                 dim = ZERO_DIM if e.value == 0.0 else ONE
             else:
                 dim = XD(*e.scale_dim)
-            return Num(M.SNum(value=e.value), dim, e.span)
+            return Num(M.Num(value=e.value), dim, e.span)
         if isinstance(e, S.EPath):
             v = self.lookup(inst, e)
             if isinstance(v, tuple):
@@ -991,6 +978,11 @@ class _Elaborator:
                 args = [self.value(inst, a.value, numeric=True) for a in e.args]
                 if any(a is None for a in args):
                     return None
+                if BUILTINS[e.fn].numeric:
+                    arity_error = _arity_error(e)
+                    if arity_error is not None:
+                        self.diags.append(arity_error)
+                        return None
                 return self._call_dims(e, args)
             if e.fn in self.prog.kinds or e.fn in self.prog.modules:
                 self.err("E035", f"'{e.fn}(...)' creates an instance; it cannot stand inside an expression",
@@ -1009,7 +1001,7 @@ class _Elaborator:
             a = self.value(inst, e.arg, numeric=True)
             if a is None:
                 return None
-            return Num(M.SUnary(op="neg", arg=a.sexpr), a.dim, e.span)
+            return Num(M.Unary(op="neg", arg=a.sexpr), a.dim, e.span)
         if isinstance(e, S.EBinary):
             if e.op in ("<", "<=", ">", ">=", "==", "!=", "and", "or"):
                 self.err("E046", f"'{e.op}' makes a condition; a number is expected here", e.span)
@@ -1018,7 +1010,7 @@ class _Elaborator:
             b = self.value(inst, e.right, numeric=True)
             if a is None or b is None:
                 return None
-            return Num(M.SBinary(op=e.op, left=a.sexpr, right=b.sexpr), self._bin_dim(e, a, b), e.span)
+            return Num(M.Binary(op=e.op, left=a.sexpr, right=b.sexpr), self._bin_dim(e, a, b), e.span)
         raise AssertionError(e)
 
     def _bin_dim(self, e: S.EBinary, a: Num, b: Num):
@@ -1049,15 +1041,16 @@ class _Elaborator:
 
     def _call_dims(self, e: S.ECall, args: list[Num]) -> Num:
         fn = e.fn
+        rule = BUILTINS[fn].dim
         dims = [ONE if a.dim == ZERO_DIM else a.dim for a in args]
-        if fn in ("exp", "log", "tanh"):
+        if rule == "dimensionless":
             for a in args:
                 self.obligations.append(Obligation(ONE, a.dim, a.span, f"the argument of {fn}()", code="E042"))
             d: Any = ONE
-        elif fn == "sqrt":
+        elif rule == "half":
             d0 = dims[0]
             d = XD(d0.m // 2, d0.kg // 2, d0.s // 2)
-        elif fn in ("min", "max", "clip", "abs"):
+        elif rule == "same":
             d = dims[0] if dims else ONE
             for a in args[1:]:
                 if a.dim != ZERO_DIM:
@@ -1065,7 +1058,7 @@ class _Elaborator:
         else:
             self.err("E046", f"{fn}() needs a condition and cannot be used here", e.span)
             d = ONE
-        return Num(M.SCall(fn=fn, args=tuple(a.sexpr for a in args)), d, e.span)
+        return Num(M.Call(fn=fn, args=tuple(a.sexpr for a in args)), d, e.span)
 
     def _signal(self, inst: _Inst, e: S.ECall) -> SigV | None:
         q = e.fn
@@ -1133,7 +1126,7 @@ class _Elaborator:
                         self.add_symbol(name, dim, val.sexpr, "module_param", st.span, st.doc)
                         if st.name in inst.values or st.name in inst.children:
                             self.err("E020", f"'{st.name}' is defined twice in {inst.module.name}", st.span)
-                        inst.values[st.name] = Num(M.SRef(name=name), dim, st.span)
+                        inst.values[st.name] = Num(M.Ref(name=name, role="symbol"), dim, st.span)
                 elif isinstance(st, S.MNames):
                     if getattr(inst, st.what) is not None:
                         self.err("E020", f"{st.what} declared twice in {inst.module.name}", st.span)
@@ -1229,7 +1222,7 @@ class _Elaborator:
             else:
                 dim = val.dim if isinstance(val.dim, XD) else ONE
             self.add_symbol(sym, dim, val.sexpr, "module_param", p.span)
-            inst.values[p.name] = Num(M.SRef(name=sym), dim, p.span)
+            inst.values[p.name] = Num(M.Ref(name=sym, role="symbol"), dim, p.span)
 
     def _neuron_args(self, path: str):
         info = self.neurons[path]
@@ -1496,17 +1489,17 @@ class _Elaborator:
         if not isinstance(gate, Num):
             return
         base = inst.sub(st.name)
-        one = lambda sp: Num(M.SNum(value=1.0), ONE, sp)  # noqa: E731
+        one = lambda sp: Num(M.Num(value=1.0), ONE, sp)  # noqa: E731
         # -- the window
         wk = roles["window"]
         win = f"{base}.window"
         start_off = self.value(inst, st.start.offset, numeric=True) if st.start.offset is not None else None
         end_off = self.value(inst, st.end.offset, numeric=True) if st.end.offset is not None else None
         tvals = {
-            "t_start": start_off or Num(M.SNum(value=0.0), ZERO_DIM, st.start.span),
-            "t_end": end_off or Num(M.SNum(value=math.inf), ZERO_DIM, st.end.span),
-            "start_on_event": Num(M.SNum(value=1.0 if st.start.event else 0.0), ONE, st.start.span),
-            "end_on_event": Num(M.SNum(value=1.0 if st.end.event else 0.0), ONE, st.end.span),
+            "t_start": start_off or Num(M.Num(value=0.0), ZERO_DIM, st.start.span),
+            "t_end": end_off or Num(M.Num(value=math.inf), ZERO_DIM, st.end.span),
+            "start_on_event": Num(M.Num(value=1.0 if st.start.event else 0.0), ONE, st.start.span),
+            "end_on_event": Num(M.Num(value=1.0 if st.end.event else 0.0), ONE, st.end.span),
         }
         self._new_neuron(win, wk.name, st.span, None, inst)
         self._synth_neuron(win, wk, tvals, {}, st.span)
@@ -1611,42 +1604,32 @@ class _Elaborator:
                                              span=fam[4]))
 
 
-def _kind_expr_to_sexpr(e: M.Expr, params: dict[str, str]) -> M.SExpr:
-    """A kind-level default (over the kind's params) -> an SExpr over the neuron's symbols."""
+def _kind_expr_to_sexpr(e: M.Expr, params: dict[str, str]) -> M.Expr:
+    """A kind-level default (over the kind's params) -> a symbol expression over the neuron's symbols."""
     if isinstance(e, M.Num):
-        return M.SNum(value=e.value)
+        return e
     if isinstance(e, M.Ref):
         if e.role == "param" and e.name in params:
-            return M.SRef(name=params[e.name])
-        return M.SNum(value=math.nan)
-    if isinstance(e, M.Unary):
-        return M.SUnary(op="neg", arg=_kind_expr_to_sexpr(e.arg, params))
+            return M.Ref(name=params[e.name], role="symbol")
+        return M.Num(value=math.nan)
+    if isinstance(e, M.Unary) and e.op == "neg":
+        return M.Unary(op="neg", arg=_kind_expr_to_sexpr(e.arg, params))
     if isinstance(e, M.Binary) and e.op in ("+", "-", "*", "/", "^"):
-        return M.SBinary(op=e.op, left=_kind_expr_to_sexpr(e.left, params),
-                         right=_kind_expr_to_sexpr(e.right, params))
-    if isinstance(e, M.Call):
-        return M.SCall(fn=e.fn, args=tuple(_kind_expr_to_sexpr(a, params) for a in e.args))
-    return M.SNum(value=math.nan)
+        return M.Binary(op=e.op, left=_kind_expr_to_sexpr(e.left, params),
+                        right=_kind_expr_to_sexpr(e.right, params))
+    if isinstance(e, M.Call) and BUILTINS[e.fn].numeric:
+        return M.Call(fn=e.fn, args=tuple(_kind_expr_to_sexpr(a, params) for a in e.args))
+    return M.Num(value=math.nan)
 
 
-def _call_builtin(fn: str, args: list[float]) -> float:
-    if fn == "exp":
-        return math.exp(args[0])
-    if fn == "log":
-        return math.log(args[0])
-    if fn == "sqrt":
-        return math.sqrt(args[0])
-    if fn == "abs":
-        return abs(args[0])
-    if fn == "tanh":
-        return math.tanh(args[0])
-    if fn == "min":
-        return min(args)
-    if fn == "max":
-        return max(args)
-    if fn == "clip":
-        return min(max(args[0], args[1]), args[2])
-    raise ValueError(fn)
+def _arity_error(e: S.ECall) -> Diagnostic | None:
+    """E030 when a call of a built-in function has the wrong number of arguments."""
+    b = BUILTINS[e.fn]
+    n = len(e.args)
+    if b.arity_ok(n):
+        return None
+    want = f"{b.min_args}" if b.max_args == b.min_args else f"at least {b.min_args}"
+    return Diagnostic("E030", f"{e.fn}() takes {want} argument(s), got {n}", e.span)
 
 
 def elaborate(prog: Program, circuit: str) -> tuple[Netlist, tuple[Diagnostic, ...]]:
@@ -1736,7 +1719,7 @@ def apply_set_files(decl: S.ModuleDecl, net: Netlist) -> tuple[Netlist, tuple[Di
                 continue
             sym = table[e.name]
             doc = (sym.doc + " " if sym.doc else "") + f"(set by {shown})"
-            new[e.name] = sym.model_copy(update={"default": M.SNum(value=v), "doc": doc})
+            new[e.name] = sym.model_copy(update={"default": M.Num(value=v), "doc": doc})
     if not new and not sources:
         return net, tuple(diags)
     import dataclasses
@@ -1815,15 +1798,16 @@ class _KindDims:
                 return ad
         if isinstance(e, M.Call):
             ds = [self.dim(a, span) for a in e.args]
-            if e.fn in ("exp", "log", "tanh"):
+            rule = BUILTINS[e.fn].dim if e.fn in BUILTINS else "same"
+            if rule == "dimensionless":
                 if ds and ds[0] not in (ONE, ZERO_DIM):
                     self.err("E042", f"the argument of {e.fn}() must be dimensionless, it is {_desc(ds[0])} "
                              f"(kind {self.kind.name})", span)
                 return ONE
-            if e.fn == "sqrt":
+            if rule == "half":
                 d0 = ONE if ds[0] == ZERO_DIM else ds[0]
                 return XD(d0.m // 2, d0.kg // 2, d0.s // 2)
-            if e.fn == "select":
+            if rule == "select":
                 if ds and ds[0] != BOOL:
                     self.err("E046", "the first argument of select() is a condition", span)
                 rest = [d for d in ds[1:] if d != ZERO_DIM]

@@ -7,7 +7,8 @@ only the checked model (and the symbol values of :mod:`npgdsl.symbols`).
 
 Floating-point behaviour is IEEE like the kernel's (Numba with
 ``error_model="numpy"``): x/0 is ±inf or nan, exp overflows to inf, log and
-sqrt of a negative number are nan, where Python would raise.
+sqrt of a negative number are nan, where Python would raise (the ``ieee`` forms
+of :mod:`npgdsl.lang.builtins`).
 """
 from __future__ import annotations
 
@@ -16,118 +17,18 @@ from collections.abc import Callable, Mapping
 
 import numpy as np
 
-from .model import Binary, Call, CheckedModel, Expr, KindDef, Num, Ref, Unary
+from .lang.builtins import BUILTINS, ieee_div as _div
+from .lang.expr import evaluate as _evaluate
+from .model import CheckedModel, Expr, KindDef
 
 __all__ = ["Interpreter", "interpret"]
 
-_INF = math.inf
-
-
-def _div(a, b):
-    a = float(a)
-    b = float(b)
-    if b == 0.0:
-        if a == 0.0 or math.isnan(a):
-            return math.nan
-        return math.copysign(_INF, a) * math.copysign(1.0, b)
-    return a / b
-
-
-def _exp(x):
-    try:
-        return math.exp(x)
-    except OverflowError:
-        return _INF
-
-
-def _log(x):
-    if x == 0.0:
-        return -_INF
-    if x < 0.0:
-        return math.nan
-    return math.log(x)
-
-
-def _sqrt(x):
-    return math.nan if x < 0.0 else math.sqrt(x)
-
-
-def _pow(a, b):
-    try:
-        return math.pow(a, b)
-    except ValueError:
-        if a == 0.0:
-            return _INF
-        return math.nan
-    except OverflowError:
-        return _INF if a > 0 or float(b).is_integer() and int(b) % 2 == 0 else -_INF
-
-
-def _fn_min(*xs):
-    return min(xs)
-
-
-def _fn_max(*xs):
-    return max(xs)
-
-
-def _clip(x, lo, hi):
-    return min(max(x, lo), hi)
-
-
-_FUNCS: dict[str, Callable] = {
-    "exp": _exp, "log": _log, "sqrt": _sqrt, "abs": abs, "tanh": math.tanh,
-    "min": _fn_min, "max": _fn_max, "clip": _clip,
-}
+_exp = BUILTINS["exp"].ieee
 
 
 def evaluate(e: Expr, env: Mapping) -> float:
-    """Evaluate an expression tree; ``env[(role, name)]`` gives each Ref's value."""
-    if isinstance(e, Num):
-        return e.value
-    if isinstance(e, Ref):
-        return env[(e.role, e.name)]
-    if isinstance(e, Binary):
-        op = e.op
-        if op == "and":
-            return bool(evaluate(e.left, env)) and bool(evaluate(e.right, env))
-        if op == "or":
-            return bool(evaluate(e.left, env)) or bool(evaluate(e.right, env))
-        a = evaluate(e.left, env)
-        b = evaluate(e.right, env)
-        if op == "+":
-            return a + b
-        if op == "-":
-            return a - b
-        if op == "*":
-            return a * b
-        if op == "/":
-            return _div(a, b)
-        if op == "^":
-            return _pow(a, b)
-        if op == "<":
-            return a < b
-        if op == "<=":
-            return a <= b
-        if op == ">":
-            return a > b
-        if op == ">=":
-            return a >= b
-        if op == "==":
-            return a == b
-        if op == "!=":
-            return a != b
-        raise ValueError(f"unknown operator {op!r}")
-    if isinstance(e, Unary):
-        v = evaluate(e.arg, env)
-        return -v if e.op == "neg" else (not v)
-    if isinstance(e, Call):
-        if e.fn == "select":
-            c, a, b = e.args
-            return evaluate(a, env) if evaluate(c, env) else evaluate(b, env)
-        args = [evaluate(a, env) for a in e.args]
-        return _FUNCS[e.fn](*args)
-    raise TypeError(f"not an expression: {e!r}")
+    """Evaluate an expression tree (IEEE, as the kernel); ``env[(role, name)]`` gives each Ref's value."""
+    return _evaluate(e, lambda r: env[(r.role, r.name)], "ieee")
 
 
 class _Unit:

@@ -48,23 +48,16 @@ from functools import cached_property
 import numpy as np
 
 from .errors import UserError
-from .model import Call, CheckedModel, Expr, KindDef, Ref, Unary, Binary
+from .lang.expr import refs
+from .model import CheckedModel, Expr, KindDef
 
 __all__ = ["Layout", "KindBlock", "SynapseSlots", "lower", "fill_params", "expr_refs", "value_params"]
 
 
 def expr_refs(e: Expr):
     """(name, role) of every Ref in an expression tree."""
-    if isinstance(e, Ref):
-        yield e.name, e.role
-    elif isinstance(e, Unary):
-        yield from expr_refs(e.arg)
-    elif isinstance(e, Binary):
-        yield from expr_refs(e.left)
-        yield from expr_refs(e.right)
-    elif isinstance(e, Call):
-        for a in e.args:
-            yield from expr_refs(a)
+    for r in refs(e):
+        yield r.name, r.role
 
 
 @dataclass(frozen=True)

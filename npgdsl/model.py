@@ -24,7 +24,7 @@ from typing import Annotated, Literal, Union
 
 from pydantic import BaseModel, ConfigDict, Field
 
-SCHEMA_VERSION = 1
+SCHEMA_VERSION = 2  # 2: symbol defaults are Exprs (one expression tree)
 
 
 class Frozen(BaseModel):
@@ -63,7 +63,7 @@ class Dim(Frozen):
 # Expressions inside kinds (resolved; names carry their role).
 # --------------------------------------------------------------------------
 
-RefRole = Literal["param", "state", "input", "signal", "signal_rate"]
+RefRole = Literal["param", "state", "input", "signal", "signal_rate", "symbol"]
 
 
 class Num(Frozen):
@@ -180,43 +180,14 @@ class KindDef(Frozen):
 
 # --------------------------------------------------------------------------
 # Symbols: overridable scalars with a default that may depend on other symbols.
+# A default is an Expr whose Refs have the role "symbol" (one expression tree).
 # --------------------------------------------------------------------------
-
-
-class SNum(Frozen):
-    op: Literal["num"] = "num"
-    value: float
-
-
-class SRef(Frozen):
-    op: Literal["sym"] = "sym"
-    name: str
-
-
-class SUnary(Frozen):
-    op: Literal["neg"]
-    arg: "SExpr"
-
-
-class SBinary(Frozen):
-    op: Literal["+", "-", "*", "/", "^"]
-    left: "SExpr"
-    right: "SExpr"
-
-
-class SCall(Frozen):
-    op: Literal["call"] = "call"
-    fn: str
-    args: tuple["SExpr", ...]
-
-
-SExpr = Annotated[Union[SNum, SRef, SUnary, SBinary, SCall], Field(discriminator="op")]
 
 
 class Symbol(Frozen):
     name: str
     dim: Dim
-    default: SExpr
+    default: Expr  # over other symbols (Refs of role "symbol")
     origin: Literal["param", "module_param", "neuron_param", "weight", "init"]
     span: Span
     doc: str = ""  # the comment on the declaring line, if any
@@ -306,6 +277,5 @@ class CheckedModel(Frozen):
     span: Span
 
 
-for _m in (Unary, Binary, Call, Affine, ParamDecl, StateDecl, ODE, Clamp, Reset, KindDef,
-           SUnary, SBinary, SCall, Symbol):
+for _m in (Unary, Binary, Call, Affine, ParamDecl, StateDecl, ODE, Clamp, Reset, KindDef, Symbol):
     _m.model_rebuild()

@@ -1,7 +1,7 @@
 """Symbols: evaluate the overridable scalars of a checked model to SI floats.
 
 Every number of a model that a user may change is a :class:`~npgdsl.model.Symbol`
-whose default is an expression over other symbols (``SExpr``). Evaluation
+whose default is an expression over other symbols (an ``Expr``). Evaluation
 
 * takes the overrides (``--set``) first: an overridden symbol's default is not
   evaluated at all, and everything that depends on it sees the new value;
@@ -16,11 +16,11 @@ dimension.
 from __future__ import annotations
 
 import difflib
-import math
 from collections.abc import Iterable, Iterator, Mapping
 
 from .errors import UserError
-from .model import CheckedModel, Dim, SBinary, SCall, SExpr, SNum, SRef, Symbol, SUnary
+from .lang.expr import EvalError, evaluate, refs
+from .model import CheckedModel, Dim, Expr, Symbol
 from .units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity
 
 __all__ = ["evaluate_symbols", "Overrides", "parse_override", "symbol_table", "sexpr_refs"]
@@ -31,74 +31,17 @@ __all__ = ["evaluate_symbols", "Overrides", "parse_override", "symbol_table", "s
 # --------------------------------------------------------------------------
 
 
-def _clip(x: float, lo: float, hi: float) -> float:
-    return min(max(x, lo), hi)
+def sexpr_refs(e: Expr) -> Iterator[str]:
+    """The symbol names a symbol default refers to."""
+    for r in refs(e):
+        yield r.name
 
 
-_FUNCS = {
-    "exp": (1, math.exp),
-    "log": (1, math.log),
-    "sqrt": (1, math.sqrt),
-    "abs": (1, abs),
-    "tanh": (1, math.tanh),
-    "min": (None, min),
-    "max": (None, max),
-    "clip": (3, _clip),
-}
-
-
-def sexpr_refs(e: SExpr) -> Iterator[str]:
-    """The symbol names an SExpr refers to."""
-    if isinstance(e, SRef):
-        yield e.name
-    elif isinstance(e, SUnary):
-        yield from sexpr_refs(e.arg)
-    elif isinstance(e, SBinary):
-        yield from sexpr_refs(e.left)
-        yield from sexpr_refs(e.right)
-    elif isinstance(e, SCall):
-        for a in e.args:
-            yield from sexpr_refs(a)
-
-
-def _eval(e: SExpr, env: Mapping[str, float], owner: str) -> float:
-    if isinstance(e, SNum):
-        return float(e.value)
-    if isinstance(e, SRef):
-        return env[e.name]
-    if isinstance(e, SUnary):
-        return -_eval(e.arg, env, owner)
-    if isinstance(e, SBinary):
-        a = _eval(e.left, env, owner)
-        b = _eval(e.right, env, owner)
-        op = e.op
-        if op == "+":
-            return a + b
-        if op == "-":
-            return a - b
-        if op == "*":
-            return a * b
-        if op == "/":
-            if b == 0.0:
-                raise UserError("E093", f"symbol {owner}: division by zero in its default")
-            return a / b
-        if op == "^":
-            try:
-                return math.pow(a, b)
-            except (ValueError, OverflowError) as exc:
-                raise UserError("E093", f"symbol {owner}: {a!r} ^ {b!r} is not defined ({exc})") from None
-    if isinstance(e, SCall):
-        if e.fn not in _FUNCS:
-            raise UserError("E093", f"symbol {owner}: unknown function {e.fn!r} in its default")
-        arity, fn = _FUNCS[e.fn]
-        args = [_eval(a, env, owner) for a in e.args]
-        if arity is not None and len(args) != arity:
-            raise UserError("E093", f"symbol {owner}: {e.fn} takes {arity} arguments, got {len(args)}")
-        try:
-            return float(fn(*args))
-        except (ValueError, OverflowError) as exc:
-            raise UserError("E093", f"symbol {owner}: {e.fn}{tuple(args)} is not defined ({exc})") from None
-    raise TypeError(f"not a symbol expression: {e!r}")  # pragma: no cover
+def _eval(e: Expr, env: Mapping[str, float], owner: str) -> float:
+    try:
+        return float(evaluate(e, lambda r: env[r.name], mode="strict"))
+    except EvalError as exc:
+        raise UserError("E093", f"symbol {owner}: {exc} in its default") from None
 
 
 def symbol_table(model: CheckedModel) -> dict[str, Symbol]:

@@ -11,8 +11,8 @@ import re
 from pathlib import Path
 
 from npgdsl.model import (ODE, Affine, Binary, Call, CheckedModel, Clamp, Dim, InputDecl, KindDef, Leg,
-                          Neuron, Num, ParamDecl, Ref, Reset, Signal, SignalBinding, SignalDecl, SNum,
-                          SourceFile, Span, StateDecl, SRef, Symbol, Synapse, Unary)
+                          Neuron, Num, ParamDecl, Ref, Reset, Signal, SignalBinding, SignalDecl, 
+                          SourceFile, Span, StateDecl, Symbol, Synapse, Unary)
 from npgdsl.resources import circuits_dir
 
 T = Dim(s=1)
@@ -233,9 +233,9 @@ class Builder:
         self._line = 100
 
     def sym(self, name, dim, default, origin):
-        d = default if not isinstance(default, (int, float)) else SNum(value=float(default))
+        d = default if not isinstance(default, (int, float)) else Num(value=float(default))
         if isinstance(default, str):
-            d = SRef(name=default)
+            d = Ref(name=default, role="symbol")
         self.symbols[name] = Symbol(name=name, dim=dim, default=d, origin=origin, span=span(self._line, "model"))
         return name
 

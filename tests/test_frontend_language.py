@@ -44,7 +44,7 @@ def test_reference_circuits_check(rel, name, legs):
 def test_hindleg_encodes_tables_row_by_row():
     m = check_files([str(ROOT / "circuits/hindlegs.circuit")]).models[0]
     sym = {s.name: s for s in m.symbols}
-    val = lambda n: sym[n].default.value if isinstance(sym[n].default, M.SNum) else sym[sym[n].default.name].default.value  # noqa: E731
+    val = lambda n: sym[n].default.value if isinstance(sym[n].default, M.Num) else sym[sym[n].default.name].default.value  # noqa: E731
     # Table 1: T1's tau differs between the modules (through the template parameter)
     assert math.isclose(val("LH.npg.extensor.T1.tau"), 0.100)
     assert math.isclose(val("LH.npg.flexor.T1.tau"), 0.050)

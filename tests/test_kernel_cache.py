@@ -20,7 +20,7 @@ import kernel_models as km  # noqa: E402
 from npgdsl import cache  # noqa: E402
 from npgdsl.codegen import generate  # noqa: E402
 from npgdsl.lower import lower  # noqa: E402
-from npgdsl.model import SNum  # noqa: E402
+from npgdsl.model import Num  # noqa: E402
 from npgdsl.run import simulate  # noqa: E402
 
 PY = sys.executable
@@ -107,7 +107,7 @@ def test_parameters_and_defaults_do_not_change_the_kernel_but_structure_does(mon
     model = km.fictive_model()
     base = cache.kernel_name(generate(lower(model)))
     # a different default of every symbol: same kernel (numbers are array data)
-    syms = tuple(s.model_copy(update={"default": SNum(value=0.5)}) for s in model.symbols)
+    syms = tuple(s.model_copy(update={"default": Num(value=0.5)}) for s in model.symbols)
     assert cache.kernel_name(generate(lower(model.model_copy(update={"symbols": syms})))) == base
     # overrides do not even reach code generation; the run differs, the kernel file does not
     comp = km.compiled(model, key="handmade-fictive")

@@ -8,7 +8,12 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import kernel_models as km  # noqa: E402
 from npgdsl.errors import UserError  # noqa: E402
 from npgdsl.lower import fill_params, lower  # noqa: E402
-from npgdsl.model import SBinary, SCall, SNum, SRef, Symbol, SUnary  # noqa: E402
+from npgdsl.model import Binary as SBinary, Call as SCall, Num as SNum, Symbol, Unary as SUnary  # noqa: E402
+from npgdsl.model import Ref
+
+
+def SRef(name):
+    return Ref(name=name, role="symbol")
 from npgdsl.symbols import Overrides, evaluate_symbols, parse_override  # noqa: E402
 
 

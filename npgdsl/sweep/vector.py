@@ -29,7 +29,7 @@ SEGMENT = 2000  # steps per run() call (bounds the record buffer)
 
 def _prefix_sexpr(e: Any, pre: str) -> Any:
     if isinstance(e, dict):
-        if e.get("op") == "sym":
+        if e.get("op") == "ref" and e.get("role") == "symbol":
             return {**e, "name": pre + e["name"]}
         return {k: _prefix_sexpr(v, pre) for k, v in e.items()}
     if isinstance(e, (list, tuple)):
