@@ -622,17 +622,31 @@ class Obligation:
 
 
 @dataclass(frozen=True)
+class Wire:
+    """A synapse before the signs pass: which channel of ``post`` takes it depends on the
+    sign of its weight, known only once a circuit's `set` files have been applied."""
+
+    pre: str
+    post: str
+    post_kind: str
+    channel: str | None  # the input the source names (`-> H.excitatory`), if any
+    weight: str  # symbol name
+    span: M.Span
+
+
+@dataclass(frozen=True)
 class Netlist:
     circuit: str
     span: M.Span
     neurons: tuple[M.Neuron, ...]
-    synapses: tuple[M.Synapse, ...]
+    wires: tuple[Wire, ...]  # the synapses, channels not yet chosen (pass signs)
     symbols: tuple[M.Symbol, ...]
     signals: tuple[M.Signal, ...]
     legs: tuple[M.Leg, ...]
     actuators: tuple[M.Actuator, ...]
     obligations: tuple[Obligation, ...]
     extra_sources: tuple[M.SourceFile, ...] = ()  # overrides files of `set "FILE"`
+    synapses: tuple[M.Synapse, ...] = ()  # filled by the signs pass
 
 
 class _Inst:
@@ -666,7 +680,7 @@ class _Elaborator:
         self.neurons: dict[str, dict] = {}  # path -> {kind, span, call, scope}
         self.neuron_order: list[str] = []
         self.symbols: dict[str, M.Symbol] = {}
-        self.synapses: list[M.Synapse] = []
+        self.wires: list[Wire] = []
         self.syn_keys: dict[tuple[str, str, str | None], M.Span] = {}
         self.signals: dict[str, M.Signal] = {}
         self.legs: list[M.Leg] = []
@@ -678,7 +692,6 @@ class _Elaborator:
         self.neuron_slot_sig: dict[str, dict[str, str]] = {}
         self.init_overrides: dict[str, M.Span] = {}
         self.global_done: set[str] = set()
-        self._folding: set[str] = set()
 
     # ---------------------------------------------------------------- helpers
     def err(self, code, msg, span, hint=None, notes=()):
@@ -687,24 +700,6 @@ class _Elaborator:
     def add_symbol(self, name, dim: XD | None, default: M.Expr, origin, span, doc=""):
         d = (dim or ONE).base() if isinstance(dim, XD) else DIMENSIONLESS
         self.symbols[name] = M.Symbol(name=name, dim=d, default=default, origin=origin, span=span, doc=doc)
-
-    def fold(self, e: M.Expr) -> float:
-        """The default value of a symbol expression (for compile-time sign checks):
-        NaN where it is not a finite number, refers to an unknown symbol or to a cycle."""
-        def lookup(r: M.Ref) -> float:
-            sym = self.symbols.get(r.name)
-            if sym is None or r.name in self._folding:
-                raise EvalError(f"{r.name} has no value here")
-            self._folding.add(r.name)
-            try:
-                return evaluate(sym.default, lookup, mode="strict")
-            finally:
-                self._folding.discard(r.name)
-
-        try:
-            return float(evaluate(e, lookup, mode="strict"))
-        except EvalError:
-            return math.nan
 
     # ------------------------------------------------------------ structure
     def build(self) -> Netlist:
@@ -721,7 +716,7 @@ class _Elaborator:
             neurons.append(M.Neuron(path=p, kind=info["kind"], params=self.neuron_params.get(p, {}),
                                     inits=self.neuron_inits.get(p, {}),
                                     signals=tuple(self.neuron_signals.get(p, ())), span=info["span"]))
-        return Netlist(self.circuit, decl.span, tuple(neurons), tuple(self.synapses),
+        return Netlist(self.circuit, decl.span, tuple(neurons), tuple(self.wires),
                        tuple(self.symbols[k] for k in self.symbols), tuple(self.signals.values()),
                        tuple(self.legs), tuple(self.actuators), tuple(self.obligations))
 
@@ -1338,37 +1333,6 @@ class _Elaborator:
                  "name a neuron inside it, e.g. `npg.extensor.H`" if isinstance(v, RefV) and v.what == "module" else None)
         return None
 
-    def _channels(self, post: str, channel: str | None, w: float, span: M.Span) -> tuple[str | None, str | None] | None:
-        kind = self.prog.kinds[self.neurons[post]["kind"]]
-        modes = {i.name: i.mode for i in kind.inputs}
-        if channel is not None:
-            m = modes[channel]
-            pos = channel if m in ("all", "excitatory") else None
-            neg = channel if m in ("all", "inhibitory") else None
-        else:
-            if not modes:
-                self.err("E060", f"{post} ({kind.name}) has no inputs; it cannot be the target of a synapse", span)
-                return None
-            pc = [n for n, m in modes.items() if m in ("all", "excitatory")]
-            nc = [n for n, m in modes.items() if m in ("all", "inhibitory")]
-            pos = pc[0] if len(pc) == 1 else None
-            neg = nc[0] if len(nc) == 1 else None
-            need = pc if w >= 0 or math.isnan(w) else nc
-            if len(need) > 1:
-                self.err("E061", f"{post} ({kind.name}) has several inputs that take this synapse: "
-                         f"{', '.join(need)}", span, f"name one: `-> {post.rsplit('.', 1)[-1]}.{need[0]}`")
-                return None
-        sel = pos if (w >= 0 or math.isnan(w)) else neg
-        if sel is None:
-            sign = "positive" if w >= 0 else "negative"
-            acc = [n for n, m in modes.items() if m in (("all", "excitatory") if w >= 0 else ("all", "inhibitory"))]
-            self.err("E060", f"a {sign} weight ({w:g}) cannot feed {post} ({kind.name})" +
-                     (f" input '{channel}' ({modes[channel]})" if channel else ""), span,
-                     f"inputs that take {sign} weights: {', '.join(acc)}" if acc else
-                     f"{kind.name} takes no {sign} weights")
-            return None
-        return pos, neg
-
     def _add_synapse(self, pre: str, post: str, channel: str | None, weight: Num, span: M.Span,
                      sym_name: str | None = None):
         key = (pre, post, channel)
@@ -1380,11 +1344,7 @@ class _Elaborator:
         self.obligations.append(Obligation(ONE, weight.dim, weight.span, "a synaptic weight"))
         name = sym_name or (f"{pre}->{post}" + (f".{channel}" if channel else ""))
         self.add_symbol(name, ONE, weight.sexpr, "weight", span)
-        ch = self._channels(post, channel, self.fold(weight.sexpr), span)
-        if ch is None:
-            return
-        self.synapses.append(M.Synapse(pre=pre, post=post, channel_pos=ch[0], channel_neg=ch[1],
-                                       weight=name, span=span))
+        self.wires.append(Wire(pre, post, self.neurons[post]["kind"], channel, name, span))
 
     def _synapse(self, inst: _Inst, st: S.MSynapse):
         pre = self._neuron_ref(inst, st.pre, "pre")
@@ -1639,6 +1599,9 @@ def elaborate(prog: Program, circuit: str) -> tuple[Netlist, tuple[Diagnostic, .
     if not any(d.severity == "error" for d in diags):
         net, d = apply_set_files(prog.modules[circuit], net)
         diags.extend(d)
+    if not any(d.severity == "error" for d in diags):
+        net, d = signs(prog, net)
+        diags.extend(d)
     return net, tuple(diags)
 
 
@@ -1726,6 +1689,86 @@ def apply_set_files(decl: S.ModuleDecl, net: Netlist) -> tuple[Netlist, tuple[Di
 
     symbols = tuple(new.get(sym.name, sym) for sym in net.symbols)
     return dataclasses.replace(net, symbols=symbols, extra_sources=tuple(sources)), tuple(diags)
+
+
+# ============================================================================
+# Pass: signs (after the set files: a weight's sign is judged on its final default)
+# ============================================================================
+
+
+def fold(symbols: dict[str, M.Symbol], e: M.Expr) -> float:
+    """The default value of a symbol expression: NaN where it is not a finite number,
+    or refers to an unknown symbol or to a cycle."""
+    active: set[str] = set()
+
+    def lookup(r: M.Ref) -> float:
+        sym = symbols.get(r.name)
+        if sym is None or r.name in active:
+            raise EvalError(f"{r.name} has no value here")
+        active.add(r.name)
+        try:
+            return evaluate(sym.default, lookup, mode="strict")
+        finally:
+            active.discard(r.name)
+
+    try:
+        return float(evaluate(e, lookup, mode="strict"))
+    except EvalError:
+        return math.nan
+
+
+def _channels(kind: M.KindDef, post: str, channel: str | None, w: float, span: M.Span,
+              err) -> tuple[str | None, str | None] | None:
+    modes = {i.name: i.mode for i in kind.inputs}
+    if channel is not None:
+        m = modes[channel]
+        pos = channel if m in ("all", "excitatory") else None
+        neg = channel if m in ("all", "inhibitory") else None
+    else:
+        if not modes:
+            err("E060", f"{post} ({kind.name}) has no inputs; it cannot be the target of a synapse", span)
+            return None
+        pc = [n for n, m in modes.items() if m in ("all", "excitatory")]
+        nc = [n for n, m in modes.items() if m in ("all", "inhibitory")]
+        pos = pc[0] if len(pc) == 1 else None
+        neg = nc[0] if len(nc) == 1 else None
+        need = pc if w >= 0 or math.isnan(w) else nc
+        if len(need) > 1:
+            err("E061", f"{post} ({kind.name}) has several inputs that take this synapse: "
+                     f"{', '.join(need)}", span, f"name one: `-> {post.rsplit('.', 1)[-1]}.{need[0]}`")
+            return None
+    sel = pos if (w >= 0 or math.isnan(w)) else neg
+    if sel is None:
+        sign = "positive" if w >= 0 else "negative"
+        acc = [n for n, m in modes.items() if m in (("all", "excitatory") if w >= 0 else ("all", "inhibitory"))]
+        err("E060", f"a {sign} weight ({w:g}) cannot feed {post} ({kind.name})" +
+                 (f" input '{channel}' ({modes[channel]})" if channel else ""), span,
+                 f"inputs that take {sign} weights: {', '.join(acc)}" if acc else
+                 f"{kind.name} takes no {sign} weights")
+        return None
+    return pos, neg
+
+
+
+def signs(prog: Program, net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]]:
+    """Each wire becomes a synapse: the channels of its target that take a weight of each
+    sign, checked against the sign of the weight's default (after the `set` files)."""
+    import dataclasses
+
+    diags: list[Diagnostic] = []
+
+    def err(code, msg, span, hint=None, notes=()):
+        diags.append(Diagnostic(code, msg, span, hint, tuple(notes)))
+
+    symbols = {sym.name: sym for sym in net.symbols}
+    synapses = []
+    for w in net.wires:
+        value = fold(symbols, M.Ref(name=w.weight, role="symbol"))
+        ch = _channels(prog.kinds[w.post_kind], w.post, w.channel, value, w.span, err)
+        if ch is not None:
+            synapses.append(M.Synapse(pre=w.pre, post=w.post, channel_pos=ch[0], channel_neg=ch[1],
+                                      weight=w.weight, span=w.span))
+    return dataclasses.replace(net, synapses=tuple(synapses)), tuple(diags)
 
 
 # ============================================================================

@@ -82,3 +82,40 @@ def test_a_fictive_tune_best_yaml_is_imported_by_the_circuit(tmp_path, monkeypat
     v = evaluate_symbols(res.models[0])
     for n in plan.names:
         assert v[n] == best[n], n
+
+
+SIGNS = """\
+kind Inh(tau: time = 10 ms) {
+    input inh: inhibitory
+    state x: 1 = 0
+    d(x)/dt = (-x + inh) / tau
+    output x
+}
+kind Src() {
+    output 1
+}
+circuit Signs {
+    a = Src()
+    b = Inh()
+    a -> b W
+    set "w.yaml"
+}
+"""
+
+
+@pytest.mark.parametrize("literal,file_value,ok", [("1", "-2", True), ("-1", "2", False)])
+def test_weight_signs_are_judged_after_the_set_file(tmp_path, literal, file_value, ok):
+    """A circuit's `set` file is applied before the signs pass judges which input a weight feeds:
+    a literal 1 made -2 feeds an inhibitory-only input; a literal -1 made 2 is E060 at check time."""
+    p = tmp_path / "signs.circuit"
+    p.write_text(SIGNS.replace("W", literal))
+    (tmp_path / "w.yaml").write_text(f'set:\n  "a->b": {file_value}\n')
+    res = check_files([str(p)])
+    assert res.ok is ok, "\n".join(render(d) for d in res.diagnostics)
+    if ok:
+        m = res.models[0]
+        assert evaluate_symbols(m)["a->b"] == -2.0
+        assert m.synapses[0].channel_neg == "inh" and m.synapses[0].channel_pos is None
+    else:
+        assert [(d.code, d.span.line) for d in res.diagnostics] == [("E060", 13)]
+        assert "positive weight (2)" in res.diagnostics[0].message
