@@ -147,10 +147,10 @@ def _body_checker_for(body: Optional[str]):
     return body_checker(body)
 
 
-def _check_result(paths: list[str], body_checker=None):
+def _check_result(paths: list[str], body_checker=None, through: str = "assemble"):
     from .frontend import check_files
 
-    res = check_files(list(paths), body_checker=body_checker)
+    res = check_files(list(paths), body_checker=body_checker, through=through)
     n_err = _print_diagnostics(res.diagnostics)
     if n_err or not res.ok:
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
@@ -332,16 +332,12 @@ def _versions() -> dict[str, str]:
             "numpy": numpy.__version__, "python": platform.python_version()}
 
 
-def _compile_one(model, dest: Path, jit: bool) -> dict[str, Any]:
-    """Write model.json, the kernel source and manifest.json for ``model`` into ``dest``."""
+def _compile_one(model, layout, src, dest: Path, jit: bool) -> dict[str, Any]:
+    """Write model.json, the kernel source and manifest.json for ``model`` (with its layout and
+    generated kernel source, from the driver) into ``dest``."""
     import hashlib
 
     from .cache import kernel_hash, kernel_name, load_kernel
-    from .codegen import generate
-    from .lower import lower
-
-    layout = lower(model)
-    src = generate(layout)
     name = kernel_name(src)
     model_json = model.model_dump_json(indent=2) + "\n"
     dest.mkdir(parents=True, exist_ok=True)
@@ -388,27 +384,18 @@ def _dump_value(v: Any) -> tuple[str, str]:
 
 
 def _pass_value(res, model, name: str):
-    from .codegen import generate
-    from .lower import lower
-
+    """The value pass ``name`` produced for ``model`` (the driver keeps every pass's value)."""
     names = [n for n, _ in _passes()]
     if name not in names:
         from .diagnostics import did_you_mean
 
         raise _user_error("E090", f"no pass named {name!r}", did_you_mean(name, names) or "see `npgc passes`")
-    if name == "assemble":
-        return model
-    if name == "lower":
-        return lower(model)
-    if name == "codegen":
-        return generate(lower(model))
     v = res.stages.get(name)
     if isinstance(v, dict) and model.name in v:
         v = v[model.name]
-    if v is None:
+    if v is None or isinstance(v, dict) and not v:
         raise _user_error("E090", f"pass {name!r} keeps no value to dump (it only produces diagnostics)",
-                          "dump one of: " + ", ".join(n for n in names if n in res.stages or n in
-                                                      ("assemble", "lower", "codegen")))
+                          "dump one of: " + ", ".join(n for n in names if res.stages.get(n)))
     return v
 
 
@@ -425,10 +412,10 @@ def compile_(
     paths = list(files) if files else [str(p) for p in _project_circuits()]
     if not paths:
         raise _user_error("E052", "no circuit to compile", "give FILE arguments, or run inside the repository")
-    res = _check_result(paths)
+    res = _check_result(paths, through="codegen")
     for m in res.models:
         dest = output / m.name
-        manifest = _compile_one(m, dest, jit)
+        manifest = _compile_one(m, res.stages["lower"][m.name], res.stages["codegen"][m.name], dest, jit)
         out.print(f"{m.name}: {dest}/ (model.json, {manifest['kernel']}, manifest.json)")
         for name in dump or ():
             ext, text = _dump_value(_pass_value(res, m, name))

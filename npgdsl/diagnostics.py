@@ -12,6 +12,7 @@ docs/language.md), a message that says what was expected, a place
 from __future__ import annotations
 
 import difflib
+import os
 from dataclasses import dataclass, field
 from typing import Iterable, Mapping
 
@@ -134,3 +135,13 @@ def render(diag: Diagnostic, sources: Mapping[str, str] | None = None) -> str:
     if diag.hint:
         out.append(f"help: {diag.hint}")
     return "\n".join(out)
+
+
+def display_path(path: str) -> str:
+    """One name per file: relative to the working directory when inside it."""
+    real = os.path.realpath(path)
+    try:
+        rel = os.path.relpath(real)
+    except ValueError:  # pragma: no cover - other drive on Windows
+        return real
+    return real if rel.startswith("..") else rel

@@ -18,6 +18,8 @@ MASS = Dim(kg=1)
 FORCE = Dim(m=1, kg=1, s=-2)
 SPEED = Dim(m=1, s=-1)
 FREQUENCY = Dim(s=-1)
+ANGULAR_SPEED = Dim(s=-1)
+LIN_DAMPING = Dim(kg=1, s=-1)  # N*s/m
 TORQUE = Dim(m=2, kg=1, s=-2)
 
 # unit name -> (scale to SI, dimension)

@@ -196,7 +196,7 @@ def test_compile_without_files_compiles_project_circuits(capsys, tmp_path, monke
     import npgdsl.cli as cli
 
     seen = []
-    monkeypatch.setattr(cli, "_check_result", lambda paths: seen.extend(paths) or (_ for _ in ()).throw(
+    monkeypatch.setattr(cli, "_check_result", lambda paths, **kw: seen.extend(paths) or (_ for _ in ()).throw(
         cli.typer.Exit(0)))
     code, _, _ = run(capsys, "compile", "-o", tmp_path)
     assert code == 0

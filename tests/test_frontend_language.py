@@ -11,6 +11,9 @@ import pytest
 from npgdsl import model as M
 from npgdsl.diagnostics import render
 from npgdsl.frontend import PASSES, check_files
+from npgdsl.resources import circuits_dir
+
+CIRCUITS = circuits_dir()
 
 ROOT = Path(__file__).resolve().parents[1]
 
@@ -139,7 +142,28 @@ def test_checked_model_round_trips_through_json():
 
 def test_passes_are_named_in_order():
     names = [p for p, _ in PASSES]
-    assert names[:6] == ["parse", "resolve", "elaborate", "units", "bindings", "assemble"]
+    assert names == ["parse", "resolve", "elaborate", "setfiles", "signs", "units", "bindings", "assemble",
+                     "lower", "codegen"]
+
+
+@pytest.mark.parametrize("name", ["parse", "resolve", "elaborate", "setfiles", "signs", "assemble", "lower",
+                                  "codegen"])
+def test_the_driver_keeps_every_pass_value(name):
+    """PASSES is the real driver: check_files(through=...) runs up to a pass and keeps its value."""
+    from npgdsl.codegen import KernelSource
+    from npgdsl.lower import Layout
+
+    path = str(CIRCUITS / "hindlegs.circuit")
+    res = check_files([path], through=name)
+    assert res.ok
+    v = res.stages[name]
+    if name not in ("parse", "resolve"):
+        v = v["HindLegs"]
+    want = {"lower": Layout, "codegen": KernelSource, "assemble": M.CheckedModel}.get(name)
+    if want is not None:
+        assert isinstance(v, want)
+    later = [n for n, _ in PASSES][[n for n, _ in PASSES].index(name) + 1:]
+    assert not any(res.stages.get(n) for n in later if n not in ("units", "bindings"))
 
 
 def test_missing_file_is_a_diagnostic_not_an_exception(tmp_path):

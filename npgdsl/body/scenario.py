@@ -10,7 +10,6 @@ B052 (bad value), B053 (unknown name), B054 (bad --set).
 from __future__ import annotations
 
 import dataclasses
-import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal, Optional
@@ -19,34 +18,16 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from ..errors import UserError
 from ..model import Dim
+from ..params import LEG_PARAM_RE, PARAMS  # the run's parameter names (shared with the language)
 from ..resources import circuits_dir
-from ..units import DIMENSIONLESS, FORCE, LENGTH, MASS, TIME, describe_dim, parse_quantity
+from ..units import DIMENSIONLESS, LENGTH, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
-from .schema import ANGULAR_SPEED, LIN_DAMPING, SI, SPEED, BodySpec, load_body
+from .schema import ANGULAR_SPEED, SI, BodySpec, load_body
 from .yamlsrc import Located, load_located, raise_validation, suggest
 
 ANGLE = DIMENSIONLESS
 
-# name -> (dimension, description). Per-leg names are patterns (see _leg_param).
-PARAMS: dict[str, tuple[Dim, str]] = {
-    "dt": (TIME, "physics (and controller) time step"),
-    "duration": (TIME, "simulated time"),
-    "record_dt": (TIME, "trace sampling interval (a multiple of dt)"),
-    "support_height": (LENGTH, "height of the support pivot above the ground"),
-    "support_damping": (LIN_DAMPING, "implicit viscous damping on the support's forward progression"),
-    "push": (FORCE, "constant forward force on the support slider"),
-    "start_speed": (SPEED, "initial forward speed"),
-    "start_pitch": (ANGLE, "initial trunk pitch (+ = front end lower)"),
-    "start_height": (LENGTH, "free: initial height of the trunk centre (0 = stand on the lowest foot)"),
-    "trunk_mass": (MASS, "trunk mass (a half body carries its share)"),
-    "trunk_com": (LENGTH, "forward offset of the trunk COM from the box centre"),
-    "friction": (DIMENSIONLESS, "friction coefficient of feet and ground"),
-    "fmax_scale": (DIMENSIONLESS, "factor on every muscle's maximal force"),
-    "max_joint_speed": (ANGULAR_SPEED, "divergence bound on |dq| of the leg joints"),
-    "activation_init": (DIMENSIONLESS, "initial activation of every muscle"),
-    "solve_feet": (DIMENSIONLESS, "1: adjust each leg's 'solve' joint to put its foot at <leg>.foot_height; 0: angles as given"),
-}
-LEG_PARAM_RE = re.compile(r"^(?P<leg>[A-Za-z0-9_]+)\.(?P<joint>[A-Za-z0-9_]+)(?:\.(?P<what>speed))?$")
+
 
 
 class _M(BaseModel):

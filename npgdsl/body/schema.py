@@ -37,9 +37,7 @@ from .yamlsrc import Located, load_located, raise_validation, suggest
 ROT_STIFFNESS = TORQUE  # N*m/rad (rad is dimensionless)
 ROT_DAMPING = Dim(m=2, kg=1, s=-1)  # N*m*s/rad
 INERTIA = Dim(m=2, kg=1)
-LIN_DAMPING = Dim(kg=1, s=-1)  # N*s/m
-SPEED = Dim(m=1, s=-1)
-ANGULAR_SPEED = Dim(s=-1)
+from ..units import ANGULAR_SPEED, LIN_DAMPING, SPEED  # noqa: E402,F401
 
 
 class SI(float):

@@ -1,0 +1,114 @@
+"""Pass parse: the files named and their imports -> syntax trees (grammar/npgdsl.lark).
+
+All file reading of the front end happens here."""
+from __future__ import annotations
+
+import os
+import hashlib
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Sequence
+
+from ... import model as M
+from ... import syntax as S
+from ...diagnostics import Diagnostic, did_you_mean, display_path
+from ...resources import circuits_dir
+
+@dataclass(frozen=True)
+class Parsed:
+    files: tuple[S.SourceFileTree, ...]
+    roots: tuple[str, ...]  # the files the user named
+    # each `set "FILE"` statement (set_file_key) -> (shown path, sha256, entries) or its Diagnostic
+    set_files: dict = field(default_factory=dict)
+
+
+def _read(path: str) -> str | None:
+    try:
+        with open(path, encoding="utf-8") as f:
+            return f.read()
+    except (OSError, UnicodeDecodeError):
+        return None
+
+
+def resolve_import(target: str, importer: str) -> str | None:
+    """An import is looked up beside the importing file, then in the library (circuits/)."""
+    cands = [Path(importer).parent / target, circuits_dir() / target]
+    for c in cands:
+        if c.is_file():
+            return display_path(str(c))
+    return None
+
+
+def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> tuple[Parsed, tuple[Diagnostic, ...]]:
+    sources = dict(sources or {})
+    diags: list[Diagnostic] = []
+    files: list[S.SourceFileTree] = []
+    seen: set[str] = set()
+    roots = []
+    set_files: dict = {}
+
+    def load(path: str, span: M.Span | None):
+        key = os.path.realpath(path)
+        if key in seen:
+            return
+        seen.add(key)
+        text = sources.get(path, sources.get(os.path.normpath(path)))
+        path = display_path(path) if text is None else path
+        if text is None:
+            text = _read(path)
+        if text is None:
+            if span is None:
+                diags.append(Diagnostic("E092", f"cannot read file '{path}'", None,
+                                        "check the path" if not os.path.exists(path) else None))
+            return
+        tree, d = S.parse(text, path)
+        diags.extend(d)
+        if tree is None:
+            return
+        files.append(tree)
+        for item in tree.items:
+            if isinstance(item, S.ModuleDecl):
+                for st in item.body:
+                    if isinstance(st, S.MSetFile):
+                        set_files[set_file_key(st)] = read_set_file_statement(st)
+        for item in tree.items:
+            if isinstance(item, S.ImportDecl):
+                found = resolve_import(item.target, path)
+                if found is None:
+                    lib = sorted(str(p.relative_to(circuits_dir())) for p in circuits_dir().rglob("*.circuit"))
+                    hint = did_you_mean(item.target, lib)
+                    diags.append(Diagnostic(
+                        "E051", f"import not found: '{item.target}' (looked beside {path} and in the library {circuits_dir()})",
+                        item.span, hint))
+                else:
+                    load(found, item.span)
+
+    for p in paths:
+        roots.append(os.path.realpath(p))
+        load(p, None)
+    return Parsed(tuple(files), tuple(roots), set_files), tuple(diags)
+
+
+def set_file_key(st: S.MSetFile) -> tuple[str, int, int]:
+    return (st.span.path, st.span.line, st.span.col)
+
+
+def read_set_file_statement(st: S.MSetFile):
+    """Read the overrides file of one `set "FILE"` statement (relative to its circuit file):
+    (shown path, sha256, entries), or the Diagnostic (E092 not found, E097 a bad file)."""
+    from ...errors import UserError
+    from ...setfile import read_set_file
+
+    p = Path(st.target)
+    found = p if p.is_absolute() else Path(st.span.path).parent / p
+    if not found.is_file():
+        return Diagnostic("E092", f"overrides file not found: '{st.target}' (looked beside {st.span.path})",
+                          st.span, "the path is relative to this circuit file")
+    try:
+        entries = read_set_file(found, "E097", "E097")
+        sha = hashlib.sha256(found.read_bytes()).hexdigest()
+    except UserError as e:
+        return Diagnostic("E097", e.message, st.span, e.hint)
+    except OSError as e:
+        return Diagnostic("E097", f"cannot read overrides file '{st.target}': {e.strerror or e}", st.span)
+    return display_path(str(found)), sha, entries
