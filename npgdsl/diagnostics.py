@@ -22,6 +22,7 @@ from .model import Span
 CODES: dict[str, str] = {
     "E001": "syntax error: unexpected token",
     "E002": "syntax error: unexpected character",
+    "E003": "nested too deeply",
     "E010": "unknown name",
     "E011": "unknown kind or module",
     "E012": "unknown member of an instance",
@@ -51,6 +52,8 @@ CODES: dict[str, str] = {
     "E050": "recursive template",
     "E051": "import not found",
     "E052": "no circuit",
+    "E053": "modules nested too deeply",
+    "E054": "circuit too large",
     "E060": "weight sign not accepted by the target",
     "E061": "ambiguous input channel",
     "E062": "kind needs a signal / signal where a number is expected",
@@ -99,19 +102,46 @@ def did_you_mean(name: str, candidates: Iterable[str]) -> str | None:
     return f"did you mean '{best[0]}'?" if best else None
 
 
+QUOTED_SUFFIXES = (".circuit", ".yaml", ".yml")  # files whose lines a diagnostic may quote
+_WIDE = 120  # a longer source line is shown as a window around the caret
+
+
+def _shown(text: str) -> str:
+    """A source line as printed: tabs to 4 columns, other control characters as spaces."""
+    out = []
+    for ch in text:
+        if ch == "\t":
+            out.append(" " * (4 - len("".join(out)) % 4))
+        elif ch < " " or ch in "\x7f\x85\u2028\u2029":
+            out.append(" ")
+        else:
+            out.append(ch)
+    return "".join(out)
+
+
 def _caret_lines(span: Span, source: str | None) -> list[str]:
     if source is None:
         return []
-    lines = source.splitlines()
+    lines = source.split("\n")  # lines as the parser counts them (\f or U+2028 do not end one)
     if not (1 <= span.line <= len(lines)):
         return []
-    text = lines[span.line - 1].expandtabs(4) if "\t" in lines[span.line - 1] else lines[span.line - 1]
-    width = 1
+    raw = lines[span.line - 1].rstrip("\r")
+    col = max(1, min(span.col, len(raw) + 1))
+    end = col + 1
     if span.end_line == span.line and span.end_col and span.end_col > span.col:
-        width = span.end_col - span.col
+        end = min(span.end_col, len(raw) + 1)
+    start = len(_shown(raw[: col - 1]))  # caret columns in the printed line
+    stop = max(start + 1, len(_shown(raw[: max(end, col + 1) - 1])))
+    text = _shown(raw)
+    if len(text) > _WIDE:
+        lo = max(0, min(start - _WIDE // 2, len(text) - _WIDE))
+        hi = lo + _WIDE
+        text = ("..." if lo else "") + text[lo:hi] + ("..." if hi < len(text) else "")
+        shift = lo - (3 if lo else 0)
+        start, stop = start - shift, min(stop - shift, len(text))
     gutter = f"{span.line:>5} | "
     pad = " " * (len(gutter) - 2) + "| "
-    return [gutter + text, pad + " " * (span.col - 1) + "^" * max(1, width)]
+    return [gutter + text, pad + " " * start + "^" * max(1, stop - start)]
 
 
 def render(diag: Diagnostic, sources: Mapping[str, str] | None = None) -> str:
@@ -120,11 +150,11 @@ def render(diag: Diagnostic, sources: Mapping[str, str] | None = None) -> str:
     out = [diag.headline()]
     if diag.span is not None:
         src = sources.get(diag.span.path)
-        if src is None:
+        if src is None and diag.span.path.endswith(QUOTED_SUFFIXES):
             try:
                 with open(diag.span.path, encoding="utf-8") as f:
                     src = f.read()
-            except OSError:
+            except (OSError, UnicodeDecodeError):
                 src = None
         out.extend(_caret_lines(diag.span, src))
     for note, span in diag.notes:

@@ -802,6 +802,9 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
         lines = text.splitlines() or [""]
         span = Span(path=path, line=len(lines), col=len(lines[-1]) + 1)
         return None, (Diagnostic("E001", "unexpected end of file", span, None),)
+    deep = _too_deep(tree, path)
+    if deep is not None:
+        return None, (deep,)
     try:
         items = _Build(path, text).transform(tree)
     except lark.exceptions.VisitError as e:
@@ -812,6 +815,28 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
             return None, (Diagnostic("E014", f"unknown unit {orig.args[0]!r}", span, None),)
         raise
     return SourceFileTree(path=path, text=text, items=items), ()
+
+
+MAX_SYNTAX_DEPTH = 200  # levels of the parse tree (an expression of ~100 nested operations)
+
+
+def _too_deep(tree, path: str) -> Diagnostic | None:
+    """E003 where the parse tree is nested deeper than MAX_SYNTAX_DEPTH (walked without
+    recursion): every later pass walks the tree recursively."""
+    stack = [(tree, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > MAX_SYNTAX_DEPTH:
+            meta = node.meta
+            span = Span(path=path, line=getattr(meta, "line", 1), col=getattr(meta, "column", 1))
+            return Diagnostic("E003", f"this is nested more than {MAX_SYNTAX_DEPTH} levels deep "
+                              f"(operators, parentheses or blocks)", span,
+                              "split it: give parts their own `param` (a long sum, a deep chain of "
+                              "operators or parentheses)")
+        for ch in node.children:
+            if isinstance(ch, lark.Tree):
+                stack.append((ch, depth + 1))
+    return None
 
 
 def _unknown_unit(text: str, tok) -> str | None:

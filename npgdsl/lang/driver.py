@@ -98,6 +98,8 @@ def _check_one(path: str, sources, body_checker, circuit, require_circuit, throu
     srcs = {f.path: f.text for f in parsed.files}
     stages: dict[str, Any] = {"parse": parsed}
     diags = list(d0)
+    if _has_error(d0):  # a file that did not parse or load: later passes would only report its echoes
+        return CheckResult((), tuple(_dedupe(diags)), srcs, stages)
     prog, d1 = resolve(parsed)
     stages["resolve"] = prog
     diags.extend(d1)

@@ -104,10 +104,28 @@ class _Inst:
         return f"{self.path}.{name}" if self.path else name
 
 
+MAX_MODULE_DEPTH = 64  # modules inside modules; deeper is E053
+
+
+def max_neurons() -> int:
+    """The largest circuit elaborated (E054 past it): ``NPGDSL_MAX_NEURONS``, default 1,000,000."""
+    import os
+
+    try:
+        return max(1, int(os.environ.get("NPGDSL_MAX_NEURONS", "1000000")))
+    except ValueError:
+        return 1_000_000
+
+
+class _TooBig(Exception):
+    """Elaboration stopped by a size limit (its diagnostic is already recorded)."""
+
+
 class _Elaborator:
     def __init__(self, prog: Program, circuit: str):
         self.prog = prog
         self.circuit = circuit
+        self.max_neurons = max_neurons()
         self.diags: list[Diagnostic] = []
         self.neurons: dict[str, dict] = {}  # path -> {kind, span, call, scope}
         self.neuron_order: list[str] = []
@@ -190,6 +208,11 @@ class _Elaborator:
                     if self._declare(inst, name, ("neuron", st.call.fn, st.call, inst, st.target.span), st.target.span):
                         self._new_neuron(inst.sub(name), st.call.fn, st.target.span, st.call, inst)
                 elif what == "module":
+                    if len(stack) > MAX_MODULE_DEPTH:
+                        self.err("E053", f"modules nested more than {MAX_MODULE_DEPTH} levels deep "
+                                 f"({' -> '.join(stack[:3])} -> ... -> {st.call.fn})", st.call.fn_span,
+                                 "flatten the hierarchy: a module may hold several instances side by side")
+                        raise _TooBig
                     if st.call.fn in stack:
                         chain = " -> ".join(stack + [st.call.fn])
                         self.err("E050", f"recursive template: {chain}", st.call.fn_span,
@@ -221,6 +244,10 @@ class _Elaborator:
                     self._declare(inst, n, ("slot", sp), sp)
 
     def _new_neuron(self, path, kind, span, call, scope):
+        if len(self.neurons) >= self.max_neurons:
+            self.err("E054", f"circuit {self.circuit} has more than {self.max_neurons:,} neurons", span,
+                     "a larger circuit needs NPGDSL_MAX_NEURONS set higher (and the memory for it)")
+            raise _TooBig
         self.neurons[path] = {"kind": kind, "span": span, "call": call, "scope": scope}
         self.neuron_order.append(path)
 
@@ -1016,5 +1043,9 @@ def _kind_expr_to_sexpr(e: M.Expr, params: dict[str, str]) -> M.Expr:
 
 def elaborate(prog: Program, circuit: str) -> tuple[Netlist, tuple[Diagnostic, ...]]:
     el = _Elaborator(prog, circuit)
-    net = el.build()
+    try:
+        net = el.build()
+    except _TooBig:
+        decl = prog.modules[circuit]
+        net = Netlist(circuit, decl.span, (), (), (), (), (), (), ())
     return net, tuple(el.diags)

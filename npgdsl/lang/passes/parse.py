@@ -22,19 +22,37 @@ class Parsed:
     set_files: dict = field(default_factory=dict)
 
 
-def _read(path: str) -> str | None:
+def _read(path: str) -> tuple[str | None, str | None]:
+    """(text, None), or (None, why it cannot be read)."""
     try:
-        with open(path, encoding="utf-8") as f:
-            return f.read()
-    except (OSError, UnicodeDecodeError):
-        return None
+        with open(path, "rb") as f:
+            data = f.read(MAX_SOURCE_BYTES + 1)
+    except OSError as e:
+        return None, e.strerror or str(e)
+    if len(data) > MAX_SOURCE_BYTES:
+        return None, f"larger than {MAX_SOURCE_BYTES // 1_000_000} MB"
+    try:
+        return data.decode("utf-8"), None
+    except UnicodeDecodeError as e:
+        line = data[: e.start].count(b"\n") + 1
+        return None, f"not UTF-8 text (byte 0x{data[e.start]:02x} on line {line})"
+
+
+MAX_SOURCE_BYTES = 50_000_000
+
+
+def _is_file(p: Path) -> bool:
+    try:
+        return p.is_file()
+    except (OSError, ValueError):  # a name too long for the system, a NUL byte
+        return False
 
 
 def resolve_import(target: str, importer: str) -> str | None:
     """An import is looked up beside the importing file, then in the library (circuits/)."""
     cands = [Path(importer).parent / target, circuits_dir() / target]
     for c in cands:
-        if c.is_file():
+        if _is_file(c):
             return display_path(str(c))
     return None
 
@@ -54,12 +72,20 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
         seen.add(key)
         text = sources.get(path, sources.get(os.path.normpath(path)))
         path = display_path(path) if text is None else path
+        why = None
         if text is None:
-            text = _read(path)
+            text, why = _read(path)
         if text is None:
+            shown = path if len(path) <= 200 else path[:100] + "..." + path[-40:]
             if span is None:
-                diags.append(Diagnostic("E092", f"cannot read file '{path}'", None,
-                                        "check the path" if not os.path.exists(path) else None))
+                exists = os.path.lexists(path) if len(path) < 4096 else False
+                diags.append(Diagnostic("E092" if not exists else "E091", f"cannot read file '{shown}': {why}",
+                                        None, "check the path" if not exists else
+                                        "a circuit file is UTF-8 text" if "UTF-8" in (why or "") else None))
+            else:
+                diags.append(Diagnostic("E091", f"cannot read imported file '{shown}': {why}", span,
+                                        "an imported circuit file is UTF-8 text" if "UTF-8" in (why or "")
+                                        else None))
             return
         tree, d = S.parse(text, path)
         diags.extend(d)
@@ -73,12 +99,17 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
                         set_files[set_file_key(st)] = read_set_file_statement(st)
         for item in tree.items:
             if isinstance(item, S.ImportDecl):
+                if not item.target.endswith(".circuit"):
+                    diags.append(Diagnostic("E051", "an import names a .circuit file", item.span,
+                                            f"write `import \"{Path(item.target[:200]).stem}.circuit\"`"))
+                    continue
                 found = resolve_import(item.target, path)
                 if found is None:
                     lib = sorted(str(p.relative_to(circuits_dir())) for p in circuits_dir().rglob("*.circuit"))
                     hint = did_you_mean(item.target, lib)
+                    target = item.target if len(item.target) <= 200 else item.target[:100] + "..."
                     diags.append(Diagnostic(
-                        "E051", f"import not found: '{item.target}' (looked beside {path} and in the library {circuits_dir()})",
+                        "E051", f"import not found: '{target}' (looked beside {path} and in the library {circuits_dir()})",
                         item.span, hint))
                 else:
                     load(found, item.span)
