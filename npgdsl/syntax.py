@@ -7,6 +7,7 @@ the parser expected.
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import lru_cache
 from typing import Union
@@ -376,6 +377,26 @@ def _comments_before(text_lines: list[str], line: int) -> str:
     return "\n".join(reversed(out))
 
 
+class BadLiteral(ValueError):
+    def __init__(self, message: str, span: Span, hint: str):
+        super().__init__(message)
+        self.span = span
+        self.hint = hint
+
+
+def _literal(number: str, scale: float, span: Span) -> float:
+    """A number as written, in SI: refused when a 64-bit float cannot hold it (E004)."""
+    v = float(number) * scale
+    shown = number if len(number) <= 40 else number[:20] + "..." + number[-8:]
+    if not math.isfinite(v):
+        raise BadLiteral(f"the number {shown} is too large (a 64-bit float holds at most about 1.8e308)", span,
+                         "write `inf` for an unbounded value")
+    if v == 0.0 and any(c in "123456789" for c in number.split("e")[0].split("E")[0]):
+        raise BadLiteral(f"the number {shown} is too small: it would be 0 (the smallest is about 5e-324)", span,
+                         "write 0 if 0 is meant")
+    return v
+
+
 class _Build(Transformer):
     def __init__(self, path: str, text: str):
         super().__init__(visit_tokens=False)
@@ -649,7 +670,7 @@ class _Build(Transformer):
     # -- expressions
     @v_args(meta=True)
     def num(self, meta, ch):
-        return ENum(self._tspan(ch[0]), float(ch[0]), None)
+        return ENum(self._tspan(ch[0]), _literal(str(ch[0]), 1.0, self._tspan(ch[0])), None)
 
     @v_args(meta=True)
     def quantity(self, meta, ch):
@@ -660,7 +681,7 @@ class _Build(Transformer):
         m = re.match(r"([+-]?(?:\d+\.\d*|\.\d+|\d+)(?:[eE][+-]?\d+)?)[ \t]*(.*)$", text)
         number, unit = m.group(1), m.group(2)
         scale, dim = parse_unit(unit)
-        return ENum(self._tspan(tok), float(number) * scale, unit, (dim.m, dim.kg, dim.s))
+        return ENum(self._tspan(tok), _literal(number, scale, self._tspan(tok)), unit, (dim.m, dim.kg, dim.s))
 
     @v_args(meta=True)
     def path(self, meta, ch):
@@ -809,6 +830,8 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
         items = _Build(path, text).transform(tree)
     except lark.exceptions.VisitError as e:
         orig = e.orig_exc
+        if isinstance(orig, BadLiteral):
+            return None, (Diagnostic("E004", str(orig), orig.span, orig.hint),)
         if isinstance(orig, KeyError):
             meta = getattr(e.obj, "meta", None)
             span = Span(path=path, line=getattr(meta, "line", 1), col=getattr(meta, "column", 1))

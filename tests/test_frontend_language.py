@@ -142,11 +142,11 @@ def test_checked_model_round_trips_through_json():
 
 def test_passes_are_named_in_order():
     names = [p for p, _ in PASSES]
-    assert names == ["parse", "resolve", "elaborate", "setfiles", "signs", "units", "bindings", "assemble",
+    assert names == ["parse", "resolve", "elaborate", "setfiles", "values", "signs", "units", "bindings", "assemble",
                      "lower", "codegen"]
 
 
-@pytest.mark.parametrize("name", ["parse", "resolve", "elaborate", "setfiles", "signs", "assemble", "lower",
+@pytest.mark.parametrize("name", ["parse", "resolve", "elaborate", "setfiles", "values", "signs", "assemble", "lower",
                                   "codegen"])
 def test_the_driver_keeps_every_pass_value(name):
     """PASSES is the real driver: check_files(through=...) runs up to a pass and keeps its value."""

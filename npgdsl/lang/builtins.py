@@ -91,8 +91,10 @@ def _ieee_sqrt(x):
 # --------------------------------------------------------------------------
 
 
-def _finite(v: float, what: str) -> float:
-    if not math.isfinite(v):
+def checked(v: float, what: str, *args: float) -> float:
+    """``v``, the result of ``what`` on ``args``, unless it is NaN, or infinite from finite
+    arguments (an overflow): an unbounded ``inf`` written by the user may pass through."""
+    if math.isnan(v) or (math.isinf(v) and all(math.isfinite(a) for a in args)):
         raise EvalError(f"{what} is {v!r}, not a finite number")
     return v
 
@@ -100,7 +102,7 @@ def _finite(v: float, what: str) -> float:
 def strict_div(a: float, b: float) -> float:
     if b == 0.0:
         raise EvalError(f"division by zero ({a!r} / 0)")
-    return _finite(a / b, f"{a!r} / {b!r}")
+    return checked(a / b, f"{a!r} / {b!r}", a, b)
 
 
 def strict_pow(a: float, b: float) -> float:
@@ -108,7 +110,7 @@ def strict_pow(a: float, b: float) -> float:
         v = math.pow(a, b)
     except (ValueError, OverflowError, ZeroDivisionError) as exc:
         raise EvalError(f"{a!r} ^ {b!r} is not defined ({exc})") from None
-    return _finite(v, f"{a!r} ^ {b!r}")
+    return checked(v, f"{a!r} ^ {b!r}", a, b)
 
 
 def _strict(fn: Callable[..., float], name: str) -> Callable[..., float]:
@@ -118,7 +120,7 @@ def _strict(fn: Callable[..., float], name: str) -> Callable[..., float]:
         except (ValueError, OverflowError, ZeroDivisionError) as exc:
             shown = ", ".join(repr(a) for a in args)
             raise EvalError(f"{name}({shown}) is not defined ({exc})") from None
-        return _finite(v, f"{name}({', '.join(repr(a) for a in args)})")
+        return checked(v, f"{name}({', '.join(repr(a) for a in args)})", *args)
 
     return call
 

@@ -15,6 +15,7 @@ from .passes.parse import parse_pass
 from .passes.resolve import Program, resolve
 from .passes.setfiles import apply_set_files
 from .passes.signs import signs
+from .passes.values import values
 from .passes.units import units
 
 PASSES: tuple[tuple[str, str], ...] = (
@@ -22,6 +23,7 @@ PASSES: tuple[tuple[str, str], ...] = (
     ("resolve", "global tables of kinds, modules, params and parts; kind bodies resolved"),
     ("elaborate", "templates instanced, names resolved to dotted paths, synergies expanded, symbols made"),
     ("setfiles", "a circuit's `set \"FILE\"` overrides applied to its symbols' defaults"),
+    ("values", "every symbol's default evaluated: a finite number, no cycle"),
     ("signs", "each synapse's input channel chosen by the sign of its weight's final default"),
     ("units", "dimensions of kind equations, arguments and weights checked"),
     ("bindings", "signals, feet and motor neurons checked against the legs (and a body, if given)"),
@@ -121,6 +123,10 @@ def _check_one(path: str, sources, body_checker, circuit, require_circuit, throu
         if not _has_error(d2):
             net, d = apply_set_files(prog.modules[c], net, parsed.set_files)
             stages["setfiles"][c] = net
+            d2 += d
+        if not _has_error(d2):
+            net, d = values(net)
+            stages["values"][c] = net.defaults
             d2 += d
         if not _has_error(d2):
             net, d = signs(prog, net)

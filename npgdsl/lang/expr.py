@@ -18,7 +18,7 @@ import math
 from collections.abc import Callable, Iterator
 
 from ..model import Binary, Call, Expr, Num, Ref, Unary
-from .builtins import BUILTINS, EvalError, ieee_div, ieee_pow, strict_div, strict_pow
+from .builtins import BUILTINS, EvalError, checked, ieee_div, ieee_pow, strict_div, strict_pow
 
 __all__ = ["refs", "evaluate", "render", "EvalError"]
 
@@ -62,6 +62,8 @@ def evaluate(e: Expr, lookup: Callable[[Ref], float], mode: str = "ieee") -> flo
 
     def ev(x: Expr):
         if isinstance(x, Num):
+            if strict and x.value != x.value:
+                raise EvalError("a value that could not be determined (NaN)")
             return x.value
         if isinstance(x, Ref):
             return lookup(x)
@@ -85,9 +87,7 @@ def evaluate(e: Expr, lookup: Callable[[Ref], float], mode: str = "ieee") -> flo
                 return pw(a, b)
             else:
                 return _CMP[op](a, b)
-            if strict and not math.isfinite(v):
-                raise EvalError(f"{a!r} {op} {b!r} is {v!r}, not a finite number")
-            return v
+            return checked(v, f"{a!r} {op} {b!r}", a, b) if strict else v
         if isinstance(x, Unary):
             v = ev(x.arg)
             return -v if x.op == "neg" else (not v)

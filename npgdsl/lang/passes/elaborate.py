@@ -79,6 +79,7 @@ class Netlist:
     obligations: tuple[Obligation, ...]
     extra_sources: tuple[M.SourceFile, ...] = ()  # overrides files of `set "FILE"`
     synapses: tuple[M.Synapse, ...] = ()  # filled by the signs pass
+    defaults: dict | None = None  # symbol -> SI value of its default (the values pass)
 
 
 class _Inst:
@@ -717,7 +718,7 @@ class _Elaborator:
                     self.err("E031", f"kind {kind.name} needs argument '{p.name}'", call.span,
                              f"its parameters are ({', '.join(names)})")
                     continue
-                sexpr = _kind_expr_to_sexpr(p.default, params)
+                sexpr = _kind_expr_to_sexpr(p.default, _param_symbols(kind, path))
                 self.add_symbol(sym, XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims), sexpr, "neuron_param", call.span)
                 continue
             v = self.value(scope, arg.value)
@@ -757,7 +758,7 @@ class _Elaborator:
         for st in kind.states:
             sym = f"{path}.{st.name}.init"
             inits[st.name] = sym
-            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, params), "init", info["span"])
+            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, _param_symbols(kind, path)), "init", info["span"])
         self.neuron_inits[path] = inits
 
     def _sig_dim(self, signal_name: str) -> M.Dim:
@@ -996,7 +997,7 @@ class _Elaborator:
                 self.obligations.append(Obligation(exp, v.dim, v.span, f"{p.name} of {kind.name}"))
                 self.add_symbol(sym, exp, v.sexpr, "neuron_param", span)
             elif p.default is not None:
-                self.add_symbol(sym, XD.of(p.dim), _kind_expr_to_sexpr(p.default, params), "neuron_param", span)
+                self.add_symbol(sym, XD.of(p.dim), _kind_expr_to_sexpr(p.default, _param_symbols(kind, path)), "neuron_param", span)
             else:
                 self.err("E031", f"kind {kind.name} needs '{p.name}', which a synergy does not provide", span)
         self.neuron_params[path] = params
@@ -1005,7 +1006,7 @@ class _Elaborator:
         for st in kind.states:
             sym = f"{path}.{st.name}.init"
             inits[st.name] = sym
-            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, params), "init", span)
+            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, _param_symbols(kind, path)), "init", span)
         self.neuron_inits[path] = inits
 
     def _actuators(self, inst: _Inst):
@@ -1021,6 +1022,11 @@ class _Elaborator:
                 continue
             self.actuators.append(M.Actuator(leg=inst.path, muscle=m, neuron=f"{inst.sub(moss.motors)}.{m}",
                                              span=fam[4]))
+
+
+def _param_symbols(kind: M.KindDef, path: str) -> dict[str, str]:
+    """Each numeric parameter of a neuron of ``kind`` -> its symbol (defaults may refer to any)."""
+    return {p.name: f"{path}.{p.name}" for p in kind.params if not p.is_signal}
 
 
 def _kind_expr_to_sexpr(e: M.Expr, params: dict[str, str]) -> M.Expr:

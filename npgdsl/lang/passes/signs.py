@@ -6,30 +6,9 @@ import math
 
 from ... import model as M
 from ...diagnostics import Diagnostic
-from ..builtins import EvalError
-from ..expr import evaluate
 from .elaborate import Netlist
 from .resolve import Program
-
-def fold(symbols: dict[str, M.Symbol], e: M.Expr) -> float:
-    """The default value of a symbol expression: NaN where it is not a finite number,
-    or refers to an unknown symbol or to a cycle."""
-    active: set[str] = set()
-
-    def lookup(r: M.Ref) -> float:
-        sym = symbols.get(r.name)
-        if sym is None or r.name in active:
-            raise EvalError(f"{r.name} has no value here")
-        active.add(r.name)
-        try:
-            return evaluate(sym.default, lookup, mode="strict")
-        finally:
-            active.discard(r.name)
-
-    try:
-        return float(evaluate(e, lookup, mode="strict"))
-    except EvalError:
-        return math.nan
+from .values import value_or_nan
 
 
 def _channels(kind: M.KindDef, post: str, channel: str | None, w: float, span: M.Span,
@@ -75,10 +54,9 @@ def signs(prog: Program, net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]]
     def err(code, msg, span, hint=None, notes=()):
         diags.append(Diagnostic(code, msg, span, hint, tuple(notes)))
 
-    symbols = {sym.name: sym for sym in net.symbols}
     synapses = []
     for w in net.wires:
-        value = fold(symbols, M.Ref(name=w.weight, role="symbol"))
+        value = value_or_nan(net, w.weight)  # the values pass: NaN where it was reported
         ch = _channels(prog.kinds[w.post_kind], w.post, w.channel, value, w.span, err)
         if ch is not None:
             synapses.append(M.Synapse(pre=w.pre, post=w.post, channel_pos=ch[0], channel_neg=ch[1],
