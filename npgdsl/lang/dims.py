@@ -3,6 +3,7 @@ dimensions of the signals a circuit reads."""
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 
 from .. import model as M
 from ..units import DIMENSIONLESS, FORCE, FREQUENCY, describe_dim, format_dim
@@ -15,6 +16,11 @@ SIGNAL_QUANTITIES: dict[str, M.Dim] = {
     "grf": FORCE,  # the foot's vertical ground reaction force
 }
 FOOT_QUANTITIES = ("contact", "grf")
+
+
+@lru_cache(maxsize=None)
+def _dim(m: int, kg: int, s: int) -> M.Dim:
+    return M.Dim(m=m, kg=kg, s=s)  # immutable: one object per dimension
 
 
 @dataclass(frozen=True)
@@ -44,7 +50,7 @@ class XD:
         return XD(self.m * n, self.kg * n, self.s * n, tuple((k, p * n) for k, p in self.vars))
 
     def base(self) -> M.Dim:
-        return M.Dim(m=self.m, kg=self.kg, s=self.s)
+        return _dim(self.m, self.kg, self.s)
 
     def subst(self, env: dict[str, M.Dim]) -> "XD":
         out = XD(self.m, self.kg, self.s)

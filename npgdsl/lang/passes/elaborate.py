@@ -150,7 +150,10 @@ class _Elaborator:
 
     def add_symbol(self, name, dim: XD | None, default: M.Expr, origin, span, doc=""):
         d = (dim or ONE).base() if isinstance(dim, XD) else DIMENSIONLESS
-        self.symbols[name] = M.Symbol(name=name, dim=d, default=default, origin=origin, span=span, doc=doc)
+        # every field is built by the elaborator itself: no validation needed (the model is
+        # validated as a whole when it is read from JSON)
+        self.symbols[name] = M.Symbol.model_construct(name=name, dim=d, default=default, origin=origin, span=span,
+                                                      doc=doc)
 
     # ------------------------------------------------------------ structure
     def build(self) -> Netlist:
@@ -750,7 +753,9 @@ class _Elaborator:
                     xd = XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims).subst(
                         {k: self._sig_dim(n) for k, n in slot_sig.items()})
                     self.add_symbol(sym, xd if not xd.vars else ONE, s.default, s.origin, s.span)
-        self.symbols = {k: v for k, v in self.symbols.items() if v is not None}
+        for p, _ in pending:  # placeholders not filled (none, unless a check above failed)
+            if self.symbols.get(f"{path}.{p.name}", 0) is None:
+                del self.symbols[f"{path}.{p.name}"]
         self.neuron_params[path] = params
         self.neuron_signals[path] = sigs
         self.neuron_slot_sig[path] = slot_sig
