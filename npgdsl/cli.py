@@ -635,6 +635,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         overrides = Overrides.parse(t.model, sets)
         trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration,
                          DEFAULT_DT if dt is None else dt, overrides, inputs=inputs)
+        status, message = trace.meta.get("status", "ok"), trace.meta.get("message")
     wall = _time.perf_counter() - t0
     meta = trace.meta
     meta.setdefault("steps", meta.get("n_steps", max(0, len(trace.time) - 1)))

@@ -217,6 +217,7 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     t0 = _time.perf_counter()
     rows = k.run(n, X, P, I, D, sigtab, every, rec[1:])
     wall = _time.perf_counter() - t0
+    status, message, rows = _first_non_finite(rec, rows, layout.neurons, every * dt)
     times = np.arange(rows + 1, dtype=np.float64) * (every * dt)
     outputs = {p: rec[: rows + 1, j].copy() for j, p in enumerate(layout.neurons)}
     meta = {
@@ -225,5 +226,20 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
         "inputs": getattr(inputs, "path", None) if inputs is not None else None,
         "npgdsl": __version__, "run_seconds": wall,
         "sources": [{"path": p, "sha256": h} for p, h in layout.sources],
+        "status": status,
     }
+    if message:
+        meta["message"] = message
     return Trace(time=times, outputs=outputs, meta=meta)
+
+
+def _first_non_finite(rec: np.ndarray, rows: int, names, row_dt: float) -> tuple[str, str | None, int]:
+    """("ok", None, rows), or ("diverged", what, the rows up to and including the first
+    with a non-finite output): a run never reports NaN or inf as success."""
+    bad = ~np.isfinite(rec[: rows + 1]).all(axis=1)
+    if not bad.any():
+        return "ok", None, rows
+    r = int(np.argmax(bad))
+    j = int(np.argmax(~np.isfinite(rec[r])))
+    return ("diverged", f"the output of {names[j]} is {float(rec[r, j])!r} at t = {r * row_dt:.6g} s "
+            f"(the trace stops there)", r)
