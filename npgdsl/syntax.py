@@ -386,6 +386,10 @@ class BadLiteral(ValueError):
 
 def _literal(number: str, scale: float, span: Span) -> float:
     """A number as written, in SI: refused when a 64-bit float cannot hold it (E004)."""
+    if not number.isascii():
+        bad = next(c for c in number if not c.isascii())
+        raise BadLiteral(f"the number {number!r} is written with {bad!r}, which is not an ASCII digit", span,
+                         lookalike(bad) or "write numbers with the digits 0-9")
     v = float(number) * scale
     shown = number if len(number) <= 40 else number[:20] + "..." + number[-8:]
     if not math.isfinite(v):
@@ -794,6 +798,8 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
         hint = None
         if ch == '"':
             hint = "strings are only used by `import \"file.circuit\"` and `set \"file.yaml\"`"
+        elif lookalike(ch) is not None:
+            hint = lookalike(ch)
         expected = _describe_expected(set(e.allowed or ()), parser)
         msg = f"unexpected character {ch!r}"
         if expected:
@@ -801,8 +807,21 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
         return None, (Diagnostic("E002", msg, span, hint),)
     except lark.exceptions.UnexpectedToken as e:
         tok = e.token
+        # a block left open: point at its '{' (at the end of the file, or where the next
+        # top-level declaration starts inside it)
+        opener = None
         if tok.type == "$END":
-            lines = text.splitlines() or [""]
+            opener = _unclosed_brace(text)
+        elif str(tok) in _TOP_LEVEL and tok.start_pos is not None:
+            opener = _unclosed_brace(text[: tok.start_pos])
+        if opener is not None:
+            line, col = opener
+            where = "" if tok.type == "$END" else f" (the next declaration starts at {tok.line}:{tok.column})"
+            return None, (Diagnostic("E001", f"this '{{' is never closed{where}",
+                                     Span(path=path, line=line, col=col, end_line=line, end_col=col + 1),
+                                     "a '{' block is not closed: add its '}'"),)
+        if tok.type == "$END":
+            lines = text.split("\n") or [""]
             span = Span(path=path, line=len(lines), col=len(lines[-1]) + 1)
         else:
             span = Span(path=path, line=tok.line, col=tok.column,
@@ -860,6 +879,66 @@ def _too_deep(tree, path: str) -> Diagnostic | None:
             if isinstance(ch, lark.Tree):
                 stack.append((ch, depth + 1))
     return None
+
+
+# characters that look like ASCII the language uses: (what to write, the character's name)
+_LOOKALIKES = {
+    "\u2212": ("-", "MINUS SIGN"), "\u2013": ("-", "EN DASH"), "\u2014": ("-", "EM DASH"),
+    "\u00b5": ("u", "MICRO SIGN: write `us` for microseconds"), "\u03bc": ("u", "GREEK SMALL LETTER MU: write `us` for microseconds"),
+    "\u03c4": ("tau", "GREEK SMALL LETTER TAU"), "\u00d7": ("*", "MULTIPLICATION SIGN"), "\u00b7": ("*", "MIDDLE DOT"),
+    "\u22c5": ("*", "DOT OPERATOR"), "\u00f7": ("/", "DIVISION SIGN"), "\u2264": ("<=", "LESS-THAN OR EQUAL TO"),
+    "\u2265": (">=", "GREATER-THAN OR EQUAL TO"), "\u2260": ("!=", "NOT EQUAL TO"), "\u2192": ("->", "RIGHTWARDS ARROW"),
+    "\u201c": ('"', "LEFT DOUBLE QUOTATION MARK"), "\u201d": ('"', "RIGHT DOUBLE QUOTATION MARK"),
+    "\u00a0": (" ", "NO-BREAK SPACE"), "\u2009": (" ", "THIN SPACE"), "\u00b0": ("deg", "DEGREE SIGN"),
+}
+
+
+def lookalike(ch: str) -> str | None:
+    """A hint naming the ASCII spelling of a character that looks like one."""
+    if ch in _LOOKALIKES:
+        ascii_, name = _LOOKALIKES[ch]
+        return f"'{ch}' (U+{ord(ch):04X} {name}) is not ASCII: write `{ascii_}`"
+    if "\uff01" <= ch <= "\uff5e":  # full-width forms of ASCII
+        return f"'{ch}' (U+{ord(ch):04X}) is a full-width character: write `{chr(ord(ch) - 0xFEE0)}`"
+    return None
+
+
+_TOP_LEVEL = {"circuit", "kind", "module", "param", "import", "parts"}
+
+
+def _unclosed_brace(text: str) -> tuple[int, int] | None:
+    """(line, col) of the last '{' that no '}' closes (comments and strings skipped)."""
+    stack: list[tuple[int, int]] = []
+    line, col, i, n = 1, 1, 0, len(text)
+    while i < n:
+        c = text[i]
+        if c == "#":
+            j = text.find("\n", i)
+            j = n if j < 0 else j
+            col += j - i
+            i = j
+            continue
+        if c == '"':
+            j = text.find('"', i + 1)
+            j = n - 1 if j < 0 else j
+            seg = text[i:j + 1]
+            if "\n" in seg:
+                line += seg.count("\n")
+                col = len(seg) - seg.rfind("\n")
+            else:
+                col += len(seg)
+            i = j + 1
+            continue
+        if c == "{":
+            stack.append((line, col))
+        elif c == "}" and stack:
+            stack.pop()
+        if c == "\n":
+            line, col = line + 1, 1
+        else:
+            col += 1
+        i += 1
+    return stack[-1] if stack else None
 
 
 def _unknown_unit(text: str, tok) -> str | None:

@@ -116,3 +116,31 @@ def test_unbounded_inf_passes_and_dependents_are_reported_once(tmp_path):
     assert res.ok
     _, res = _check(tmp_path, STD + "param p = 1 / 0\nparam q = 2 * p\ncircuit C { t = Tonic(q) }\n")
     assert _codes(res) == [("E047", 2, 7)]
+
+
+@pytest.mark.parametrize("text,where", [
+    ("kind K(a) {\n    output a\n", (1, 11)),
+    ("kind K(a) {\n    output a\n\ncircuit C { k = K(1) }\n", (1, 11)),
+    ("kind K(a) { output a }\nmodule M {\n    k = K(1)\n\nmodule N { }\ncircuit C { m = M() }\n", (2, 10)),
+])
+def test_an_unclosed_brace_is_reported_at_its_opener(tmp_path, text, where):
+    _, res = _check(tmp_path, text)
+    assert _codes(res) == [("E001", *where)]
+    assert "never closed" in res.diagnostics[0].message
+
+
+@pytest.mark.parametrize("ch,ascii_", [("\u2212", "-"), ("\u00b5", "u"), ("\u03c4", "tau"), ("\u00d7", "*"),
+                                       ("\uff11", "1")])
+def test_unicode_lookalikes_name_their_ascii_spelling(tmp_path, ch, ascii_):
+    text = {"\u2212": "param p = \u22121\n", "\u00b5": "param p = 5 \u00b5s\n", "\u03c4": "param \u03c4 = 1\n",
+            "\u00d7": "param p = 2 \u00d7 3\n", "\uff11": "param p = \uff11\n"}[ch] + "circuit C { }\n"
+    _, res = _check(tmp_path, text)
+    assert len(res.diagnostics) == 1 and res.diagnostics[0].code in ("E002", "E004")
+    assert f"`{ascii_}`" in res.diagnostics[0].hint and f"U+{ord(ch):04X}" in res.diagnostics[0].hint
+
+
+def test_a_dimension_error_points_at_the_offending_term(tmp_path):
+    _, res = _check(tmp_path, "kind K(tau: time) {\n    state x = 0\n    d(x)/dt = (1 - x) / tau + exp(tau)\n"
+                              "    output x\n}\ncircuit C { k = K(10 ms) }\n")
+    got = sorted(_codes(res))
+    assert got == [("E041", 3, 15), ("E042", 3, 35)]  # the sum, and the argument of exp (not the whole ODE)
