@@ -13,6 +13,7 @@ Commands (``npgc COMMAND --help`` for each)::
     npgc schema                        JSON schema of the checked model
     npgc passes                        the compiler's named passes
     npgc info                          versions and where the data files are
+    npgc lsp                           the language server for editors (LSP over stdio)
 
 Exit codes: 0 success; 1 a user error (invalid circuit, missing file, bad
 ``--set`` or CSV, bad usage), printed as ``error[CODE]: message`` without a
@@ -248,6 +249,16 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
     for m in models:
         out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+
+
+@app.command()
+def lsp() -> None:
+    """Run the language server (LSP over stdio) for editors: docs/editor.md."""
+    try:
+        from .lsp.server import main as serve
+    except ImportError as e:  # pygls is a dependency; a partial install may lack it
+        raise _user_error("E092", f"the language server needs pygls: {e}", "pip install pygls==2.1.1") from None
+    serve()
 
 
 @app.command()
