@@ -285,23 +285,28 @@ class Index:
         return None
 
     def members(self, d: Def | None) -> dict[str, Def]:
-        """The names reachable with a '.' after ``d``."""
+        """The names reachable with a '.' after ``d`` (as the elaborator's lookup: a module instance's
+        neurons, instances, families and slots; a family's members; a neuron's inputs and states)."""
         if d is None:
             return {}
+        mod = None
         if d.what in ("instance", "neuron") and d.callee:
             callee = self.callable(d.callee)
             if callee is None:
                 return {}
             if callee.what == "kind":
-                return self.kind_scope(callee.node, callee.path)
-            return self.module_scope(callee.node, callee.path)
-        if d.what == "module_param" and isinstance(d.node.type, S.DName):
+                return {n: x for n, x in self.kind_scope(callee.node, callee.path).items()
+                        if x.what in ("input", "state")}
+            mod = callee
+        elif d.what == "module_param" and isinstance(d.node.type, S.DName):
             mod = self.modules.get(d.node.type.name)
-            return self.module_scope(mod.node, mod.path) if mod else {}
-        if d.what == "family":
+        elif d.what == "family":
             st: S.MFamily = d.node
             return {n: Def("neuron", n, sp, st, d.owner, d.path, st.call.fn) for n, sp in st.members}
-        return {}
+        if mod is None:
+            return {}
+        return {n: x for n, x in self.module_scope(mod.node, mod.path).items()
+                if x.what in ("neuron", "instance", "family", "slot")}
 
     def resolve_path(self, parts: tuple[str, ...], scope: dict[str, Def]) -> list[Def | None]:
         out: list[Def | None] = []
@@ -564,12 +569,6 @@ class Index:
         o = self.at(line, col)
         return o.target if o is not None else None
 
-    def enclosing(self, line: int) -> Any | None:
-        for item, (l0, _c0, l1, _c1) in self.items:
-            if l0 <= line <= l1 and isinstance(item, (S.KindDecl, S.ModuleDecl)):
-                return item
-        return None
-
     # -- hover ----------------------------------------------------------------
     def hover(self, line: int, col: int) -> tuple[str, Span] | None:
         o = self.at(line, col)
@@ -812,8 +811,25 @@ class Index:
         return out
 
     # -- completion -----------------------------------------------------------
-    def completions(self, line: int, col: int, line_text: str) -> list[tuple[str, str, str]]:
-        """(label, what, detail) of what may be written at (line, col); ``line_text`` is the current line."""
+    def enclosing_in(self, text: str, line: int) -> Any | None:
+        """The kind or module whose block holds ``line`` in ``text`` (the editor's text, perhaps not parsing)."""
+        lines = text.splitlines()
+        for k in range(min(line, len(lines)) - 1, -1, -1):
+            m = re.match(r"\s*(kind|module|circuit)\s+([A-Za-z_]\w*)", lines[k])
+            if not m:
+                continue
+            t = _Text("\n".join(lines[k:]))
+            _l0, _c0, l1, _c1 = t.extent(1)
+            if k + l1 < line:
+                return None  # the block closed before the cursor
+            d = self.kinds.get(m.group(2)) if m.group(1) == "kind" else self.modules.get(m.group(2))
+            return d.node if d is not None else None
+        return None
+
+    def completions(self, line: int, col: int, text: str) -> list[tuple[str, str, str]]:
+        """(label, what, detail) of what may be written at (line, col) of ``text`` (the editor's text)."""
+        lines = text.splitlines()
+        line_text = lines[line - 1] if 0 < line <= len(lines) else ""
         before = line_text[: max(0, col - 1)]
         if re.search(r'"[^"]*$', before):
             return []
@@ -822,7 +838,7 @@ class Index:
         # a unit after a number: `10 m|`, `1/|`, `0.2 N*s/|`
         if _UNIT_PREFIX.search(before):
             return [(u, "unit", _unit_detail(u)) for u in UNITS]
-        item = self.enclosing(line)
+        item = self.enclosing_in(text, line)
         path = self.root.path if self.root is not None else self.path
         scope: dict[str, Def] = {}
         mod = None

@@ -277,10 +277,10 @@ def definition(ls: CircuitServer, params: T.DefinitionParams) -> T.Location | No
 def completion(ls: CircuitServer, params: T.CompletionParams) -> T.CompletionList:
     uri = params.text_document.uri
     index = ls.current(uri) or ls.indexes.get(uri)
-    line, col, text = ls.from_position(uri, params.position)
+    line, col, _ = ls.from_position(uri, params.position)
     items = []
     if index is not None:
-        for label, what, detail in index.completions(line, col, text):
+        for label, what, detail in index.completions(line, col, ls.workspace.get_text_document(uri).source):
             items.append(T.CompletionItem(label=label, kind=_COMPLETION_KIND.get(what), detail=detail or None))
     return T.CompletionList(is_incomplete=False, items=items)
 
