@@ -174,7 +174,7 @@ def test_diagnostics_are_npgc_checks_for_every_invalid_fixture(lsp):
         m = re.match(r"^(\S+\.circuit):(\d+):(\d+): (\w+)\[(\w+)\]: (.*)$", line)
         if m:
             expected.setdefault(m.group(1), []).append(line)
-    assert set(expected) >= set(rel) - {"tests/fixtures/invalid/E052_no_circuit.circuit"}
+    assert set(expected) == set(rel)  # every invalid fixture has a diagnostic at a place
     for f, name in zip(files, rel):
         uri, diags = lsp.open(f)
         got = []
