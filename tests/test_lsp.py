@@ -276,7 +276,9 @@ def test_hover_on_params_and_signals(lsp):
     assert "signal** `contact(foot)`" in v and "foot `foot` of leg module `HindLeg`" in v
     # a quantity's unit
     v = lsp.hover(uri, *_pos(text, "50 ms", offset=3)).contents.value
-    assert "unit** `ms` = 0.001 s" in v
+    assert "unit** `ms` = 0.001 s" in v and "`50 ms` = 0.05 s (a time (s))" in v
+    v = lsp.hover(uri, *_pos(text, "0.007/N")).contents.value
+    assert "`0.007/N` = 0.007 1/N" in v
     # a module parameter through a keyword argument
     v = lsp.hover(uri, *_pos(text, "NPG(ti = ti, ip_drive", offset=13)).contents.value
     assert "parameter** `ip_drive = 2.71` of module `NPG`" in v

@@ -27,7 +27,7 @@ from typing import Any
 from .. import syntax as S
 from ..frontend import (BUILTIN_CONSTS, BUILTIN_FUNCS, FOOT_QUANTITIES, SIGNAL_QUANTITIES, CheckResult,
                         resolve_import)
-from ..model import Span
+from ..model import Dim, Span
 from ..units import DIMENSIONS, UNITS, describe_dim, format_dim, parse_unit
 
 # What each signal quantity measures (the table "Legs: muscles, feet and
@@ -501,7 +501,7 @@ class Index:
     def _expr(self, e, scope: dict[str, Def], mod: S.ModuleDecl | None, path: str):
         if isinstance(e, S.ENum):
             if e.unit:
-                self._add(e.span, "unit", None, e.unit.strip())
+                self._add(e.span, "unit", None, e.unit.strip(), e)
         elif isinstance(e, S.EPath):
             self._path(e, scope, path)
         elif isinstance(e, S.ECall):
@@ -592,7 +592,13 @@ class Index:
 
     def describe(self, o: Occurrence) -> str:
         if o.what == "unit":
-            return _describe_unit(o.text)
+            text = _describe_unit(o.text)
+            if isinstance(o.extra, S.ENum) and o.extra.scale_dim is not None:
+                txt = self.texts.get(o.span.path)
+                written = " ".join(txt.slice(o.span).split()) if txt is not None else o.text
+                m, kg, s_ = o.extra.scale_dim
+                text += f"\n\n`{written}` = {_format_value(o.extra.value, Dim(m=m, kg=kg, s=s_))[len('value: '):]}"
+            return text
         if o.what == "dimension":
             dim = DIMENSIONS[o.text]
             return f"**dimension** `{o.text}`: {describe_dim(dim)}"
