@@ -409,3 +409,65 @@ def test_the_server_imports_only_the_language_side():
             " ['npgdsl','cli']))\nprint(bad); sys.exit(1 if bad else 0)")
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=_env(), capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+# ----------------------------------------------------------------------------
+# The lookups in process, on every file of the project (no protocol)
+
+
+def _all_circuits() -> list[Path]:
+    return sorted(ROOT.glob("circuits/**/*.circuit")) + sorted(ROOT.glob("examples/*.circuit")) + \
+        sorted((ROOT / "tests" / "fixtures").rglob("*.circuit"))
+
+
+def test_every_name_of_every_circuit_answers_hover_and_definition():
+    from npgdsl.frontend import check_files, display_path
+    from npgdsl.lsp.index import Index
+
+    resolved = unresolved = 0
+    for f in _all_circuits():
+        path = display_path(str(f))
+        index = Index(path, check_files([path]))
+        index.outline()
+        for o in index.occurrences:
+            index.hover(o.span.line, o.span.col)
+            d = index.definition(o.span.line, o.span.col)
+            if o.what in ("def", "ref"):
+                if d is None:
+                    # only the invalid fixtures have names that name nothing
+                    assert "invalid" in path, (path, o)
+                    unresolved += 1
+                    continue
+                resolved += 1
+                assert d.name == o.text or o.what == "def", (path, o)
+                # the definition's span is the name, written in its file
+                lines = Path(d.path).read_text().splitlines()
+                assert lines[d.span.line - 1][d.span.col - 1:].startswith(d.name), (path, o, d)
+    assert resolved > 2000 and unresolved < resolved / 50, (resolved, unresolved)
+
+
+def test_a_document_being_typed_never_breaks_the_lookups():
+    """hindlegs.circuit cut anywhere (as while typing): check, index, complete, hover at the cut."""
+    from npgdsl.frontend import check_files
+    from npgdsl.lsp.index import Index
+
+    path = "circuits/hindlegs.circuit"
+    full = (ROOT / path).read_text()
+    last_good = None
+    for cut in range(0, len(full), 97):
+        text = full[:cut]
+        result = check_files([path], sources={path: text})
+        index = Index(path, result)
+        if index.root is not None:
+            last_good = index
+        use = index if index.root is not None else last_good
+        if use is None:
+            continue
+        line = text.count("\n") + 1
+        col = len(text) - (text.rfind("\n") + 1) + 1
+        items = use.completions(line, col, text)
+        before = text[text.rfind("\n") + 1:]
+        assert bool(items) == ("#" not in before and before.count('"') % 2 == 0), (cut, before)
+        use.hover(line, col)
+        use.definition(line, col)
+        use.outline()
