@@ -211,6 +211,19 @@ def test_an_edit_that_fixes_the_error_clears_the_diagnostics(lsp):
     lsp.close(uri)
 
 
+def test_an_untitled_document_is_checked_too(lsp):
+    uri = "untitled:Untitled-1"
+    n = lsp.count(uri)
+    lsp.versions[uri] = 1
+    lsp.client.text_document_did_open(T.DidOpenTextDocumentParams(T.TextDocumentItem(
+        uri=uri, language_id="circuit", version=1,
+        text='import "std/neurons.circuit"\ncircuit C {\n    a = Interneuorn(0.1, 1, 10 ms)\n}\n')))
+    (d,) = lsp.wait_diagnostics(uri, n)
+    assert d.code == "E011" and d.range.start == T.Position(2, 8) and "did you mean 'Interneuron'?" in d.message
+    assert lsp.change(uri, 'import "std/neurons.circuit"\ncircuit C {\n    a = Interneuron(0.1, 1, 10 ms)\n}\n') == []
+    lsp.close(uri)
+
+
 def test_an_unsaved_imported_file_is_checked_from_the_editor(lsp, tmp_path):
     lib = tmp_path / "lib.circuit"
     main = tmp_path / "main.circuit"

@@ -31,7 +31,7 @@ from pygls.uris import from_fs_path, to_fs_path
 
 from .. import __version__
 from ..diagnostics import Diagnostic
-from ..frontend import check_files, display_path
+from ..frontend import CheckResult, check_files, display_path
 from ..model import Span
 from .index import Def, Index
 
@@ -139,7 +139,11 @@ class CircuitServer(LanguageServer):
         sources = self.sources()
         sources[path] = doc.source
         result = check_files([path], sources=sources)
-        index = Index(path, result)
+        try:
+            index = Index(path, result)
+        except Exception:  # noqa: BLE001 - a bug in the lookups must not cost the diagnostics
+            log.exception("cannot index %s", path)
+            index = Index(path, CheckResult((), result.diagnostics, result.sources, {}))
         if index.root is not None:
             self.indexes[uri] = index
         self.publish(uri, path, result.diagnostics, index)
