@@ -333,7 +333,7 @@ class Index:
                 self.items.append((item, txt.extent(line)))
             else:
                 self.items.append((item, (item.span.line, 1, item.span.end_line or item.span.line,
-                                          (item.span.end_col or item.span.col) + 0)))
+                                          item.span.end_col or item.span.col)))
             if isinstance(item, S.ImportDecl):
                 found = resolve_import(item.target, f.path)
                 target = Def("file", found, Span(path=found, line=1, col=1), None, None, found) if found else None
