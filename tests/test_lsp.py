@@ -224,6 +224,19 @@ def test_an_untitled_document_is_checked_too(lsp):
     lsp.close(uri)
 
 
+def test_columns_are_utf16_code_units(lsp, tmp_path):
+    """The front end counts code points; LSP (by default) UTF-16 units: an emoji before an error is two."""
+    text = 'import "std/neurons.circuit"\ncircuit C {\n    a = Tonic(1)  set "\u00e9\U0001F600.yaml"  a -> bb 1\n}\n'
+    uri, diags = lsp.open(tmp_path / "wide.circuit", text)
+    (d,) = [d for d in diags if d.code == "E010"]
+    col = text.splitlines()[2].index("bb")  # code points
+    assert d.range == T.Range(T.Position(2, col + 1), T.Position(2, col + 3))
+    # a position from the client is in UTF-16 units too: just after `a` (read as code points: the '-')
+    h = lsp.hover(uri, 2, col + 1 - 4)
+    assert h is not None and "neuron** `a` in `C`" in h.contents.value
+    lsp.close(uri)
+
+
 def test_an_unsaved_imported_file_is_checked_from_the_editor(lsp, tmp_path):
     lib = tmp_path / "lib.circuit"
     main = tmp_path / "main.circuit"
