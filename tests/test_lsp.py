@@ -14,11 +14,10 @@ import subprocess
 import sys
 from pathlib import Path
 
+import lsprotocol.types as T  # pygls and lsprotocol are dependencies of npgdsl (pyproject.toml)
 import pytest
-
-T = pytest.importorskip("lsprotocol.types")
-from pygls.lsp.client import BaseLanguageClient  # noqa: E402
-from pygls.uris import from_fs_path, to_fs_path  # noqa: E402
+from pygls.lsp.client import BaseLanguageClient
+from pygls.uris import from_fs_path, to_fs_path
 
 ROOT = Path(__file__).resolve().parents[1]
 NPGC = Path(sys.executable).with_name("npgc")
