@@ -440,35 +440,35 @@ def test_the_server_imports_only_the_language_side():
 # The lookups in process, on every file of the project (no protocol)
 
 
-def _all_circuits() -> list[Path]:
+def _project_circuits() -> list[Path]:
     return sorted(ROOT.glob("circuits/**/*.circuit")) + sorted(ROOT.glob("examples/*.circuit")) + \
-        sorted((ROOT / "tests" / "fixtures").rglob("*.circuit"))
+        sorted((ROOT / "tests" / "fixtures" / "valid").rglob("*.circuit"))
 
 
 def test_every_name_of_every_circuit_answers_hover_and_definition():
+    """Every name of every project circuit names its declaration (the invalid fixtures are indexed by the
+    server in the diagnostics test above)."""
     from npgdsl.frontend import check_files, display_path
     from npgdsl.lsp.index import Index
 
-    resolved = unresolved = 0
-    for f in _all_circuits():
+    resolved = 0
+    for f in _project_circuits():
         path = display_path(str(f))
         index = Index(path, check_files([path]))
-        index.outline()
+        assert index.outline()
         for o in index.occurrences:
             index.hover(o.span.line, o.span.col)
             d = index.definition(o.span.line, o.span.col)
             if o.what in ("def", "ref"):
-                if d is None:
-                    # only the invalid fixtures have names that name nothing
-                    assert "invalid" in path, (path, o)
-                    unresolved += 1
-                    continue
+                assert d is not None, (path, o)
                 resolved += 1
                 assert d.name == o.text or o.what == "def", (path, o)
                 # the definition's span is the name, written in its file
                 lines = Path(d.path).read_text().splitlines()
                 assert lines[d.span.line - 1][d.span.col - 1:].startswith(d.name), (path, o, d)
-    assert resolved > 2000 and unresolved < resolved / 50, (resolved, unresolved)
+            elif o.what in ("unit", "signal", "function", "dimension", "constant"):
+                assert index.hover(o.span.line, o.span.col) is not None, (path, o)
+    assert resolved > 1400, resolved
 
 
 def test_a_document_being_typed_never_breaks_the_lookups():
