@@ -7,6 +7,7 @@ Commands (``npgc COMMAND --help`` for each)::
     npgc sim [TARGET] [options]        run a scenario, a .circuit or a compiled dir
     npgc analyze TRACE [--json]        gait summary of a trace
     npgc plot TRACE [-o DIR]           Fig. 6 of a trace (PNG, SVG, GIF)
+    npgc view TRACE -o FILE.html       a body run in 3D in the browser (one HTML file)
     npgc sweep FILE [--workers N]      a parameter sweep (resumable; Dask with --scheduler)
     npgc tune FILE [--workers N]       CMA-ES tuning on a battery of perturbed runs
     npgc graph FILE                    the circuit as Graphviz DOT (SVG with dot)
@@ -958,6 +959,23 @@ def plot(
         out.print(f"wrote {f}")
     for n in res.notes:
         err.print(f"note: {n}")
+
+
+@app.command()
+def view(
+    trace: str = typer.Argument(..., help="A trace (.npz) of a body run (`npgc sim hindlegs|forelegs|free`)."),
+    output: Path = typer.Option(..., "-o", "--output", metavar="FILE.html", help="The page to write."),
+    signals: Optional[list[str]] = typer.Option(None, "--signals", metavar="GLOB",
+                                                help="Traces for the panel, globs over the trace's keys "
+                                                     "(repeat, or comma-separated; default: the first leg's motor neurons)."),
+    rate: float = typer.Option(100.0, "--rate", min=1.0, help="Frames kept per simulated second."),
+) -> None:
+    """Replay a body run in 3D in one self-contained HTML file (three.js; no network needed to view it)."""
+    from .viewer import write_view
+
+    _require_file(trace, "trace")
+    path, vd = write_view(trace, output, signals, rate)
+    out.print(f"wrote {path} ({vd.frames} frames, {len(vd.signals)} traces: {', '.join(vd.signals)})")
 
 
 # --------------------------------------------------------------------------

@@ -393,7 +393,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     trace = _trace(bw, binding, R[:nrows])
     for c, k in enumerate(rx_keys):
         trace[k] = RX[:nrows, c].copy()
-    meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
+    meta = {"scenario": sc.name, "scenario_file": str(sc.path), "body_file": str(sc.body.path), "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall,
             "loop": "native" if nat is not None else "python", "limit_rearms": rearms}
@@ -471,6 +471,13 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
         pitch = np.arctan2(-fwd[:, 2], fwd[:, 0])
         tr["trunk.roll"] = np.arctan2(Rm[:, 2, 1], Rm[:, 2, 2])
         tr["trunk.yaw"] = np.arctan2(fwd[:, 1], fwd[:, 0])
+        # the full 3D pose, for `npgc view`: lateral position and the trunk's orientation as
+        # a unit quaternion (trunk frame -> world), from the FreeJoint's rotation vector
+        tr["trunk.y"] = q[:, 4]
+        th = np.linalg.norm(q[:, 0:3], axis=1)
+        half = np.sinc(th / (2 * np.pi)) / 2  # sin(th/2)/th, 1/2 at th = 0
+        tr["trunk.qw"] = np.cos(th / 2)
+        tr["trunk.qx"], tr["trunk.qy"], tr["trunk.qz"] = (q[:, k] * half for k in range(3))
     tr["trunk.x"], tr["trunk.z"], tr["trunk.vx"], tr["trunk.pitch"] = xo, zo, vx, pitch
     for gname, g in body.girdles.items():
         if any(leg.girdle == gname for leg in bw.legs):
