@@ -61,7 +61,9 @@ def test_wheel_contains_the_data(installed):
     names = set(zipfile.ZipFile(installed["wheel"]).namelist())
     for required in ("npgdsl/cli.py", "npgdsl/_data/grammar/npgdsl.lark", "npgdsl/_data/codegen/kernel.py.tmpl",
                      "npgdsl/_data/circuits/std/neurons.circuit", "npgdsl/_data/circuits/hindlegs.circuit",
-                     "npgdsl/_data/examples/fictive.circuit"):
+                     "npgdsl/_data/examples/fictive.circuit", "npgdsl/_data/vendor/three/three.module.min.js",
+                     "npgdsl/_data/vendor/three/OrbitControls.js", "npgdsl/_data/vendor/three/LICENSE",
+                     "npgdsl/viewer/page.html", "npgdsl/viewer/viewer.js"):
         assert required in names, required
     assert not any(n.startswith("tests/") for n in names)
 

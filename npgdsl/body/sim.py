@@ -393,7 +393,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     trace = _trace(bw, binding, R[:nrows])
     for c, k in enumerate(rx_keys):
         trace[k] = RX[:nrows, c].copy()
-    meta = {"scenario": sc.name, "scenario_file": str(sc.path), "body_file": str(sc.body.path), "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
+    meta = {"scenario": sc.name, "scenario_file": str(Path(sc.path).resolve()),
+            "body_file": str(Path(sc.body.path).resolve()), "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall,
             "loop": "native" if nat is not None else "python", "limit_rearms": rearms}

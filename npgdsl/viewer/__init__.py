@@ -160,7 +160,7 @@ def view_data(trace, where: str = "trace", signals: Sequence[str] | None = None,
                 "qz": [0.0] * len(idx)}
         sup = body.supports[sc.support]
         support = {"girdle": sup.at, "x": _r(col("support.x")) if "support.x" in trace else None,
-                   "height": float(sc.params.get("support_height", meta.get("params", {}).get("support_height", 0.0)))}
+                   "height": float((meta.get("params") or {}).get("support_height", sc.params.get("support_height", 0.0)))}
     else:
         missing = [k for k in _POSE_FREE if k not in trace]
         if missing:

@@ -19,9 +19,10 @@ renderer.shadowMap.enabled = true;
 host.prepend(renderer.domElement);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(0xdfe7ee);
+scene.fog = new THREE.Fog(0xdfe7ee, 2.5, 9);  // fades the far ground
 const camera = new THREE.PerspectiveCamera(40, 1, 0.01, 50);
 camera.up.set(0, 0, 1);
-camera.position.set(0.25, -0.95, 0.42);
+camera.position.set(0.18, -0.8, 0.34);
 const controls = new OrbitControls(camera, renderer.domElement);
 controls.target.set(0, 0, 0.12);
 controls.update();
@@ -30,21 +31,27 @@ scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8a80, 1.6));
 const sun = new THREE.DirectionalLight(0xffffff, 1.8);
 sun.castShadow = true;
 sun.shadow.mapSize.set(1024, 1024);
+sun.shadow.bias = -0.0005;
 Object.assign(sun.shadow.camera, { left: -0.6, right: 0.6, top: 0.6, bottom: -0.6, near: 0.1, far: 4 });
 scene.add(sun, sun.target);
 
-// the ground: its top at z = 0, a 10 cm grid so that forward motion shows; slightly
+// the ground: its top at z = 0, 10 cm checkers so that forward motion shows; slightly
 // see-through, since only the feet collide and a fallen trunk may sink below it
 const [gx, gy] = D.ground.size;
+const tile = document.createElement("canvas");
+tile.width = tile.height = 64;
+const g2 = tile.getContext("2d");
+g2.fillStyle = "#cfcab9"; g2.fillRect(0, 0, 64, 64);
+g2.fillStyle = "#bdb7a4"; g2.fillRect(0, 0, 32, 32); g2.fillRect(32, 32, 32, 32);
+const checker = new THREE.CanvasTexture(tile);
+checker.wrapS = checker.wrapT = THREE.RepeatWrapping;
+checker.repeat.set(gx / 0.2, gy / 0.2);
+checker.anisotropy = renderer.capabilities.getMaxAnisotropy();
+checker.colorSpace = THREE.SRGBColorSpace;
 const ground = new THREE.Mesh(new THREE.PlaneGeometry(gx, gy),
-  new THREE.MeshStandardMaterial({ color: 0xc9c4b5, roughness: 1, transparent: true, opacity: 0.82 }));
+  new THREE.MeshStandardMaterial({ map: checker, roughness: 1, transparent: true, opacity: 0.85 }));
 ground.receiveShadow = true;
 scene.add(ground);
-const gs = Math.min(gx, gy, 40);
-const grid = new THREE.GridHelper(gs, Math.round(gs / 0.1), 0x7d7868, 0x9d9887);
-grid.rotation.x = Math.PI / 2;
-grid.position.z = 0.0005;
-scene.add(grid);
 
 // the trunk: a box as in the body file, centred on the trunk's frame
 const trunk = new THREE.Group();
