@@ -20,7 +20,7 @@ E096    a simulation that diverged (the partial trace is still written)
 ======  ==================================================================
 
 Body and scenario files have codes of their own (B0xx, docs/body.md); sweep
-and tuning files S0xx (docs/sweeps.md).
+and tuning files S0xx (docs/sweeps.md); ``npgc view`` V0xx (docs/view.md).
 """
 from __future__ import annotations
 
