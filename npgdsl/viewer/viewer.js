@@ -13,7 +13,13 @@ const $ = (id) => document.getElementById(id);
 
 // ---------------------------------------------------------------- scene
 const host = $("view");
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+let renderer;
+try {
+  renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
+} catch (e) {
+  host.textContent = `This page needs WebGL, which this browser did not provide (${e.message}).`;
+  throw e;
+}
 renderer.setPixelRatio(Math.min(window.devicePixelRatio || 1, 2));
 renderer.shadowMap.enabled = true;
 host.prepend(renderer.domElement);
