@@ -29,7 +29,7 @@ REQUIRED = bool(os.environ.get("NPGDSL_REQUIRE_BROWSER") or os.environ.get("CI")
 FLAGS = ["--headless", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
          "--hide-scrollbars", "--mute-audio", "--no-first-run", "--no-default-browser-check",
          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-         "--window-size=1000,700", "--remote-debugging-port=0"]
+         "--window-size=800,560", "--remote-debugging-port=0"]
 
 
 # ------------------------------------------------------------------ runs and pages
@@ -329,11 +329,20 @@ def test_hindlegs_page_in_chromium(browser, pages):
         t2 = c.eval(f"npgcView.times[{f2}]")
         v = float(tr["LH.mn.IP"][int(np.argmin(np.abs(tr.time - t2)))])
         assert abs(float(txt) - v) <= 0.01 * max(1.0, abs(v)), (txt, v)
-        # play advances time
-        c.eval("npgcView.play(true)")
-        time.sleep(0.6)
-        c.eval("npgcView.play(false)")
-        assert c.eval("npgcView.frame()") != f2
+        # play advances the clock at the chosen speed (simulated s per wall s, the page's clock;
+        # a slow software renderer drops frames but not time), and pause shows where it stopped
+        shown = {}
+        for speed in (0.1, 1.0):
+            c.eval(f"document.getElementById('speed').value = '{speed:g}'; npgcView.setFrame(0)")
+            c.eval("document.getElementById('play').click()")
+            time.sleep(0.4)
+            c.eval("document.getElementById('play').click()")
+            run = c.eval("npgcView.lastRun()")
+            assert c.eval("npgcView.playing()") is False and run["speed"] == speed
+            assert run["wall"] >= 0.4 and abs(run["sim"] - speed * run["wall"]) < 1e-6 + 0.001 * run["sim"], run
+            shown[speed] = c.eval("npgcView.frame()")
+            assert c.eval(f"npgcView.times[{shown[speed]}]") <= run["sim"] < c.eval(f"npgcView.times[{shown[speed] + 1}]")
+        assert 0 < shown[0.1] < shown[1.0], shown
         assert _problems(c) == []
     finally:
         c.close()

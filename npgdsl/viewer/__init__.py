@@ -183,7 +183,7 @@ def view_data(trace, where: str = "trace", signals: Sequence[str] | None = None,
         sig.append({"name": k, "v": _r(v, 5), "min": float(fin.min()) if fin.size else 0.0,
                     "max": float(fin.max()) if fin.size else 0.0})
     data = {
-        "title": f"{meta.get('circuit') or ''} on {sc.name}".strip(),
+        "title": f"{meta['circuit']} on {sc.name}" if meta.get("circuit") else sc.name,
         "scenario": sc.name, "root": sc.root, "status": meta.get("status", "ok"),
         "t": _r(t[idx], 6),
         "trunk": {"size": list(body.trunk.size), "pose": pose},

@@ -225,7 +225,22 @@ svg.addEventListener("pointerdown", (ev) => {  // click or drag on the panel to 
 // ---------------------------------------------------------------- time and controls
 const range = $("slider");
 range.max = String(N - 1);
-let playing = false, simT = T0, last = null;
+// the clock: while playing, simulated time = anchor + wall time since the anchor x speed, so a
+// slow renderer drops frames but keeps time; every change (play, seek, speed) re-anchors it
+let playing = false, simT = T0, anchorWall = 0, anchorSim = T0, lastRun = null;
+const speed = () => Number($("speed").value);
+
+function clock(now) {
+  if (!playing) return simT;
+  let t = anchorSim + (now - anchorWall) / 1000 * speed();
+  if (t > T1 && T1 > T0) {  // loop
+    t = T0 + ((t - T0) % (T1 - T0));
+    anchorSim = t; anchorWall = now;
+  }
+  return t;
+}
+
+function anchor(now) { anchorWall = now; anchorSim = simT; }
 
 function frameAt(t) {
   if (t <= T0) return 0;
@@ -238,7 +253,7 @@ function frameAt(t) {
 function setFrame(i, fromPlay) {
   i = Math.max(0, Math.min(N - 1, i | 0));
   cur = i;
-  if (!fromPlay) simT = D.t[i];
+  if (!fromPlay) { simT = D.t[i]; anchor(performance.now()); }
   range.value = String(i);
   $("time").textContent = `t = ${D.t[i].toFixed(3)} s`;
   pose(i);
@@ -248,14 +263,30 @@ function setFrame(i, fromPlay) {
 }
 
 function setPlaying(p) {
-  playing = p;
-  last = null;
+  const now = performance.now();
+  if (p === playing) return;
+  if (p) {
+    if (cur >= N - 1) setFrame(0);
+    playing = true;
+    anchor(now);
+    lastRun = { startWall: now, startSim: simT, speed: speed() };
+  } else {
+    simT = clock(now);
+    playing = false;
+    lastRun = { ...lastRun, wall: (now - lastRun.startWall) / 1000, sim: simT - lastRun.startSim };
+    setFrame(frameAt(simT), true);  // show where the clock stopped
+  }
   $("play").innerHTML = p ? "&#10074;&#10074; pause" : "&#9654; play";
-  if (p && cur >= N - 1) setFrame(0);
 }
 
 range.addEventListener("input", () => setFrame(Number(range.value)));
 $("play").addEventListener("click", () => setPlaying(!playing));
+$("speed").addEventListener("change", () => {
+  const now = performance.now();
+  simT = clock(now);
+  anchor(now);
+  if (lastRun && playing) lastRun = { startWall: now, startSim: simT, speed: speed() };
+});
 $("follow").addEventListener("change", () => setFrame(cur));
 window.addEventListener("keydown", (e) => {
   if (e.code === "Space" && e.target.tagName !== "SELECT") { e.preventDefault(); setPlaying(!playing); }
@@ -264,13 +295,9 @@ controls.addEventListener("change", () => { if (cur >= 0) render(); });
 
 function tick(now) {
   if (playing) {
-    if (last !== null) {
-      simT += (now - last) / 1000 * Number($("speed").value);
-      if (simT > T1) simT = T0 + (simT - T1);  // loop
-      const i = frameAt(simT);
-      if (i !== cur) setFrame(i, true);
-    }
-    last = now;
+    simT = clock(now);
+    const i = frameAt(simT);
+    if (i !== cur) setFrame(i, true);
   }
   requestAnimationFrame(tick);
 }
@@ -296,5 +323,6 @@ requestAnimationFrame(tick);
 window.npgcView = {
   frames: N, times: D.t, signals: D.signals.map((s) => s.name),
   setFrame, frame: () => cur, play: setPlaying, playing: () => playing,
+  lastRun: () => lastRun,  // the last play: wall s, simulated s, speed
 };
 document.body.dataset.ready = "1";
