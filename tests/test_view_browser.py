@@ -218,6 +218,12 @@ def browser(tmp_path_factory):
         if REQUIRED:
             pytest.fail("chromium is not installed (.ci/run installs Debian's `chromium` package)")
         pytest.skip("chromium is not installed (apt-get install chromium); CI installs it and runs this test")
+    try:
+        import websocket  # noqa: F401  (websocket-client, the test extra)
+    except ImportError:
+        if REQUIRED:
+            pytest.fail("websocket-client is not installed (pip install -e .[test])")
+        pytest.skip("websocket-client is not installed (the test extra: pip install websocket-client==1.9.2)")
     prof = tmp_path_factory.mktemp("chromium-profile")
     proc = subprocess.Popen([CHROMIUM, *FLAGS, f"--user-data-dir={prof}", "about:blank"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
