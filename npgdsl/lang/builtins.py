@@ -183,14 +183,14 @@ def _b(name, lo, hi, dim, ieee, strict, numba, doc) -> Builtin:
 
 
 BUILTINS: dict[str, Builtin] = {b.name: b for b in (
-    _b("exp", 1, 1, "dimensionless", _ieee_exp, _strict(math.exp, "exp"), _call_text("math.exp"), "e to the power x"),
-    _b("log", 1, 1, "dimensionless", _ieee_log, _strict(math.log, "log"), _call_text("math.log"), "natural logarithm"),
-    _b("sqrt", 1, 1, "half", _ieee_sqrt, _strict(math.sqrt, "sqrt"), _call_text("math.sqrt"), "square root"),
-    _b("abs", 1, 1, "same", abs, _strict(abs, "abs"), _call_text("abs"), "absolute value"),
+    _b("exp", 1, 1, "dimensionless", _ieee_exp, _strict(math.exp, "exp"), _call_text("math.exp"), "exp(x): e to the x (x dimensionless)"),
+    _b("log", 1, 1, "dimensionless", _ieee_log, _strict(math.log, "log"), _call_text("math.log"), "log(x): the natural logarithm (x dimensionless)"),
+    _b("sqrt", 1, 1, "half", _ieee_sqrt, _strict(math.sqrt, "sqrt"), _call_text("math.sqrt"), "sqrt(x): the square root"),
+    _b("abs", 1, 1, "same", abs, _strict(abs, "abs"), _call_text("abs"), "abs(x): the absolute value"),
     _b("tanh", 1, 1, "dimensionless", math.tanh, _strict(math.tanh, "tanh"), _call_text("math.tanh"),
-       "hyperbolic tangent"),
-    _b("min", 2, None, "same", _min, _strict(_min, "min"), _minmax_text("min"), "the smallest argument"),
-    _b("max", 2, None, "same", _max, _strict(_max, "max"), _minmax_text("max"), "the largest argument"),
+       "tanh(x): the hyperbolic tangent (x dimensionless)"),
+    _b("min", 2, None, "same", _min, _strict(_min, "min"), _minmax_text("min"), "min(a, b, ...): the least of its arguments"),
+    _b("max", 2, None, "same", _max, _strict(_max, "max"), _minmax_text("max"), "max(a, b, ...): the greatest of its arguments"),
     _b("clip", 3, 3, "same", _clip, _strict(_clip, "clip"), lambda a: f"min(max({a[0]}, {a[1]}), {a[2]})",
        "clip(x, lo, hi): x limited to [lo, hi]"),
     _b("select", 3, 3, "select", None, None, lambda a: f"({a[1]} if {a[0]} else {a[2]})",

@@ -25,8 +25,10 @@ from dataclasses import dataclass
 from typing import Any
 
 from .. import syntax as S
-from ..frontend import (BUILTIN_CONSTS, BUILTIN_FUNCS, FOOT_QUANTITIES, SIGNAL_QUANTITIES, CheckResult,
-                        resolve_import)
+from ..frontend import FOOT_QUANTITIES, SIGNAL_QUANTITIES, CheckResult
+from ..lang.builtins import BUILTINS as BUILTIN_FUNCS
+from ..lang.builtins import CONSTANTS as BUILTIN_CONSTS
+from ..lang.passes.parse import resolve_import
 from ..model import Dim, Span
 from ..units import DIMENSIONS, UNITS, describe_dim, format_dim, parse_unit
 
@@ -46,17 +48,7 @@ INPUT_MODES: dict[str, str] = {
     "inhibitory": "sums u·|w| over the synapses of negative weight",
 }
 
-FUNCTION_DOCS: dict[str, str] = {
-    "exp": "exp(x): e to the x (x dimensionless)",
-    "log": "log(x): the natural logarithm (x dimensionless)",
-    "sqrt": "sqrt(x): the square root",
-    "abs": "abs(x): the absolute value",
-    "tanh": "tanh(x): the hyperbolic tangent (x dimensionless)",
-    "min": "min(a, b, ...): the least of its arguments",
-    "max": "max(a, b, ...): the greatest of its arguments",
-    "clip": "clip(x, lo, hi): x limited to [lo, hi]",
-    "select": "select(cond, a, b): a where cond holds, else b",
-}
+FUNCTION_DOCS: dict[str, str] = {b.name: b.doc for b in BUILTIN_FUNCS.values()}  # from the one registry
 
 KEYWORDS = ("import", "param", "kind", "module", "circuit", "parts", "input", "state", "output", "clamp",
             "when", "signal", "dim", "slot", "muscles", "feet", "phase", "gate", "moss", "drive", "motors",
