@@ -16,12 +16,13 @@ dimension.
 from __future__ import annotations
 
 import difflib
+import math
 from collections.abc import Iterable, Iterator, Mapping
 
 from .errors import UserError
 from .lang.expr import EvalError, evaluate, refs
 from .model import CheckedModel, Dim, Expr, Symbol
-from .units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity
+from .units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity, unit_for_value
 
 __all__ = ["evaluate_symbols", "Overrides", "parse_override", "symbol_table", "sexpr_refs"]
 
@@ -103,8 +104,21 @@ def _example(dim: Dim) -> str:
     return ex.get(format_dim(dim), f"1 {format_dim(dim)}")
 
 
-def parse_override(model: CheckedModel | Mapping[str, Symbol], text: str) -> tuple[str, float]:
-    """Parse one ``NAME=VALUE`` into (symbol name, SI value), checking name and unit."""
+def _unit_hint(name: str, value: str, dim: Dim, current: float | None) -> str:
+    """Give the unit: the one the current value reads best in (``500 ms`` for a time of 0.25 s)."""
+    if current is not None:
+        best = unit_for_value(current, dim)
+        if best is not None:
+            unit, now = best
+            return f"give the unit, e.g. --set {name}={value}{unit} (it is now {now:g} {unit})"
+    text = format_dim(dim)
+    return f"give the unit, e.g. --set {name}={value}{text if text in ('s', 'N', 'm') else ' ' + text}"
+
+
+def parse_override(model: CheckedModel | Mapping[str, Symbol], text: str,
+                   current: Mapping[str, float] | None = None) -> tuple[str, float]:
+    """Parse one ``NAME=VALUE`` into (symbol name, SI value), checking name and unit.
+    ``current`` (name -> SI value), when given, lets a message suggest the unit in use."""
     table = model if isinstance(model, Mapping) else symbol_table(model)
     if "=" not in text:
         raise UserError("E090", f"--set {text!r}: expected NAME=VALUE", "e.g. --set LH.npg.extensor.T1.tau=120ms")
@@ -115,6 +129,7 @@ def parse_override(model: CheckedModel | Mapping[str, Symbol], text: str) -> tup
     if name not in table:
         raise _unknown(name, table)
     sym = table[name]
+    current = current.get(name) if current is not None else None
     m = QUANTITY_RE.match(value)
     if not value or not m:
         raise UserError("E090", f"--set {name}: {value!r} is not a number with an optional unit",
@@ -130,7 +145,7 @@ def parse_override(model: CheckedModel | Mapping[str, Symbol], text: str) -> tup
     if not has_unit:
         if not is_dimensionless(sym.dim) and si != 0.0:
             raise UserError("E090", f"--set {name}={value}: a bare number, but {name} is {describe_dim(sym.dim)}",
-                            f"give the unit, e.g. --set {name}={value}{format_dim(sym.dim) if format_dim(sym.dim) in ('s', 'N', 'm') else ' ' + format_dim(sym.dim)}")
+                            _unit_hint(name, value, sym.dim, current))
     elif dim != sym.dim:
         raise UserError("E090", f"--set {name}={value}: {describe_dim(dim)} given, but {name} is {describe_dim(sym.dim)}",
                         f"e.g. --set {name}={_example(sym.dim) if not is_dimensionless(sym.dim) else '0.5'}")
@@ -149,8 +164,23 @@ class Overrides(Mapping[str, float]):
         table = symbol_table(model)
         values: dict[str, float] = {}
         texts: dict[str, str] = {}
+        current: dict[str, float] | None = None
         for text in items:
-            name, value = parse_override(table, text)
+            try:
+                name, value = parse_override(table, text)
+            except UserError:
+                if current is None:
+                    try:
+                        current = evaluate_symbols(model)
+                    except UserError:
+                        current = {}
+                name, value = parse_override(table, text, current)  # raises again, with the unit in use
+            if not math.isfinite(value):
+                if current is None:
+                    current = evaluate_symbols(model)
+                if not (math.isinf(value) and current.get(name) == value):  # an unbounded window may stay so
+                    raise UserError("E090", f"--set {text}: {value!r} is not a finite number",
+                                    f"{name} is now {current.get(name)!r}")
             values[name] = value
             texts[name] = text.partition("=")[2].strip()
         return cls(values, texts)

@@ -176,3 +176,19 @@ def parse_quantity(text: str) -> tuple[float, Dim]:
     value = float(m.group("num"))
     scale, dim = parse_unit(m.group("unit"))
     return value * scale, dim
+
+
+def unit_for_value(value: float, dim: Dim) -> tuple[str, float] | None:
+    """The unit in which ``value`` (SI, of dimension ``dim``) reads best (1 <= |v| < 1000
+    when one allows it; no unit is made up for dimensions without one): (unit, value in it)."""
+    cands = [(u, sc) for u, (sc, d) in UNITS.items() if d == dim and u not in ("min", "percent", "rad", "deg")]
+    if not cands:
+        return None
+    cands.sort(key=lambda c: -c[1])
+    mag = abs(value)
+    if mag == 0.0 or not math.isfinite(mag):
+        return cands[0][0], value / cands[0][1]
+    for u, sc in cands:
+        if mag / sc >= 1.0:
+            return u, value / sc
+    return cands[-1][0], value / cands[-1][1]

@@ -32,3 +32,27 @@ def test_a_finite_run_is_ok(tmp_path, capsys):
     hopf = str(data_dir("examples") / "hopf.circuit")
     code = main(["sim", hopf, "--duration", "1", "--out", str(tmp_path), "--json"])
     assert code == 0 and json.loads(capsys.readouterr().out)["status"] == "ok"
+
+
+def test_a_bare_number_for_a_time_suggests_the_unit_in_use(tmp_path, capsys):
+    fictive = str(data_dir("examples") / "fictive.circuit")
+    code = main(["sim", fictive, "--set", "npg.extensor.T1.tau=500", "--duration", "0.1", "--out", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert code == 1 and "E090" in err and "500ms (it is now 100 ms)" in err
+    assert not list(tmp_path.iterdir())  # nothing written
+
+
+def test_a_non_finite_set_is_refused(tmp_path, capsys):
+    fictive = str(data_dir("examples") / "fictive.circuit")
+    code = main(["sim", fictive, "--set", "h_to_t1=inf", "--duration", "0.1", "--out", str(tmp_path)])
+    assert code == 1 and "not a finite number" in capsys.readouterr().err
+
+
+def test_an_unknown_kind_is_one_error_not_its_synapses_too(tmp_path):
+    from npgdsl.frontend import check_files
+
+    p = tmp_path / "x.circuit"
+    p.write_text('import "std/neurons.circuit"\ncircuit C {\n    a = Interneuorn(0.1, 1, 10 ms)\n'
+                 '    b = Interneuron(0.1, 1, 10 ms)\n    a -> b 1.0\n    b -> a 1.0\n}\n')
+    res = check_files([str(p)])
+    assert [(d.code, d.span.line) for d in res.diagnostics] == [("E011", 3)]

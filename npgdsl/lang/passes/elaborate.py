@@ -100,6 +100,7 @@ class _Inst:
         self.feet: tuple[tuple[str, M.Span], ...] | None = None
         self.roles: dict[str, RefV] = {}
         self.moss: S.MMoss | None = None
+        self.failed: set[str] = set()  # names whose declaration was reported as an error
 
     def sub(self, name: str) -> str:
         return f"{self.path}.{name}" if self.path else name
@@ -208,6 +209,8 @@ class _Elaborator:
             if isinstance(st, S.MInstance) and len(st.target.parts) == 1:
                 name = st.target.parts[0]
                 what = self._callee(st.call)
+                if what is None:
+                    inst.failed.add(name)
                 if what == "kind":
                     if self._declare(inst, name, ("neuron", st.call.fn, st.call, inst, st.target.span), st.target.span):
                         self._new_neuron(inst.sub(name), st.call.fn, st.target.span, st.call, inst)
@@ -227,6 +230,8 @@ class _Elaborator:
                         self._structure(child, stack + [st.call.fn])
             elif isinstance(st, S.MFamily):
                 what = self._callee(st.call)
+                if what is None:
+                    inst.failed.add(st.name)
                 if what == "module":
                     self.err("E035", f"a family [..] instances a kind; '{st.call.fn}' is a module", st.call.fn_span)
                     continue
@@ -351,7 +356,8 @@ class _Elaborator:
         elif first in BUILTIN_CONSTS and len(path.parts) == 1:
             return Num(M.Num(value=BUILTIN_CONSTS[first]), ONE, path.span)
         else:
-            self.err("E010", f"unknown name '{first}'", path.span, did_you_mean(first, self._names_visible(inst)))
+            if first not in inst.failed:  # an instance already reported (unknown kind): no echo
+                self.err("E010", f"unknown name '{first}'", path.span, did_you_mean(first, self._names_visible(inst)))
             return None
         for i, p in enumerate(path.parts[1:], start=1):
             if v is None:
