@@ -52,6 +52,7 @@ CODES: dict[str, str] = {
     "E046": "condition expected",
     "E047": "a value that is not a finite number",
     "E048": "defaults that refer to each other",
+    "E049": "a parameter outside its kind's domain",
     "E050": "recursive template",
     "E051": "import not found",
     "E052": "no circuit",

@@ -122,6 +122,8 @@ class ParamDecl(Frozen):
     signal_dims: tuple[tuple[str, int], ...] = ()
     default: Expr | None = None  # over other params of the kind
     is_signal: bool = False  # a ``signal`` parameter: bound to a model signal, not a number
+    # the values it may take (``tau: time > 0``): (operator, SI bound), all must hold
+    domain: tuple[tuple[Literal["<", "<=", ">", ">="], float], ...] = ()
 
 
 class InputDecl(Frozen):

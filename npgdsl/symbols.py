@@ -20,6 +20,7 @@ import math
 from collections.abc import Iterable, Iterator, Mapping
 
 from .errors import UserError
+from .lang.domains import describe_bound, violations
 from .lang.expr import EvalError, evaluate, refs
 from .model import CheckedModel, Dim, Expr, Symbol
 from .units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity, unit_for_value
@@ -82,6 +83,13 @@ def evaluate_symbols(model: CheckedModel, overrides: Mapping[str, float] | None 
 
     for sym in model.symbols:
         visit(sym.name, [])
+    if overrides:
+        bad = next(violations(model.kinds, model.neurons, values), None)
+        if bad is not None:
+            n, p, sym, v, op, bound = bad
+            given = f"--set {sym}" if sym in overrides else "--set " + ", ".join(sorted(overrides))
+            raise UserError("E090", f"{given}: parameter {p.name} of {n.path} ({n.kind}) {describe_bound(p, op, bound, v)}",
+                            f"kind {n.kind} declares {p.name} {op} {bound:g} (SI)")
     return {s.name: values[s.name] for s in model.symbols}
 
 

@@ -125,6 +125,13 @@ class KParam(Node):
     name: str
     type: DimT | None
     default: Expr | None
+    domain: tuple["Bound", ...] = ()  # `tau: time > 0`: the values the parameter may take
+
+
+@dataclass(frozen=True)
+class Bound(Node):
+    op: str  # < <= > >=
+    value: "ENum"
 
 
 @dataclass(frozen=True)
@@ -453,8 +460,17 @@ class _Build(Transformer):
         )
 
     def kparam(self, ch):
-        name, typ, default = ch
-        return KParam(self._tspan(name), str(name), typ, default)
+        name, typ, domain, default = ch
+        return KParam(self._tspan(name), str(name), typ, default, tuple(domain))
+
+    def domain(self, ch):
+        return list(ch)
+
+    @v_args(meta=True)
+    def bound(self, meta, ch):
+        op, tok = ch
+        value = self.quantity(meta, [tok]) if tok.type == "QUANTITY" else self.num(meta, [tok])
+        return Bound(self._span(meta), str(op), value)
 
     @v_args(meta=True)
     def signal_type(self, meta, ch):

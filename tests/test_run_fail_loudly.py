@@ -56,3 +56,13 @@ def test_an_unknown_kind_is_one_error_not_its_synapses_too(tmp_path):
                  '    b = Interneuron(0.1, 1, 10 ms)\n    a -> b 1.0\n    b -> a 1.0\n}\n')
     res = check_files([str(p)])
     assert [(d.code, d.span.line) for d in res.diagnostics] == [("E011", 3)]
+
+
+def test_a_set_outside_a_kinds_domain_is_refused_at_run_time(tmp_path, capsys):
+    fictive = str(data_dir("examples") / "fictive.circuit")
+    code = main(["sim", fictive, "--set", "npg.extensor.T1.tau=-25ms", "--duration", "0.1", "--out", str(tmp_path)])
+    err = capsys.readouterr().err
+    assert code == 1 and "E090" in err and "must be > 0 ms; it is -25 ms" in err
+    code = main(["sim", fictive, "--set", "npg.extensor.t1_tau=0ms", "--duration", "0.1", "--out", str(tmp_path)])
+    err = capsys.readouterr().err  # through a module parameter that the neuron's tau follows
+    assert code == 1 and "parameter tau of npg.extensor.T1" in err

@@ -125,7 +125,7 @@ def _check_one(path: str, sources, body_checker, circuit, require_circuit, throu
             stages["setfiles"][c] = net
             d2 += d
         if not _has_error(d2):
-            net, d = values(net)
+            net, d = values(prog, net)
             stages["values"][c] = net.defaults
             d2 += d
         if not _has_error(d2):

@@ -166,6 +166,8 @@ class _KindResolver:
 
         for p in d.params:
             if isinstance(p.type, S.DSignal):
+                if p.domain:
+                    diags.append(Diagnostic("E044", f"signal parameter '{p.name}' cannot have a domain", p.span))
                 if p.default is not None:
                     diags.append(Diagnostic("E035", f"signal parameter '{p.name}' cannot have a default", p.span))
                 sd = resolve_dim(p.type.dim, None, diags) if p.type.dim is not None else None
@@ -175,7 +177,19 @@ class _KindResolver:
             xd = resolve_dim(p.type, sigset, diags) if p.type is not None else ONE
             xd = xd or ONE
             default = self.expr(p.default, {"param", "const"}) if p.default is not None else None
-            params.append(M.ParamDecl(name=p.name, dim=xd.base(), signal_dims=xd.vars, default=default))
+            domain = []
+            for b in p.domain:
+                if b.op not in ("<", "<=", ">", ">="):
+                    diags.append(Diagnostic("E044", f"a domain bound is one of <, <=, >, >=; not '{b.op}'", b.span))
+                    continue
+                bd = XD(*b.value.scale_dim) if b.value.unit is not None else ONE
+                if b.value.value != 0.0 and bd != xd:
+                    diags.append(Diagnostic("E040", f"the bound of '{p.name}' must be {xd.describe()}, got "
+                                            f"{bd.describe()}", b.value.span))
+                    continue
+                domain.append((b.op, b.value.value))
+            params.append(M.ParamDecl(name=p.name, dim=xd.base(), signal_dims=xd.vars, default=default,
+                                      domain=tuple(domain)))
         states = []
         for s in d.states:
             xd = resolve_dim(s.dim, sigset, diags) if s.dim is not None else ONE

@@ -16,12 +16,14 @@ from ... import model as M
 from ...diagnostics import Diagnostic
 from ..builtins import EvalError
 from ..expr import evaluate, refs
+from ..domains import describe_bound, violations
 from .elaborate import Netlist
+from .resolve import Program
 
 __all__ = ["values"]
 
 
-def values(net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]]:
+def values(prog: Program, net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]]:
     table = {s.name: s for s in net.symbols}
     done: dict[str, float] = {}
     failed: set[str] = set()
@@ -68,7 +70,12 @@ def values(net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]]:
                 elif d in table and d not in done and d not in failed:
                     stack.append((d, False))
         # symbols of a cycle are failed; drop partial results of those still pending
-    return dataclasses.replace(net, defaults={k: v for k, v in done.items() if k not in failed}), tuple(diags)
+    done = {k: v for k, v in done.items() if k not in failed}
+    table_spans = {s.name: s.span for s in net.symbols}
+    for n, p, sym, v, op, bound in violations(prog.kinds, net.neurons, done):
+        diags.append(Diagnostic("E049", f"parameter {p.name} of {n.path} ({n.kind}) {describe_bound(p, op, bound, v)}",
+                                table_spans.get(sym, n.span), f"kind {n.kind} declares {p.name} {op} {bound:g} (SI)"))
+    return dataclasses.replace(net, defaults=done), tuple(diags)
 
 
 def _what(sym: M.Symbol) -> str:
