@@ -10,6 +10,7 @@ Commands (``npgc COMMAND --help`` for each)::
     npgc sweep FILE [--workers N]      a parameter sweep (resumable; Dask with --scheduler)
     npgc tune FILE [--workers N]       CMA-ES tuning on a battery of perturbed runs
     npgc graph FILE                    the circuit as Graphviz DOT (SVG with dot)
+    npgc export --lems FILE CIRCUIT    a bodyless circuit as LEMS (pylems runs it)
     npgc schema                        JSON schema of the checked model
     npgc passes                        the compiler's named passes
     npgc info                          versions and where the data files are
@@ -914,6 +915,38 @@ def _load_trace(path: str) -> dict[str, Any]:
     except (OSError, ValueError) as e:
         raise _user_error("E091", f"{path} is not a readable trace (.npz): {e}",
                           "traces are written by `npgc sim`; numpy.load must open them") from None
+
+
+@app.command("export")
+def export_(
+    circuit: str = typer.Argument(..., metavar="CIRCUIT", help="A .circuit file, a compiled output folder, or "
+                                                               "a bodyless scenario name (fictive)."),
+    lems: str = typer.Option(..., "--lems", metavar="FILE", help="Write a LEMS file that pylems runs "
+                                                                 "(docs/exchange.md)."),
+    duration: Optional[float] = typer.Option(None, "--duration", "-t", min=0.0,
+                                             help=f"The Simulation's length, s (default {DEFAULT_DURATION:g})."),
+    dt: Optional[float] = typer.Option(None, "--dt", min=0.0, help=f"The Simulation's step, s (default {DEFAULT_DT:g})."),
+    sets: Optional[list[str]] = typer.Option(None, "--set", metavar="NAME=VALUE",
+                                             help="Override a circuit parameter (repeatable), as `npgc sim`."),
+) -> None:
+    """Write a bodyless circuit for another simulator: LEMS (pylems runs it as it stands)."""
+    for s in sets or ():
+        if "=" not in s:
+            raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set h_to_t1=2")
+    if circuit not in BODYLESS_SCENARIOS and not Path(circuit).exists() and circuit in _body_scenarios():
+        raise _user_error("E100", f"scenario {circuit!r} couples its circuit to a body; a LEMS file has no body",
+                          "export a bodyless circuit: a .circuit file or " + ", ".join(BODYLESS_SCENARIOS))
+    from .export.lems import LemsExportError, write_lems
+
+    tgt = _resolve_target(circuit)
+    try:
+        res = write_lems(lems, tgt.model, list(sets or ()), DEFAULT_DURATION if duration is None else duration,
+                         DEFAULT_DT if dt is None else dt)
+    except LemsExportError as e:
+        sys.stderr.write(e.render() + "\n")
+        raise typer.Exit(1)
+    out.print(f"wrote {lems}: circuit {tgt.model.name}, {len(res.columns)} outputs, {res.duration:g} s "
+              f"in steps of {res.dt:g} s; `pylems -nogui {lems}` writes {res.data_file}")
 
 
 @app.command()
