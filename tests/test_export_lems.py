@@ -98,7 +98,7 @@ def test_fictive_npg_agrees_and_converges(tmp_path):
     t = np.arange(len(ref["ti"])) * 1e-4
     for leader in ("npg.extensor.H", "npg.flexor.H"):
         p_lems, p_npg = _period(t, got[leader]), _period(t, ref[leader])
-        assert abs(p_lems - p_npg) / p_npg < 0.02, (leader, p_lems, p_npg)
+        assert abs(p_lems - p_npg) / p_npg < 0.005, (leader, p_lems, p_npg)
     # the difference is the O(dt) of the two schemes: 5x the step, about 5x the difference
     coarse = tmp_path / "coarse"
     coarse.mkdir()
@@ -122,7 +122,7 @@ def test_matsuoka_half_centre_agrees(tmp_path):
     for p in ("e", "f"):
         assert got[p].max() > 0.5 and ref[p].max() > 0.5  # both oscillate
         p_lems, p_npg = _period(t, got[p], 0.3), _period(t, ref[p], 0.3)
-        assert abs(p_lems - p_npg) / p_npg < 0.01, (p, p_lems, p_npg)
+        assert abs(p_lems - p_npg) / p_npg < 0.005, (p, p_lems, p_npg)
     # anti-phase: one half-centre silent while the other is active
     assert float(np.mean((got["e"] > 0.05) & (got["f"] > 0.05))) < 0.1
 
