@@ -268,3 +268,35 @@ def test_clamp_then_the_same_threshold_is_allowed_and_select_clip_max_become_cas
     assert 0 < jr and abs(jg - jr) <= 2, (jg, jr)
     away = np.abs(np.arange(len(ref["k"])) - jr) > 3
     assert np.max(np.abs(got["k"] - ref["k"])[away]) < 0.01
+
+
+def test_names_pylems_cannot_take_are_renamed(tmp_path):
+    # `t` is time in LEMS, `lambda` a Python keyword, `id` an attribute of every component
+    c = _write(tmp_path, """\
+kind Clock(id: time) {
+    input net
+    state t: time = 0, lambda = 0
+    d(t)/dt = 1
+    d(lambda)/dt = (net - lambda) / id
+    output lambda + t / id
+}
+circuit C {
+    k = Clock(20 ms)
+    k -> k 0.5
+}
+""")
+    _, exp, got, ref = _both(tmp_path, c, 0.1, 1e-4)
+    ct = ET.fromstring((tmp_path / "c.xml").read_text()).find(".//ComponentType[@name='Clock']")
+    assert {p.get("name") for p in ct.iter("Parameter")} == {"id_", "t_init", "lambda_init"}
+    assert [s.get("name") for s in ct.iter("StateVariable")] == ["t_", "lambda_"]
+    assert np.max(np.abs(got["k"] - ref["k"])) < 0.01
+
+
+def test_bad_set_and_a_weight_sign_the_target_refuses(tmp_path, capsys):
+    out = tmp_path / "f.xml"
+    assert main(["export", "--lems", str(out), "fictive", "--set", "h_to_t2=1"]) == 1
+    assert "error[E090]" in capsys.readouterr().err
+    # Silent takes only inhibition
+    assert main(["export", "--lems", str(out), "fictive", "--set", "npg.extensor.IP->npg.extensor.PF=1"]) == 1
+    assert "error[E094]" in capsys.readouterr().err
+    assert not out.exists()

@@ -120,6 +120,8 @@ _RUNNABLE_ATTRS = {
     "update_state_variables", "update_derived_variables", "update_derived_parameters",
     "update_kinetic_scheme", "run_startup_event_handlers", "run_preprocessing_event_handlers",
     "run_postprocessing_event_handlers", "self", "dt", "time", "math", "none",
+    # attributes of a component element that are not parameters
+    "type", "name", "extends", "description",
 }
 _RESERVED = {"t"} | _LEMS_FUNCTIONS | set(keyword.kwlist) | {"True", "False", "None"} | _RUNNABLE_ATTRS
 
