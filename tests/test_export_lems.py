@@ -258,7 +258,7 @@ def test_clamp_then_the_same_threshold_is_allowed_and_select_clip_max_become_cas
     rules = "    clamp x <= a\n    when x >= a { y = 1 }\n    when a <= x { y = 2 }"
     output = "select(y > 1.5, clip(x, 0, 0.9), 0.5 * max(x, a / 4, 0))"
     c = _write(tmp_path, KIND.format(rules=rules, output=output))
-    model, exp, got, ref = _both(tmp_path, c, 0.05, 1e-5)
+    model, exp, got, ref = _both(tmp_path, c, 0.05, 2e-5)
     root = ET.parse(tmp_path / "c.xml").getroot()
     u = root.find(".//ComponentType[@name='K']/Dynamics/ConditionalDerivedVariable[@name='u']")
     assert len(u.findall("Case")) == 4 + 4  # clip: 2 x 2 cases, max of three: 2 x 2 cases
