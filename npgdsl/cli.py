@@ -933,12 +933,12 @@ def export_(
     for s in sets or ():
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set h_to_t1=2")
-    if circuit not in BODYLESS_SCENARIOS and not Path(circuit).exists() and circuit in _body_scenarios():
-        raise _user_error("E100", f"scenario {circuit!r} couples its circuit to a body; a LEMS file has no body",
-                          "export a bodyless circuit: a .circuit file or " + ", ".join(BODYLESS_SCENARIOS))
     from .export.lems import LemsExportError, write_lems
 
     tgt = _resolve_target(circuit)
+    if tgt.scenario is not None:
+        raise _user_error("E100", f"scenario {circuit!r} couples its circuit to a body; a LEMS file has no body",
+                          "export a bodyless circuit: a .circuit file or " + ", ".join(BODYLESS_SCENARIOS))
     try:
         res = write_lems(lems, tgt.model, list(sets or ()), DEFAULT_DURATION if duration is None else duration,
                          DEFAULT_DT if dt is None else dt)

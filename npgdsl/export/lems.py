@@ -632,9 +632,11 @@ def export_lems(model: CheckedModel, values: Mapping[str, float], duration: floa
     body += kind_elements
     nt = ET.Element("ComponentType", name=net_type, description=f"npgdsl circuit {model.name}")
     ET.SubElement(nt, "Children", name="neurons", type=_BASE_NEURON)
+    for p in pres:
+        ET.SubElement(nt, "Exposure", name=published[p], dimension="none")
     nd = ET.SubElement(nt, "Dynamics")
     for p in pres:
-        ET.SubElement(nd, "DerivedVariable", name=published[p], dimension="none",
+        ET.SubElement(nd, "DerivedVariable", name=published[p], dimension="none", exposure=published[p],
                       select=f"{ids[p]}/{kinds[kind_of[p]].output}")
     body.append(nt)
 
