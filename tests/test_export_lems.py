@@ -14,9 +14,10 @@ reads are those of the previous step (npgdsl: synchronous, docs/internals.md). S
   examples/hopf.circuit (not affine: forward Euler in both; its drive is constant)
   agrees to 1e-12;
 * elsewhere the largest difference of any output over the run, at dt = 0.1 ms, is
-  bounded (measured: fictive 0.040 over 1 s, Matsuoka 0.032 over 2 s, outputs between
+  bounded (measured: fictive 0.049 over 1 s, Matsuoka 0.032 over 2 s, outputs between
   0 and 1; the bound is about 1.5x the measurement), the periods agree within 1-2 %,
-  and the difference shrinks with dt (fictive: 0.19 at 0.5 ms, 4.8x the 0.1 ms one).
+  and the difference shrinks with dt (fictive: 0.19 at 0.5 ms, 3.9x the 0.1 ms one);
+* a chain of units without states (no ODE) gives npgdsl's outputs exactly.
 """
 from __future__ import annotations
 
@@ -94,7 +95,7 @@ def test_fictive_npg_agrees_and_converges(tmp_path):
     model, exp, got, ref = _both(tmp_path, FICTIVE, 1.0, 1e-4)
     assert [p for p, _ in exp.columns] == [n.path for n in model.neurons]  # every neuron output recorded
     err = _max_diff(got, ref)
-    assert err < 0.06, err
+    assert err < 0.075, err
     t = np.arange(len(ref["ti"])) * 1e-4
     for leader in ("npg.extensor.H", "npg.flexor.H"):
         p_lems, p_npg = _period(t, got[leader]), _period(t, ref[leader])
@@ -125,6 +126,25 @@ def test_matsuoka_half_centre_agrees(tmp_path):
         assert abs(p_lems - p_npg) / p_npg < 0.005, (p, p_lems, p_npg)
     # anti-phase: one half-centre silent while the other is active
     assert float(np.mean((got["e"] > 0.05) & (got["f"] > 0.05))) < 0.1
+
+
+def test_a_chain_of_units_without_states_is_exact(tmp_path):
+    # u(0) with the channels 0, then one step of delay per unit along the chain, as npgdsl
+    c = _write(tmp_path, """\
+import "std/neurons.circuit"
+circuit M {
+    ti = Tonic(1)
+    a = MotorNeuron()
+    b = VariableGain()
+    ti -> a 2.0
+    a -> b.signal 0.5
+    ti -> b.gain 3.0
+}
+""")
+    _, _, got, ref = _both(tmp_path, c, 0.005, 1e-3)
+    for p in ("ti", "a", "b"):
+        np.testing.assert_array_equal(got[p], ref[p])
+    assert list(ref["b"][:3]) == [0.0, 0.0, 3.0]
 
 
 # --------------------------------------------------------------------------

@@ -18,7 +18,9 @@ What maps to what (docs/exchange.md has the full table):
   the index of the target's input channel it feeds;
 * the circuit is one component of its own ``ComponentType`` holding the neurons
   as children; it publishes each presynaptic neuron's output as a derived
-  variable ``u_<neuron>``, which the synapses read as a ``Requirement``;
+  variable ``u_<neuron>``, which the synapses read as a ``Requirement``; its state
+  ``started`` (0 during the first step, then 1) multiplies the channels an output reads,
+  so that ``u(0)`` sees the channels 0 as in npgdsl;
 * the ``Simulation`` (its types are written into the file, so no include is
   needed) runs ``duration`` with step ``dt`` and records every neuron's ``u``
   in one ``OutputFile`` (time, then one column per neuron in model order).
@@ -238,6 +240,18 @@ def _dim_of(e: Expr, kd: KindDef) -> Dim | None:
     return None
 
 
+def _reads_input(e: Expr) -> bool:
+    if isinstance(e, Ref):
+        return e.role == "input"
+    if isinstance(e, Unary):
+        return _reads_input(e.arg)
+    if isinstance(e, Binary):
+        return _reads_input(e.left) or _reads_input(e.right)
+    if isinstance(e, Call):
+        return any(_reads_input(a) for a in e.args)
+    return False
+
+
 def _reads_state(e: Expr) -> set[str]:
     if isinstance(e, Ref):
         return {e.name} if e.role == "state" else set()
@@ -266,11 +280,13 @@ _DIRECT = {"exp": "exp", "log": "log", "sqrt": "sqrt", "abs": "abs", "tanh": "ta
 class _KindType:
     """Translates one kind's expressions and builds its ComponentType."""
 
-    def __init__(self, kd: KindDef, type_name: str, dims: _Dims):
+    def __init__(self, kd: KindDef, type_name: str, dims: _Dims, started: str):
         self.kd = kd
         self.type_name = type_name
         self.dims = dims
-        names = _Names()
+        names = _Names([started])  # the circuit's first-step flag, read as a Requirement
+        self.started = started
+        self.gate_inputs = False  # while translating the output: channels times `started`
         self.output = names.get("u")
         self.local: dict[str, str] = {}  # kind name -> LEMS name (params, states, inputs)
         for p in kd.params:
@@ -307,6 +323,8 @@ class _KindType:
             if e.role in ("signal", "signal_rate"):
                 raise self._error("E100", f"kind {self.kd.name} reads signal {e.name!r}: a LEMS file has no "
                                           "source for it", span, "export a circuit without signals")
+            if e.role == "input" and self.gate_inputs:
+                return [((), f"({self.local[e.name]} * {self.started})")]
             return [((), self.local[e.name])]
         if isinstance(e, Unary):
             if e.op != "neg":
@@ -482,7 +500,10 @@ class _KindType:
         # translate first: helpers are collected on the way
         odes = [(o.state, self.num(o.rhs, o.span)) for o in kd.odes]
         out_span = kd.output_span or kd.span
+        self.gate_inputs = True
         output = self.cases(kd.output, out_span)
+        self.gate_inputs = False
+        reads_input = _reads_input(kd.output)
         clamps = []
         for c in kd.clamps:
             test = ".gt." if c.op == "<=" else ".lt."
@@ -501,6 +522,8 @@ class _KindType:
         for s in kd.states:
             ET.SubElement(ct, "Parameter", name=self.init[s.name], dimension=self.dims.name(s.dim))
         ET.SubElement(ct, "Children", name=self.children, type=_BASE_INPUT)
+        if reads_input:
+            ET.SubElement(ct, "Requirement", name=self.started, dimension="none")
         ET.SubElement(ct, "Exposure", name=self.output, dimension="none")
         for s in kd.states:
             ET.SubElement(ct, "Exposure", name=self.local[s.name], dimension=self.dims.name(s.dim))
@@ -591,12 +614,15 @@ def export_lems(model: CheckedModel, values: Mapping[str, float], duration: floa
     dims.name(Dim(s=1))  # time, for the Simulation
     types = _Names(list(_SIM_TYPES) + [_BASE_NEURON, _BASE_INPUT])
     used_kinds = list(dict.fromkeys(n.kind for n in model.neurons))
-    kinds = {k: _KindType(model.kinds[k], types.get(k), dims) for k in used_kinds}
-    kind_elements = [kinds[k].element() for k in used_kinds]
-
     # neuron ids and the network's published outputs share one namespace (the network runnable)
     net_names = _Names(["neurons"])
     ids = {n.path: net_names.get(n.path.replace(".", "__")) for n in model.neurons}
+    # 0 during the first step, then 1: an output reads its channels times `started`, so that
+    # u(0) sees the channels 0 as in npgdsl (pylems's start-up computes the outputs before
+    # OnStart has set the states, and the synapses' first step sums those)
+    started = net_names.get("started")
+    kinds = {k: _KindType(model.kinds[k], types.get(k), dims, started) for k in used_kinds}
+    kind_elements = [kinds[k].element() for k in used_kinds]
     pres = list(dict.fromkeys(s.pre for s in model.synapses))
     kind_of = {n.path: n.kind for n in model.neurons}
     published = {p: net_names.get(f"u_{ids[p]}") for p in pres}
@@ -634,10 +660,15 @@ def export_lems(model: CheckedModel, values: Mapping[str, float], duration: floa
     ET.SubElement(nt, "Children", name="neurons", type=_BASE_NEURON)
     for p in pres:
         ET.SubElement(nt, "Exposure", name=published[p], dimension="none")
+    ET.SubElement(nt, "Exposure", name=started, dimension="none")
     nd = ET.SubElement(nt, "Dynamics")
+    ET.SubElement(nd, "StateVariable", name=started, dimension="none", exposure=started)
     for p in pres:
         ET.SubElement(nd, "DerivedVariable", name=published[p], dimension="none", exposure=published[p],
                       select=f"{ids[p]}/{kinds[kind_of[p]].output}")
+    ET.SubElement(ET.SubElement(nd, "OnStart"), "StateAssignment", variable=started, value="0")
+    ET.SubElement(ET.SubElement(nd, "OnCondition", test=f"({started} .lt. 0.5)"), "StateAssignment",
+                  variable=started, value="1")
     body.append(nt)
 
     # the network component
