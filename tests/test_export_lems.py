@@ -14,9 +14,9 @@ reads are those of the previous step (npgdsl: synchronous, docs/internals.md). S
   examples/hopf.circuit (not affine: forward Euler in both; its drive is constant)
   agrees to 1e-12;
 * elsewhere the largest difference of any output over the run, at dt = 0.1 ms, is
-  bounded (measured: fictive 0.049 over 1 s, Matsuoka 0.032 over 2 s, outputs between
+  bounded (measured: fictive 0.040 over 1 s, Matsuoka 0.032 over 2 s, outputs between
   0 and 1; the bound is about 1.5x the measurement), the periods agree within 1-2 %,
-  and the difference shrinks with dt (fictive: 0.19 at 0.5 ms, 3.9x the 0.1 ms one);
+  and the difference shrinks with dt (fictive: 0.19 at 0.5 ms, 4.8x the 0.1 ms one);
 * a chain of units without states (no ODE) gives npgdsl's outputs exactly.
 """
 from __future__ import annotations
@@ -95,7 +95,7 @@ def test_fictive_npg_agrees_and_converges(tmp_path):
     model, exp, got, ref = _both(tmp_path, FICTIVE, 1.0, 1e-4)
     assert [p for p, _ in exp.columns] == [n.path for n in model.neurons]  # every neuron output recorded
     err = _max_diff(got, ref)
-    assert err < 0.075, err
+    assert err < 0.06, err
     t = np.arange(len(ref["ti"])) * 1e-4
     for leader in ("npg.extensor.H", "npg.flexor.H"):
         p_lems, p_npg = _period(t, got[leader]), _period(t, ref[leader])
@@ -272,6 +272,12 @@ def test_e102_a_clamp_then_a_different_threshold(tmp_path, capsys):
     # clamp x <= 1 then `when x > 1`: pylems would test the value before the clamp
     c = _write(tmp_path, KIND.format(rules="    clamp x <= 1\n    when x > 1 { y = 1 }", output="x"))
     _export_fails(tmp_path, c, "E102", capsys, line=6)
+
+
+def test_e102_an_assignment_reading_an_earlier_assignment(tmp_path, capsys):
+    c = _write(tmp_path, KIND.format(rules="    when x >= 1 { x = 0  y = x }", output="x"))
+    err = _export_fails(tmp_path, c, "E102", capsys, line=6)
+    assert "this `when` assigns" in err
 
 
 def test_clamp_then_the_same_threshold_is_allowed_and_select_clip_max_become_cases(tmp_path):

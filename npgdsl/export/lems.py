@@ -429,13 +429,14 @@ class _KindType:
         def where(rule) -> str:
             return f"{rule.span.path}:{rule.span.line}:{rule.span.col}"
 
-        def refuse(rule, state, what):
-            first = written[state][0]
-            kind = "clamp" if hasattr(first, "op") else "`when`"
+        def refuse(rule, state, what, by=None):
+            if by is None:
+                first = written[state][0]
+                by = f"the {'clamp' if hasattr(first, 'op') else '`when`'} at {where(first)} writes"
             raise self._error(
-                "E102", f"kind {self.kd.name}: {what} reads state {state!r}, which the {kind} at {where(first)} "
-                        "writes before it; pylems evaluates every OnCondition on the values after the ODE step",
-                rule.span, "make the rule read only states that no earlier clamp or `when` writes")
+                "E102", f"kind {self.kd.name}: {what} reads state {state!r}, which {by} before it; pylems "
+                        "evaluates every OnCondition on the values after the ODE step",
+                rule.span, "make the rule read only states that no earlier clamp, `when` or assignment writes")
 
         for c in self.kd.clamps:
             for s in _reads_state(c.bound) | {c.state}:
@@ -449,9 +450,9 @@ class _KindType:
             assigned: set[str] = set()
             for target, value in r.assigns:
                 for s in _reads_state(value):
-                    if s in written or s in assigned:
-                        if s in assigned and s not in written:
-                            written[s] = [r]
+                    if s in assigned:
+                        refuse(r, s, f"the assignment to {target!r}", by="this `when` assigns")
+                    if s in written:
                         refuse(r, s, f"the assignment to {target!r}")
                 assigned.add(target)
             for target in assigned:
