@@ -326,3 +326,13 @@ def test_bad_set_and_a_weight_sign_the_target_refuses(tmp_path, capsys):
     assert main(["export", "--lems", str(out), "fictive", "--set", "npg.extensor.IP->npg.extensor.PF=1"]) == 1
     assert "error[E094]" in capsys.readouterr().err
     assert not out.exists()
+
+
+def test_the_exporter_imports_no_body_sweep_or_cli():
+    import subprocess
+    import sys
+
+    code = ("import sys, npgdsl.export.lems; "
+            "bad = [m for m in sys.modules if m.startswith(('npgdsl.body', 'npgdsl.sweep', 'npgdsl.cli', 'lems'))]; "
+            "assert not bad, bad")
+    subprocess.run([sys.executable, "-c", code], check=True, cwd=ROOT)

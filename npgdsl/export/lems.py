@@ -609,7 +609,11 @@ def export_lems(model: CheckedModel, values: Mapping[str, float], duration: floa
                 raise LemsExportError("E101", f"{sym} = {v!r} has no LEMS form (numbers must be finite)",
                                       by_name[sym].span if sym in by_name else n.span,
                                       "give it a finite value (--set NAME=VALUE)")
-    fill_params(lower(model), values)  # E094: a weight's sign its target does not accept
+    for s in model.synapses:
+        if math.isinf(values[s.weight]):
+            raise LemsExportError("E101", f"the weight {s.weight} = {values[s.weight]!r} has no LEMS form "
+                                          "(numbers must be finite)", s.span, "give it a finite value")
+    fill_params(lower(model), values)  # E094: a weight's sign its target does not accept (or NaN)
 
     dims = _Dims()
     dims.name(Dim(s=1))  # time, for the Simulation
