@@ -930,9 +930,6 @@ def export_(
                                              help="Override a circuit parameter (repeatable), as `npgc sim`."),
 ) -> None:
     """Write a bodyless circuit for another simulator: LEMS (pylems runs it as it stands)."""
-    for s in sets or ():
-        if "=" not in s:
-            raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set h_to_t1=2")
     from .export.lems import LemsExportError, write_lems
 
     tgt = _resolve_target(circuit)
