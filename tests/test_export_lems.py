@@ -233,6 +233,16 @@ def test_e100_a_signal(tmp_path, capsys):
     assert not (tmp_path / "h.xml").exists()
 
 
+def test_the_api_raises_a_located_error_and_writes_nothing(tmp_path):
+    model = _model(ROOT / "circuits/hindlegs.circuit")
+    with pytest.raises(LemsExportError) as ei:
+        write_lems(tmp_path / "h.xml", model, None, 0.1, 1e-3)
+    e = ei.value
+    assert e.code == "E100" and e.span is not None and e.span.path.endswith("hindlegs.circuit")
+    assert e.render().startswith(f"{e.span.path}:{e.span.line}:{e.span.col}: error[E100]")
+    assert list(tmp_path.iterdir()) == []
+
+
 KIND = """\
 import "std/neurons.circuit"
 kind K(a, tau: time) {{

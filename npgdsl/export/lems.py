@@ -131,6 +131,9 @@ _RESERVED = {"t"} | _LEMS_FUNCTIONS | set(keyword.kwlist) | {"True", "False", "N
 _BASE_NEURON = "npgdslNeuron"
 _BASE_INPUT = "npgdslInput"
 _SIM_TYPES = ("Simulation", "OutputFile", "OutputColumn")
+# the elements of a LEMS document (a component is written as an element named after its type)
+_LEMS_ELEMENTS = ("Lems", "Target", "Include", "Dimension", "Unit", "Assertion", "Constant", "ComponentType",
+                  "Component", "Type")
 
 
 class _Names:
@@ -617,7 +620,7 @@ def export_lems(model: CheckedModel, values: Mapping[str, float], duration: floa
 
     dims = _Dims()
     dims.name(Dim(s=1))  # time, for the Simulation
-    types = _Names(list(_SIM_TYPES) + [_BASE_NEURON, _BASE_INPUT])
+    types = _Names(list(_SIM_TYPES) + list(_LEMS_ELEMENTS) + [_BASE_NEURON, _BASE_INPUT])
     used_kinds = list(dict.fromkeys(n.kind for n in model.neurons))
     # neuron ids and the network's published outputs share one namespace (the network runnable)
     net_names = _Names(["neurons"])
