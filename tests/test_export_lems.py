@@ -3,7 +3,8 @@
 Each circuit is exported, simulated with pylems (``lems.run.run(FILE, nogui=True)``, in a
 temporary working directory, where pylems writes the OutputFile) and compared, column by
 column, with npgdsl's own run of the same circuit at the same dt (``npgdsl.run.simulate``,
-the kernel of ``npgc sim``).
+the kernel of ``npgc sim``; the small circuits of the rule tests against its plain-Python
+oracle ``npgdsl.interp``, which needs no JIT).
 
 Tolerances, and why. The two runs differ in two known ways, both O(dt):
 pylems advances every state with forward Euler (npgdsl: exponential Euler for affine
@@ -35,6 +36,7 @@ from npgdsl.cli import main  # noqa: E402
 from npgdsl.diagnostics import CODES  # noqa: E402
 from npgdsl.export.lems import LemsExportError, export_lems, write_lems  # noqa: E402
 from npgdsl.frontend import check_files  # noqa: E402
+from npgdsl.interp import interpret  # noqa: E402
 from npgdsl.run import simulate  # noqa: E402
 from npgdsl.symbols import evaluate_symbols  # noqa: E402
 
@@ -61,17 +63,25 @@ def _pylems(xml: Path, export) -> dict[str, np.ndarray]:
     return out
 
 
-def _both(tmp_path, path, duration, dt, sets=()):
+def _both(tmp_path, path, duration, dt, sets=(), oracle=False):
+    """pylems's run of the exported file and npgdsl's (the kernel of `npgc sim`; for the small
+    circuits of the rule tests its plain-Python oracle, npgdsl.interp, which needs no JIT)."""
     model = _model(path)
     xml = tmp_path / f"{path.stem}.xml"
     exp = write_lems(xml, model, list(sets), duration, dt)
     got = _pylems(xml, exp)
-    ref = simulate(model, duration, dt, list(sets))
-    n = len(ref.time)
+    if oracle:
+        steps = int(round(duration / dt))
+        outputs = interpret(model, evaluate_symbols(model), dt, steps)
+        time = np.arange(steps + 1) * dt
+    else:
+        ref = simulate(model, duration, dt, list(sets))
+        outputs, time = ref.outputs, ref.time
+    n = len(time)
     assert len(got["time"]) >= n - 1
     n = min(n, len(got["time"]))
-    np.testing.assert_allclose(got["time"][:n], ref.time[:n], atol=1e-9)
-    return model, exp, {p: v[:n] for p, v in got.items()}, {p: v[:n] for p, v in ref.outputs.items()}
+    np.testing.assert_allclose(got["time"][:n], time[:n], atol=1e-9)
+    return model, exp, {p: v[:n] for p, v in got.items()}, {p: v[:n] for p, v in outputs.items()}
 
 
 def _max_diff(got, ref):
@@ -141,7 +151,7 @@ circuit M {
     ti -> b.gain 3.0
 }
 """)
-    _, _, got, ref = _both(tmp_path, c, 0.005, 1e-3)
+    _, _, got, ref = _both(tmp_path, c, 0.005, 1e-3, oracle=True)
     for p in ("ti", "a", "b"):
         np.testing.assert_array_equal(got[p], ref[p])
     assert list(ref["b"][:3]) == [0.0, 0.0, 3.0]
@@ -294,7 +304,7 @@ def test_clamp_then_the_same_threshold_is_allowed_and_select_clip_max_become_cas
     rules = "    clamp x <= a\n    when x >= a { y = 1 }\n    when a <= x { y = 2 }"
     output = "select(y > 1.5, clip(x, 0, 0.9), 0.5 * max(x, a / 4, 0))"
     c = _write(tmp_path, KIND.format(rules=rules, output=output))
-    model, exp, got, ref = _both(tmp_path, c, 0.05, 2e-5)
+    model, exp, got, ref = _both(tmp_path, c, 0.05, 2e-5, oracle=True)
     root = ET.parse(tmp_path / "c.xml").getroot()
     u = root.find(".//ComponentType[@name='K']/Dynamics/ConditionalDerivedVariable[@name='u']")
     assert len(u.findall("Case")) == 4 + 4  # clip: 2 x 2 cases, max of three: 2 x 2 cases
@@ -321,7 +331,7 @@ circuit C {
     k -> k 0.5
 }
 """)
-    _, exp, got, ref = _both(tmp_path, c, 0.1, 1e-4)
+    _, exp, got, ref = _both(tmp_path, c, 0.1, 1e-4, oracle=True)
     ct = ET.fromstring((tmp_path / "c.xml").read_text()).find(".//ComponentType[@name='Clock']")
     assert {p.get("name") for p in ct.iter("Parameter")} == {"id_", "t_init", "lambda_init"}
     assert [s.get("name") for s in ct.iter("StateVariable")] == ["t_", "lambda_"]
