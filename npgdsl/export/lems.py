@@ -65,6 +65,8 @@ from pathlib import Path
 from ..atomic import atomic_write_text
 from ..diagnostics import Diagnostic, render
 from ..errors import UserError
+from ..lang.builtins import BUILTINS
+from ..lang.expr import refs
 from ..lower import fill_params, lower
 from ..model import Binary, Call, CheckedModel, Dim, Expr, KindDef, Num, Ref, Span, Unary
 from ..symbols import Overrides, evaluate_symbols
@@ -244,30 +246,11 @@ def _dim_of(e: Expr, kd: KindDef) -> Dim | None:
 
 
 def _reads_input(e: Expr) -> bool:
-    if isinstance(e, Ref):
-        return e.role == "input"
-    if isinstance(e, Unary):
-        return _reads_input(e.arg)
-    if isinstance(e, Binary):
-        return _reads_input(e.left) or _reads_input(e.right)
-    if isinstance(e, Call):
-        return any(_reads_input(a) for a in e.args)
-    return False
+    return any(r.role == "input" for r in refs(e))
 
 
 def _reads_state(e: Expr) -> set[str]:
-    if isinstance(e, Ref):
-        return {e.name} if e.role == "state" else set()
-    if isinstance(e, Unary):
-        return _reads_state(e.arg)
-    if isinstance(e, Binary):
-        return _reads_state(e.left) | _reads_state(e.right)
-    if isinstance(e, Call):
-        out: set[str] = set()
-        for a in e.args:
-            out |= _reads_state(a)
-        return out
-    return set()
+    return {r.name for r in refs(e) if r.role == "state"}
 
 
 # --------------------------------------------------------------------------
@@ -277,7 +260,7 @@ def _reads_state(e: Expr) -> set[str]:
 _CMP = {"<": ".lt.", "<=": ".le.", ">": ".gt.", ">=": ".ge.", "==": ".eq.", "!=": ".neq."}
 _NEG = {"<": ">=", "<=": ">", ">": "<=", ">=": "<", "==": "!=", "!=": "=="}
 _ARITH = {"+", "-", "*", "/", "^"}
-_DIRECT = {"exp": "exp", "log": "log", "sqrt": "sqrt", "abs": "abs", "tanh": "tanh"}
+_DIRECT = {b.name: b.lems for b in BUILTINS.values() if b.lems is not None}  # from the one registry
 
 
 class _KindType:

@@ -160,6 +160,7 @@ class Builtin:
     strict: Callable[..., float] | None
     numba: Callable[[list[str]], str]  # the kernel text, from the arguments' texts
     doc: str
+    lems: str | None = None  # the LEMS (NeuroML) function of one argument, if LEMS has it
 
     def arity_ok(self, n: int) -> bool:
         return n >= self.min_args and (self.max_args is None or n <= self.max_args)
@@ -178,8 +179,11 @@ class Builtin:
         return self.dim != "select"
 
 
+_LEMS = {"exp": "exp", "log": "log", "sqrt": "sqrt", "abs": "abs", "tanh": "tanh"}
+
+
 def _b(name, lo, hi, dim, ieee, strict, numba, doc) -> Builtin:
-    return Builtin(name, lo, hi, dim, ieee, strict, numba, doc)
+    return Builtin(name, lo, hi, dim, ieee, strict, numba, doc, _LEMS.get(name))
 
 
 BUILTINS: dict[str, Builtin] = {b.name: b for b in (
