@@ -397,17 +397,20 @@ def _dump_value(v: Any) -> tuple[str, str]:
 
 
 def _pass_value(res, model, name: str):
-    """The value pass ``name`` produced for ``model`` (the driver keeps every pass's value)."""
+    """The value pass ``name`` produced for ``model`` (the driver keeps every pass's value);
+    E098 for a pass that does not exist or keeps no value."""
     names = [n for n, _ in _passes()]
     if name not in names:
         from .diagnostics import did_you_mean
 
-        raise _user_error("E090", f"no pass named {name!r}", did_you_mean(name, names) or "see `npgc passes`")
+        raise _user_error("E098", f"--dump {name}: no pass named {name!r}",
+                          did_you_mean(name, names) or "see `npgc passes`")
     v = res.stages.get(name)
     if isinstance(v, dict) and model.name in v:
         v = v[model.name]
     if v is None or isinstance(v, dict) and not v:
-        raise _user_error("E090", f"pass {name!r} keeps no value to dump (it only produces diagnostics)",
+        raise _user_error("E098", f"--dump {name}: pass {name!r} keeps no value to dump (it only produces "
+                                  f"diagnostics)",
                           "dump one of: " + ", ".join(n for n in names if res.stages.get(n)))
     return v
 
@@ -426,12 +429,13 @@ def compile_(
     if not paths:
         raise _user_error("E052", "no circuit to compile", "give FILE arguments, or run inside the repository")
     res = _check_result(paths, through="codegen")
+    # every --dump resolved before anything is written: a bad one writes nothing
+    dumps = {m.name: [(name, *_dump_value(_pass_value(res, m, name))) for name in dump or ()] for m in res.models}
     for m in res.models:
         dest = output / m.name
         manifest = _compile_one(m, res.stages["lower"][m.name], res.stages["codegen"][m.name], dest, jit)
         out.print(f"{m.name}: {dest}/ (model.json, {manifest['kernel']}, manifest.json)")
-        for name in dump or ():
-            ext, text = _dump_value(_pass_value(res, m, name))
+        for name, ext, text in dumps[m.name]:
             path = atomic_write_text(dest / f"pass_{name}.{ext}", text)
             out.print(f"  pass {name}: {path}")
 

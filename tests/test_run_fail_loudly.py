@@ -66,3 +66,14 @@ def test_a_set_outside_a_kinds_domain_is_refused_at_run_time(tmp_path, capsys):
     code = main(["sim", fictive, "--set", "npg.extensor.t1_tau=0ms", "--duration", "0.1", "--out", str(tmp_path)])
     err = capsys.readouterr().err  # through a module parameter that the neuron's tau follows
     assert code == 1 and "parameter tau of npg.extensor.T1" in err
+
+
+def test_dump_of_a_pass_without_a_value_is_E098_and_writes_nothing(tmp_path, capsys):
+    fictive = str(data_dir("examples") / "fictive.circuit")
+    out = tmp_path / "build"
+    assert main(["compile", fictive, "-o", str(out), "--dump", "units"]) == 1
+    assert "E098" in capsys.readouterr().err and not out.exists()
+    assert main(["compile", fictive, "-o", str(out), "--dump", "signs", "--dump", "codegen"]) == 0
+    capsys.readouterr()
+    assert (out / "Fictive" / "pass_signs.json").is_file() or (out / "Fictive" / "pass_signs.txt").is_file()
+    assert (out / "Fictive" / "pass_codegen.py").is_file()
