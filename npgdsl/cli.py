@@ -403,13 +403,13 @@ def _pass_value(res, model, name: str):
     if name not in names:
         from .diagnostics import did_you_mean
 
-        raise _user_error("E098", f"--dump {name}: no pass named {name!r}",
+        raise _user_error("E089", f"--dump {name}: no pass named {name!r}",
                           did_you_mean(name, names) or "see `npgc passes`")
     v = res.stages.get(name)
     if isinstance(v, dict) and model.name in v:
         v = v[model.name]
     if v is None or isinstance(v, dict) and not v:
-        raise _user_error("E098", f"--dump {name}: pass {name!r} keeps no value to dump (it only produces "
+        raise _user_error("E089", f"--dump {name}: pass {name!r} keeps no value to dump (it only produces "
                                   f"diagnostics)",
                           "dump one of: " + ", ".join(n for n in names if res.stages.get(n)))
     return v

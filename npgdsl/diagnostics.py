@@ -71,6 +71,7 @@ CODES: dict[str, str] = {
     "E077": "synergy parts incomplete",
     "E078": "unknown state",
     "E080": "unknown body name (binding)",
+    "E089": "bad --dump",
     "E090": "bad --set",
     "E091": "bad input file",
     "E092": "file not found",
@@ -79,7 +80,7 @@ CODES: dict[str, str] = {
     "E095": "bad --dt or --duration",
     "E096": "the simulation diverged",
     "E097": "bad overrides file of a circuit's `set`",
-    "E098": "bad --dump",
+
     # npgc export --lems (npgdsl/export/lems.py, docs/exchange.md)
     "E100": "a signal cannot be exported to LEMS",
     "E101": "an expression with no LEMS form",

@@ -68,11 +68,11 @@ def test_a_set_outside_a_kinds_domain_is_refused_at_run_time(tmp_path, capsys):
     assert code == 1 and "parameter tau of npg.extensor.T1" in err
 
 
-def test_dump_of_a_pass_without_a_value_is_E098_and_writes_nothing(tmp_path, capsys):
+def test_dump_of_a_pass_without_a_value_is_E089_and_writes_nothing(tmp_path, capsys):
     fictive = str(data_dir("examples") / "fictive.circuit")
     out = tmp_path / "build"
     assert main(["compile", fictive, "-o", str(out), "--dump", "units"]) == 1
-    assert "E098" in capsys.readouterr().err and not out.exists()
+    assert "E089" in capsys.readouterr().err and not out.exists()
     assert main(["compile", fictive, "-o", str(out), "--dump", "signs", "--dump", "codegen"]) == 0
     capsys.readouterr()
     assert (out / "Fictive" / "pass_signs.json").is_file() or (out / "Fictive" / "pass_signs.txt").is_file()
