@@ -80,7 +80,6 @@ CODES: dict[str, str] = {
     "E095": "bad --dt or --duration",
     "E096": "the simulation diverged",
     "E097": "bad overrides file of a circuit's `set`",
-
     # npgc export --lems (npgdsl/export/lems.py, docs/exchange.md)
     "E100": "a signal cannot be exported to LEMS",
     "E101": "an expression with no LEMS form",
