@@ -3,6 +3,7 @@
 Commands (``npgc COMMAND --help`` for each)::
 
     npgc check FILE...                 check circuits; diagnostics on stderr
+    npgc fmt FILE... [--check|--diff]  rewrite circuits in the canonical layout
     npgc compile [FILE...] [-o DIR]    checked model JSON, kernel source, manifest
     npgc sim [TARGET] [options]        run a scenario, a .circuit or a compiled dir
     npgc analyze TRACE [--json]        gait summary of a trace
@@ -251,6 +252,16 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
     for m in models:
         out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+
+
+@app.command("fmt")
+def fmt_(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circuit files (or folders of them)."),
+         check: bool = typer.Option(False, "--check", help="Write nothing; list the files that would change, exit 1 if any."),
+         diff: bool = typer.Option(False, "--diff", help="Write nothing; print a unified diff of each change.")) -> None:
+    """Rewrite circuit files in the canonical layout (comments kept, tables aligned)."""
+    from .fmt import run
+
+    raise typer.Exit(run(files, check=check, diff=diff))
 
 
 @app.command()
