@@ -1,3 +1,14 @@
 """npgdsl: a declarative language and compiler for locomotor neural circuits."""
 
 __version__ = "0.1.0"
+
+_API = ("check", "compile", "Circuit", "CircuitError")  # npgdsl.compile(path) etc.: docs/api.md
+
+
+def __getattr__(name: str):
+    """``npgdsl.compile`` and friends, imported on first use (``import npgdsl`` stays light)."""
+    if name in _API:
+        from . import api
+
+        return getattr(api, name)
+    raise AttributeError(f"module 'npgdsl' has no attribute {name!r}")
