@@ -223,6 +223,7 @@ class _Line:
     src_line: int
     toks: list[_Tok]  # code tokens, then at most one trailing comment
     blank_before: int = 0
+    joined: bool = False  # a `{` from the next line was joined to it
 
     @property
     def comment_only(self) -> bool:
@@ -254,7 +255,7 @@ def _lines(text: str, toks: list[_Tok]) -> list[_Line]:
                     merged.append(ln)
                     continue
             prev.toks = code + ln.toks + com
-            prev.joined = True  # type: ignore[attr-defined]
+            prev.joined = True
             continue
         merged.append(ln)
     return merged
@@ -280,7 +281,7 @@ def _layout(line: _Line, indent: int, preserve: bool, forced: dict[int, int] | N
     toks = line.toks
     cols: list[int] = []
     src0 = toks[0].col
-    joined = getattr(line, "joined", False)
+    joined = line.joined
     n = len(toks) if upto is None else upto + 1
     for i in range(n):
         t = toks[i]
@@ -358,12 +359,12 @@ def _tables(tree: Tree, toks: list[_Tok], lines: list[_Line]) -> list[list[_Row]
 
     runs: list[list[_Row]] = []
 
-    def block(stmts: list, breaks_on_gap: bool) -> None:
+    def block(stmts: list) -> None:
         """Group the statements of one block into runs of rows with one key."""
         cur: list[_Row] = []
 
         def flush():
-            if len(cur) >= 1:
+            if cur:
                 runs.append(list(cur))
             cur.clear()
 
@@ -387,32 +388,32 @@ def _tables(tree: Tree, toks: list[_Tok], lines: list[_Line]) -> list[list[_Row]
                 flush()
                 continue
             if cur:
-                prev = cur[-1]
-                same = prev.key == row.key or (prev.key[:2] == row.key[:2] and prev.key[0] == "instance")
+                prev, kind = cur[-1], row.key[0]
                 between = lines[prev.line + 1: row.line + 1]
-                gap = any(ln.blank_before for ln in between) or any(ln.comment_only for ln in between)
-                if row.key[0] == "instance" and same and prev.key != row.key:
-                    # one kind, some rows on several lines: align only the `=`
-                    for r in cur:
-                        r.cells = r.cells[:1]
-                    row.cells = row.cells[:1]
-                    row.key = prev.key = ("instance", row.key[1], "lines")
-                    for r in cur:
-                        r.key = row.key
-                if not same or (gap and row.key[0] in ("instance", "param")):
+                gap = any(ln.blank_before or ln.comment_only for ln in between)
+                if kind == "instance":  # one kind, no blank or comment line between
+                    joins = prev.key[0] == kind and prev.key[1] == row.key[1] and not gap
+                else:  # synapses and table rows: across blank and comment lines
+                    joins = prev.key == row.key and not (gap and kind == "param")
+                if not joins:
                     flush()
+                elif prev.key != row.key:
+                    # instances of one kind written differently: align only their `=`
+                    key = ("instance", row.key[1], "lines")
+                    for r in cur + [row]:
+                        r.cells, r.key = r.cells[:1], key
             cur.append(row)
         flush()
 
     def visit(t: Tree) -> None:
         kids = [c for c in t.children if isinstance(c, Tree)]
-        if t.data in ("start", "kind_def", "module_def", "circuit_def", "parts_def", "synergy", "feedback", "when"):
-            block(kids, True)
+        if t.data in ("start", "module_def", "circuit_def", "parts_def", "feedback"):
+            block(kids)
         for c in kids:
             visit(c)
 
     visit(tree)
-    return [r for r in runs if r]
+    return runs
 
 
 def _snap(run: list[_Row], lines: list[_Line], indent: int) -> dict[int, dict[int, int]]:
@@ -424,16 +425,13 @@ def _snap(run: list[_Row], lines: list[_Line], indent: int) -> dict[int, dict[in
         ln = lines[r.line]
         if ln.toks[-1].comment:
             cells.append(len(ln.toks) - 1)
-    for k in range(max(len(c) for c in targets)):
+    for k in range(max(len(c) for c in targets)):  # the code cells, then the comments' column
         want = []
         for r, cells in zip(run, targets):
             if k >= len(cells):
                 continue
             j = cells[k]
             ln = lines[r.line]
-            # comments form their own column, after all code cells
-            if ln.toks[j].comment and k < ncells:
-                continue
             cols = _layout(ln, indent, r.preserve, forced[r.line], upto=j)
             a, t = ln.toks[j - 1], ln.toks[j]
             low = cols[-2] + len(a.text) + _gap(a, t, 1)
@@ -445,7 +443,6 @@ def _snap(run: list[_Row], lines: list[_Line], indent: int) -> dict[int, dict[in
             t = lines[r.line].toks[j]
             pos = col - 1 if _signed(t) and w == col - 1 and low <= col - 1 else col
             forced[r.line][j] = pos
-    # comment cells may sit at position ncells of some rows and later of others
     return forced
 
 

@@ -38,7 +38,7 @@ circuit Ring {
 # two mistakes, at known places: a unitless time (line 17, col 15) and an unknown kind (line 18, col 9)
 BROKEN = RING.replace("b = Leaky(20 ms)", "b = Leaky(20)\n    c = Lekay(1 ms)")
 
-COMMANDS = ["check", "compile", "sim", "graph", "schema", "passes", "analyze", "plot", "info"]
+COMMANDS = ["check", "fmt", "compile", "sim", "graph", "schema", "passes", "analyze", "plot", "info"]
 
 
 @pytest.fixture
