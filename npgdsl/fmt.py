@@ -7,8 +7,9 @@ token to another line and never changes a token's text; it sets the
 whitespace:
 
 * indentation: four spaces per open ``{``; a line that continues an open
-  ``(`` or ``[`` starts one column after it; a line that starts with ``}``
-  is at its block's level; a ``{`` alone on a line joins the line before;
+  ``(`` or ``[`` starts one column after it, one that continues a statement
+  otherwise four more spaces; a line that starts with ``}`` is at its
+  block's level; a ``{`` alone on a line joins the line before;
 * spacing inside a line: one space around ``=``, ``->``, binary operators,
   ``and``/``or``, after ``,`` and ``:``; none inside ``( )``/``[ ]``, around
   ``.`` and ``^``, after a unary ``-``, around ``*``/``/`` of a dimension
@@ -499,6 +500,8 @@ def _format_tokens(text: str, tree: Tree, comments: list[Token]) -> str:
         else:
             d = depth - (1 if first.text == "}" else 0)
             indent = INDENT * max(d, 0)
+            if not (first.starts or first.comment or first.text in ("{", "}", ";")):
+                indent += INDENT  # the rest of a statement begun on a line before
         if li in row_run and li not in forced_by_line:
             run = row_run[li]
             for line_idx, f in _snap(run, lines, indent).items():
@@ -636,6 +639,7 @@ def run(paths: Iterable[str], check: bool = False, diff: bool = False, out=None,
             out.write(f"would reformat {res.path}\n")
         elif not diff:
             out.write(f"reformatted {res.path}\n")
+    out.flush()
     verb = "would be reformatted" if check or diff else "reformatted"
     err.write(f"{changed} file{'s' if changed != 1 else ''} {verb}, {len(files) - changed - errors} unchanged"
               + (f", {errors} with syntax errors (left as they are)" if errors else "") + "\n")

@@ -204,8 +204,33 @@ PADDED_FORMATTED = '''module M(ti: neuron,
 '''
 
 
+# line breaks stay where they are; continuation lines are indented; a lone `{` joins its line
+LINES = '''import "std/neurons.circuit"
+circuit C  # the circuit
+{
+    a = Interneuron(0.1,
+    1, 10 ms)
+    a
+      -> a 1.0
+  ; a -> a 2.0
+}
+'''
+
+LINES_FORMATTED = '''import "std/neurons.circuit"
+
+circuit C {  # the circuit
+    a = Interneuron(0.1,
+                    1, 10 ms)
+    a
+        -> a 1.0
+    ; a -> a 2.0
+}
+'''
+
+
 @pytest.mark.parametrize("messy, expected", [(MESSY, MESSY_FORMATTED), (TABLES, TABLES_FORMATTED),
-                                             (PADDED, PADDED_FORMATTED)], ids=["messy", "tables", "padded"])
+                                             (PADDED, PADDED_FORMATTED), (LINES, LINES_FORMATTED)],
+                         ids=["messy", "tables", "padded", "lines"])
 def test_golden(messy, expected):
     new, diags = format_source(messy, "x.circuit")
     assert diags == ()
@@ -307,5 +332,25 @@ def test_round_trip_on_respaced_circuits(path, draws):
     new, diags = format_source(text, str(path))
     assert diags == ()
     assert syntax_key(new, str(path)) == syntax_key(text, str(path))
+    assert comment_texts(new) == comment_texts(text)
+    assert format_source(new, str(path))[0] == new
+
+
+@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.sampled_from(ALL), st.lists(st.integers(0, 10_000), min_size=1, max_size=8))
+def test_round_trip_with_other_line_breaks(path, draws):
+    """Line breaks put between tokens (anywhere: newlines are whitespace) and indented at random."""
+    from npgdsl.fmt import _parse_full, _tokens
+
+    text = path.read_text()
+    toks = [t.tok for t in _tokens(_parse_full(text)[0])]
+    gaps = [(a.end_pos, b.start_pos) for a, b in zip(toks, toks[1:]) if a.end_line == b.line]
+    for d in sorted({draws[0] * d % len(gaps) for d in draws}, reverse=True):
+        s, e = gaps[d]
+        text = text[:s] + "\n" + " " * (d % 13) + text[e:]
+    key = syntax_key(text, str(path))
+    new, diags = format_source(text, str(path))
+    assert diags == ()
+    assert syntax_key(new, str(path)) == key
     assert comment_texts(new) == comment_texts(text)
     assert format_source(new, str(path))[0] == new
