@@ -595,7 +595,10 @@ def format_file(path: str | Path, write: bool = False) -> FmtResult:
     from .atomic import atomic_write_text
 
     path = Path(path)
-    old = path.read_text(encoding="utf-8")
+    try:
+        old = path.read_text(encoding="utf-8")
+    except UnicodeDecodeError:
+        return FmtResult(str(path), "", None, (Diagnostic("E092", f"cannot read file '{path}' (not UTF-8 text)", None),))
     new, diags = format_source(old, str(path))
     res = FmtResult(str(path), old, new, diags)
     if write and res.changed:

@@ -302,6 +302,11 @@ def test_cli_syntax_error_left_untouched(tmp_path, capsys):
 def test_cli_missing_file(tmp_path, capsys):
     assert main(["fmt", str(tmp_path / "nope.circuit")]) == 1
     assert "E092" in capsys.readouterr().err
+    binary = tmp_path / "b.circuit"
+    binary.write_bytes(b"\xff\xfe circuit")
+    assert main(["fmt", str(binary)]) == 1
+    assert "error[E092]: cannot read file" in capsys.readouterr().err
+    assert binary.read_bytes() == b"\xff\xfe circuit"
 
 
 def test_cli_project_check_passes(capsys):
@@ -354,3 +359,16 @@ def test_round_trip_with_other_line_breaks(path, draws):
     assert syntax_key(new, str(path)) == key
     assert comment_texts(new) == comment_texts(text)
     assert format_source(new, str(path))[0] == new
+
+
+def test_fmt_is_language_side_only():
+    """npgdsl.fmt imports neither the body, the sweeps nor the CLI (a fresh interpreter)."""
+    import os
+    import subprocess
+    import sys
+
+    code = ("import sys, npgdsl.fmt; bad = [m for m in sys.modules if m.startswith(('npgdsl.body', "
+            "'npgdsl.sweep', 'npgdsl.cli', 'npgdsl.run', 'numba'))]; print(bad); sys.exit(1 if bad else 0)")
+    r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
+                       env={**os.environ, "PYTHONPATH": str(ROOT)})
+    assert r.returncode == 0, r.stdout + r.stderr
