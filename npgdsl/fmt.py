@@ -2,9 +2,9 @@
 
 The formatter works on the file's tokens, comments included (a second parse
 of the one grammar, ``grammar/npgdsl.lark``, that keeps every token and
-collects the ``# ...`` comments through a lexer callback). It never moves a
-token to another line and never changes a token's text; it sets the
-whitespace:
+collects the ``# ...`` comments through a lexer callback). It never changes
+a token's text and never moves one to another line (but for a ``{`` alone on
+its line); it sets the whitespace:
 
 * indentation: four spaces per open ``{``; a line that continues an open
   ``(`` or ``[`` starts one column after it, one that continues a statement
@@ -17,8 +17,8 @@ whitespace:
   (``{ t = 0  open = 0 }``) and at least two before a trailing comment;
 * blank lines: at most one in a row, none at the start of the file, after a
   ``{`` or before a ``}``; one before and after every top-level ``kind``,
-  ``module``, ``circuit`` and ``parts`` (before its doc comment); the file
-  ends with one newline; no trailing spaces;
+  ``module``, ``circuit`` and ``parts`` that spans several lines (before its
+  doc comment); the file ends with one newline; no trailing spaces;
 * tables: the rows of a synapse list (``pre -> post weight``, the synapses of
   one block), of a ``feedback`` table, of a ``parts`` block, a run of
   instances of one kind (``H = Interneuron(0.1, 1, 10 ms)``) and a run of
@@ -235,7 +235,7 @@ class _Line:
         return [t for t in self.toks if not t.comment]
 
 
-def _lines(text: str, toks: list[_Tok]) -> list[_Line]:
+def _lines(toks: list[_Tok]) -> list[_Line]:
     by_line: dict[int, list[_Tok]] = {}
     for t in toks:
         by_line.setdefault(t.line, []).append(t)
@@ -452,10 +452,10 @@ def _snap(run: list[_Row], lines: list[_Line], indent: int) -> dict[int, dict[in
 # ----------------------------------------------------------------------------
 
 
-def _format_tokens(text: str, tree: Tree, comments: list[Token]) -> str:
+def _format_tokens(tree: Tree, comments: list[Token]) -> str:
     toks = _tokens(tree)
     toks += [_Tok(c, "", comment=True) for c in comments]
-    lines = _lines(text, toks)
+    lines = _lines(toks)
     if not lines:
         return ""
     runs = _tables(tree, sorted((t for t in toks if not t.comment), key=lambda t: (t.line, t.col)), lines)
@@ -552,7 +552,7 @@ def format_source(text: str, path: str = "<string>") -> tuple[str | None, tuple[
     if tree is None:
         return None, diags
     full, comments = _parse_full(text)
-    new = _format_tokens(text, full, comments)
+    new = _format_tokens(full, comments)
     new_tree, new_diags = parse(new, path)
     if new_tree is None or _strip(new_tree.items) != _strip(tree.items):
         raise FmtBug(f"{path}: the formatted text would not parse to the same circuit")
