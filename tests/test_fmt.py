@@ -254,9 +254,9 @@ def test_one_line_blocks_and_statements_on_one_line_stay():
 
 
 def test_syntax_error_is_a_located_diagnostic():
-    new, diags = format_source("circuit C {\n  a = \n", "bad.circuit")
+    new, diags = format_source("circuit C {\n  a = = 1\n}\n", "bad.circuit")
     assert new is None
-    assert diags[0].code == "E001" and diags[0].span.line == 2
+    assert diags[0].code == "E001" and (diags[0].span.line, diags[0].span.col) == (2, 7)
 
 
 # ---------------------------------------------------------------- CLI
@@ -289,13 +289,13 @@ def test_cli_check_diff_and_write(tmp_path, capsys):
 
 def test_cli_syntax_error_left_untouched(tmp_path, capsys):
     bad = tmp_path / "bad.circuit"
-    bad.write_text("circuit C {\n  a =  \n")
+    bad.write_text("circuit C {\n  a = = 1\n}\n")
     messy = tmp_path / "m.circuit"
     messy.write_text(MESSY)
     assert main(["fmt", str(bad), str(messy)]) == 1
     err = capsys.readouterr().err
-    assert f"{bad}:2:" in err and "error[E001]" in err and "^" in err
-    assert bad.read_text() == "circuit C {\n  a =  \n"
+    assert f"{bad}:2:7: error[E001]" in err and "^" in err
+    assert bad.read_text() == "circuit C {\n  a = = 1\n}\n"
     assert messy.read_text() == MESSY_FORMATTED  # the other file is still formatted
 
 
