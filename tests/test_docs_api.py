@@ -23,12 +23,17 @@ def test_the_page_has_examples_that_assert():
     assert all("assert" in b for b in blocks)
 
 
-def test_examples_run(monkeypatch):
+def test_examples_run(monkeypatch, tmp_path):
+    import tempfile
+
     monkeypatch.chdir(ROOT)
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))  # the page's mkdtemp() lands here
     ns: dict = {"__name__": "docs_api"}
+    page = DOC.read_text()
     for i, code in enumerate(_blocks()):
-        line = DOC.read_text()[: DOC.read_text().index(code)].count("\n") + 1
+        line = page[: page.index(code)].count("\n") + 1
         exec(compile(code, f"{DOC}:{line} (block {i + 1})", "exec"), ns)
+    assert ns["tmp"].parent == tmp_path
 
 
 def test_readme_links_the_page():
