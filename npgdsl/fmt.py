@@ -236,15 +236,14 @@ class _Line:
 
 
 def _lines(toks: list[_Tok]) -> list[_Line]:
-    by_line: dict[int, list[_Tok]] = {}
-    for t in toks:
-        by_line.setdefault(t.line, []).append(t)
     lines: list[_Line] = []
-    last = 0
-    for n in sorted(by_line):
-        row = sorted(by_line[n], key=lambda t: t.col)
-        lines.append(_Line(n, row, blank_before=n - last - 1 if lines else 0))
-        last = max(t.tok.end_line for t in row)
+    last = 0  # the line the previous token ends on
+    for t in sorted(toks, key=lambda t: (t.line, t.col)):
+        if lines and t.line == last:  # (a token may span lines: `d(x<newline>)/dt`)
+            lines[-1].toks.append(t)
+        else:
+            lines.append(_Line(t.line, [t], blank_before=t.line - last - 1 if lines else 0))
+        last = t.tok.end_line
     # a `{` alone at the start of a line joins the code line before it
     merged: list[_Line] = []
     for ln in lines:
