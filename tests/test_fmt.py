@@ -372,3 +372,9 @@ def test_fmt_is_language_side_only():
     r = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True,
                        env={**os.environ, "PYTHONPATH": str(ROOT)})
     assert r.returncode == 0, r.stdout + r.stderr
+
+
+def test_a_token_that_spans_lines_keeps_its_line():
+    src = "kind K() {\n    state x = 0\n    d(x\n)/dt = 1  # c\n    output x\n}\n"
+    assert format_source(src)[0] == src
+    assert format_source(src.replace("    d(x", "  d(x"))[0] == src
