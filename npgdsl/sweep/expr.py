@@ -22,6 +22,8 @@ import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 
+from ..lang.builtins import BUILTINS, EvalError
+
 __all__ = ["Expr", "ExprError", "Missing", "parse_expr", "FUNCTIONS"]
 
 
@@ -37,13 +39,10 @@ class Missing(ArithmeticError):
     """A metric the expression needs has no value in this run."""
 
 
-def _clip(x, lo, hi):
-    return min(max(x, lo), hi)
-
-
+# the language's own built-in functions (npgdsl.lang.builtins), strict: a math error is Missing
 FUNCTIONS: dict[str, tuple[int | None, Callable]] = {
-    "abs": (1, abs), "sqrt": (1, math.sqrt), "exp": (1, math.exp), "log": (1, math.log),
-    "min": (None, min), "max": (None, max), "clip": (3, _clip),
+    name: (b.min_args if b.max_args == b.min_args else None, b.strict)
+    for name, b in BUILTINS.items() if name in ("abs", "sqrt", "exp", "log", "min", "max", "clip")
 }
 
 _BIN = {ast.Add: lambda a, b: a + b, ast.Sub: lambda a, b: a - b, ast.Mult: lambda a, b: a * b,
@@ -74,7 +73,7 @@ class Expr:
             v = float(self._fn(metrics))
         except ZeroDivisionError:
             raise Missing(f"division by zero in {self.text!r}") from None
-        except (ValueError, OverflowError) as e:
+        except (ValueError, OverflowError, EvalError) as e:
             raise Missing(f"{self.text!r}: {e}") from None
         if not math.isfinite(v):
             raise Missing(f"{self.text!r} is not finite")
