@@ -162,3 +162,39 @@ def test_feet_of_a_twin_world_are_refused():
     b = build_world(load_scenario(HIND))
     assert NT.why_not(a.world, a.skel, _feet(a)) is None
     assert "not this skeleton's" in NT.why_not(a.world, a.skel, _feet(b))
+
+
+class _Skel:
+    """A skeleton whose dofs come from elsewhere (everything else is the real one's)."""
+
+    def __init__(self, skel, dof):
+        self._skel, self._dof = skel, dof
+
+    def __getattr__(self, name):
+        return getattr(self._skel, name)
+
+    def getDof(self, k):
+        return self._dof(k)
+
+
+def test_dofs_are_checked_before_anything_is_called_through_them():
+    """DegreeOfFreedom has no vtable in dartpy 6.20.0: a dof's address is used only when the
+    object is dartpy's DegreeOfFreedom, belongs to this skeleton at its index, and lies in a
+    writable data mapping."""
+    a = build_world(load_scenario(HIND))
+    b = build_world(load_scenario(HIND))
+    lib = NT._library()[0]
+    skel_vt = (NT._addr(lib, NT.VTABLES["Skeleton"][0]), NT.VTABLES["Skeleton"][1])
+    maps = NT._maps()
+    ps = NT.cpp_address(a.skel, skel_vt, maps)
+    NP = np.zeros(NT.NP_DOF0 + a.skel.getNumDofs(), dtype=np.int64)
+    assert NT._check_dofs(a.skel, ps, skel_vt, maps, NP) is None and np.all(NP[NT.NP_DOF0:] != 0)
+    not_a_dof = _Skel(a.skel, lambda k: a.skel.getBodyNode(0))
+    assert "not dartpy's DegreeOfFreedom" in NT._check_dofs(not_a_dof, ps, skel_vt, maps, NP)
+    twin = _Skel(a.skel, lambda k: b.skel.getDof(k))  # the same index in a twin skeleton
+    assert "does not belong to this skeleton" in NT._check_dofs(twin, ps, skel_vt, maps, NP)
+    shifted = _Skel(a.skel, lambda k: a.skel.getDof((k + 1) % a.skel.getNumDofs()))
+    assert "at index" in NT._check_dofs(shifted, ps, skel_vt, maps, NP)
+    # data, never code: the module's own text segment is readable but not writable
+    code = NT._addr(lib, NT.SYMBOLS["step"])
+    assert NT._readable(code, NT._maps()) and not NT._readable(code, NT._maps(writable=True))

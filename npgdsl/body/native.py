@@ -194,14 +194,15 @@ def _addr(lib, name):
     return ctypes.cast(getattr(lib, name), ctypes.c_void_p).value
 
 
-def _maps() -> list[tuple[int, int]]:
-    """This process's readable mappings, as (start, end)."""
+def _maps(writable: bool = False) -> list[tuple[int, int]]:
+    """This process's readable mappings (``writable``: readable, writable and not executable:
+    data, never code), as (start, end)."""
     out = []
     try:
         with open("/proc/self/maps") as f:
             for line in f:
                 span, perms = line.split()[:2]
-                if perms[0] == "r":
+                if perms[0] == "r" and (not writable or (perms[1] == "w" and perms[2] != "x")):
                     lo, hi = span.split("-")
                     out.append((int(lo, 16), int(hi, 16)))
     except OSError:
@@ -277,11 +278,9 @@ def _bind(world, skel, feet):
     NP[NP_STEP], NP[NP_GETP], NP[NP_GETV], NP[NP_SETF] = fn["step"], fn["getp"], fn["getv"], fn["setf"]
     NP[NP_GETIMP], NP[NP_CLOCK] = fn["getimp"], clock
     NP[NP_WORLD], NP[NP_SKEL], NP[NP_ND], NP[NP_NF] = pw, ps, nd, nf
-    for k in range(nd):
-        p = cpp_address(skel.getDof(k), None, maps)
-        if p is None:
-            return None, f"dof {k}'s object address is not readable"
-        NP[NP_DOF0 + k] = p
+    why = _check_dofs(skel, ps, vt["Skeleton"], maps, NP)
+    if why is not None:
+        return None, why
     for k, bn in enumerate(feet):
         p = cpp_address(bn, vt["BodyNode"], maps)
         if p is None or cpp_address(bn.getSkeleton(), vt["Skeleton"], maps) != ps:
@@ -299,6 +298,31 @@ def _bind(world, skel, feet):
             and np.array_equal(chk[2 * nd:3 * nd], skel.getVelocities())):
         return None, "positions or velocities through the addresses disagree"
     return NativeWorld(world, skel, feet, NP), None
+
+
+def _check_dofs(skel, ps: int, skel_vtable, maps, NP) -> str | None:
+    """Each degree of freedom's C++ address into NP, checked before anything is called through
+    it. DegreeOfFreedom has no vtable in dartpy 6.20.0 (it is not polymorphic), so instead:
+    the Python object is dartpy's DegreeOfFreedom; through dartpy's own binding it belongs to
+    this skeleton (whose address and vtable are checked) at its index; its address lies in a
+    readable and writable data mapping (never code), 8-byte aligned, one per dof."""
+    import dartpy
+
+    dof_type = dartpy.dynamics.DegreeOfFreedom
+    writable = _maps(writable=True)
+    seen: set[int] = set()
+    for k in range(skel.getNumDofs()):
+        dof = skel.getDof(k)
+        if type(dof) is not dof_type:
+            return f"dof {k} is a {type(dof).__name__}, not dartpy's DegreeOfFreedom"
+        if cpp_address(dof.getSkeleton(), skel_vtable, maps) != ps or dof.getIndexInSkeleton() != k:
+            return f"dof {k} does not belong to this skeleton at index {k}"
+        p = cpp_address(dof, None, maps)
+        if p is None or p in seen or not _readable(p, writable, 64):
+            return f"dof {k}'s object address is not a readable and writable data address"
+        seen.add(p)
+        NP[NP_DOF0 + k] = p
+    return None
 
 
 @njit(cache=True)
