@@ -611,9 +611,13 @@ def _check_set_file_entries(t: Target, entries) -> None:
 
 
 def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],
-              progress=None):
+              progress=None, event_texts=()):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
+    from .events import parse_event_text
     from .trace import Trace
+
+    events = [parse_event_text(e, t.scenario.body_names() if t.scenario is not None else None)
+              for e in event_texts or ()]
 
     t0 = _time.perf_counter()
     status, message = "ok", None
@@ -633,7 +637,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         overrides = Overrides({**base, **given},
                               {**{k: e.text() for k, e in t.scenario.circuit_sets.items()}, **given.texts})
         res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=overrides,
-                             duration=duration, progress=progress)
+                             duration=duration, progress=progress, events=events)
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
         meta = dict(res.meta)
@@ -647,7 +651,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
 
         overrides = Overrides.parse(t.model, sets)
         trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration,
-                         DEFAULT_DT if dt is None else dt, overrides, inputs=inputs)
+                         DEFAULT_DT if dt is None else dt, overrides, inputs=inputs, events=events)
     wall = _time.perf_counter() - t0
     meta = trace.meta
     meta.setdefault("steps", meta.get("n_steps", max(0, len(trace.time) - 1)))
@@ -698,6 +702,9 @@ def sim(
     circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE",
                                           help="With a body scenario: run this circuit instead of the scenario's "
                                                "own (checked against the scenario's body first)."),
+    event_texts: Optional[list[str]] = typer.Option(None, "--event", metavar="'KIND KEY=VALUE ...'",
+                                                    help="A scenario event (repeatable; docs/scenarios.md), e.g. "
+                                                         "--event 'impulse body=trunk t=5s J=0,0.5,0 N*s'."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
     if list_:
@@ -733,7 +740,8 @@ def sim(
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
-        trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar)
+        trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar,
+                                               event_texts=event_texts)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
 

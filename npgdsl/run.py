@@ -194,11 +194,13 @@ def _overrides(model: CheckedModel, overrides) -> Mapping[str, float]:
 
 def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None = DEFAULT_DT,
              overrides: Mapping[str, float] | Sequence[str] | None = None,
-             inputs: str | Path | ScriptedInputs | None = None, record_every: int = 1) -> Trace:
+             inputs: str | Path | ScriptedInputs | None = None, record_every: int = 1,
+             events=()) -> Trace:
     """Run the model without a body for ``duration`` seconds; returns the trace of every output.
 
     ``overrides``: name -> SI value, or ``--set`` strings (``"NAME=VALUE"``).
-    ``dt`` None means the default step, 0.5 ms.
+    ``dt`` None means the default step, 0.5 ms. ``events``: parameter steps and ramps and
+    signal cuts (:mod:`npgdsl.events`); the kernel runs in segments that end at their steps.
     """
     comp = model if isinstance(model, Compiled) else compile_model(model)
     layout = comp.layout
@@ -215,7 +217,10 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     rec = np.empty((n // every + 1, layout.n_neurons))
     rec[0] = X[: layout.n_neurons]
     t0 = _time.perf_counter()
-    rows = k.run(n, X, P, I, D, sigtab, every, rec[1:])
+    if events:
+        rows, sigtab, applied = _run_with_events(comp, events, overrides, n, dt, every, X, P, I, D, sigtab, rec)
+    else:
+        rows = k.run(n, X, P, I, D, sigtab, every, rec[1:])
     wall = _time.perf_counter() - t0
     times = np.arange(rows + 1, dtype=np.float64) * (every * dt)
     outputs = {p: rec[: rows + 1, j].copy() for j, p in enumerate(layout.neurons)}
@@ -226,4 +231,44 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
         "npgdsl": __version__, "run_seconds": wall,
         "sources": [{"path": p, "sha256": h} for p, h in layout.sources],
     }
+    if events:
+        meta["events"] = applied
     return Trace(time=times, outputs=outputs, meta=meta)
+
+
+def _run_with_events(comp: Compiled, events, overrides, n: int, dt: float, every: int, X, P, I, D, sigtab, rec):
+    """The kernel's ``run`` in segments that end at the events' steps (npgdsl.events): at each,
+    the new P, I, D of the parameter updates, or a cut signal's columns of ``sigtab`` zeroed
+    from there on. Records every step, then keeps every ``every``-th row."""
+    from .events import BODY_KINDS, ParamEvents, step_of
+
+    for e in events:
+        if e.kind in BODY_KINDS:
+            raise e.error("B062", "body", f"a {e.kind} event needs a body; this run has none",
+                          "run a body scenario (npgc sim hindlegs ...), or drop the event")
+    pe = ParamEvents(events, comp, overrides, dt, 1, comp.layout.signals)
+    sigtab = np.array(sigtab, copy=True)
+    for k, name in pe.cuts:
+        if sigtab.shape[0] > 1 and k < sigtab.shape[0]:
+            j = comp.layout.signals.index(name)
+            sigtab[k:, 2 * j:2 * j + 2] = 0.0
+    bounds = sorted({k for k, _ in pe.updates if 0 < k < n} | {k for k, _ in pe.cuts if 0 < k < n} | {n})
+    pending = dict(pe.updates)
+    full = np.empty((n + 1, rec.shape[1]))
+    full[0] = rec[0]
+    if 0 in pending:
+        P[:], I[:], D[:] = pe.arrays_at(pending.pop(0))
+        # u(0) was computed with the old values; the first step uses the new ones
+    i = 0
+    for b in bounds:
+        if b > i:
+            tab = sigtab if sigtab.shape[0] == 1 else sigtab[i:b]
+            comp.kernel.run(b - i, X, P, I, D, tab, 1, full[i + 1:b + 1])
+            i = b
+        if b in pending:
+            P[:], I[:], D[:] = pe.arrays_at(pending.pop(b))
+    sel = full[every::every] if every > 1 else full[1:]
+    rows = min(len(sel), rec.shape[0] - 1)
+    rec[1:rows + 1] = sel[:rows]
+    applied = [dict(e.describe(), step=step_of(e.t0, dt)) for e in events]
+    return rows, sigtab, applied

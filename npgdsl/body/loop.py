@@ -387,17 +387,19 @@ def _clock(NP):
 
 @njit(cache=True, inline="always")
 def native_step(NP, NF, tau, nd, timing):
-    """The torques (DegreeOfFreedom::setForce), then World::step; timed runs add the seconds
-    spent in World::step to NF's last slot."""
+    """The torques (DegreeOfFreedom::setForce), then World::step(resetCommand = NP[NP_RESET]:
+    1, or 0 while a force event's external forces must persist; every dof's force is set
+    before each step, so the joint forces are the same either way); timed runs add the
+    seconds spent in World::step to NF's last slot."""
     fs = NP[NT.NP_SETF]
     for k in range(nd):
         NT.call_v_pd(fs, NP[NT.NP_DOF0 + k], tau[k])
     if timing:
         t0 = _clock(NP)
-        NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
+        NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], NP[NT.NP_RESET])
         NF[NF.shape[0] - 1] += _clock(NP) - t0
     else:
-        NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], 1)
+        NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], NP[NT.NP_RESET])
 
 
 @njit(cache=True, nogil=True, _nrt=False)

@@ -118,6 +118,7 @@ KI_QTY = 1  # 0 length, 1 velocity, 2 force, 3 contact, 4 grf
 KI_SUBJ = 2  # muscle index or foot index
 KI = 3
 Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF = 0, 1, 2, 3, 4
+Q_CUT = -1  # a signal cut by a scenario event (npgdsl/events.py): value and rate 0
 
 # soft-limit table: LI (dof), LF (lower onset, upper onset, k, w, max torque)
 LI = 1
@@ -323,6 +324,9 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
                 sig[2 * k + 1] = 0.0
         elif qty == Q_CONTACT:
             sig[2 * k] = 1.0 if contact[j] != 0 else 0.0
+            sig[2 * k + 1] = 0.0
+        elif qty == Q_CUT:
+            sig[2 * k] = 0.0
             sig[2 * k + 1] = 0.0
         else:  # Q_GRF
             sig[2 * k] = grf[j]

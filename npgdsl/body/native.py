@@ -72,7 +72,8 @@ VTABLES = {
 NP_STEP, NP_GETP, NP_GETV, NP_SETF, NP_GETIMP, NP_CLOCK = 0, 1, 2, 3, 4, 5
 NP_WORLD, NP_SKEL, NP_ND, NP_NF = 6, 7, 8, 9
 NP_TS = 10  # two words: a struct timespec for clock_gettime
-NP_DOF0 = 12  # then nd dof addresses, then nf foot BodyNode addresses
+NP_RESET = 12  # World::step's resetCommand: 1, or 0 while a force event holds external forces
+NP_DOF0 = 13  # then nd dof addresses, then nf foot BodyNode addresses
 CLOCK_MONOTONIC = 1  # what time.perf_counter reads on Linux
 
 # NF (float64): the step's q and dq (nd each), the feet's constraint impulses (6 per foot:
@@ -277,6 +278,7 @@ def _bind(world, skel, feet):
     NP[NP_STEP], NP[NP_GETP], NP[NP_GETV], NP[NP_SETF] = fn["step"], fn["getp"], fn["getv"], fn["setf"]
     NP[NP_GETIMP], NP[NP_CLOCK] = fn["getimp"], clock
     NP[NP_WORLD], NP[NP_SKEL], NP[NP_ND], NP[NP_NF] = pw, ps, nd, nf
+    NP[NP_RESET] = 1
     for k in range(nd):
         p = cpp_address(skel.getDof(k), None, maps)
         if p is None:

@@ -69,6 +69,7 @@ class ScenarioFile(_M):
     parameters: dict[str, object]
     circuit: Optional[str] = None  # the circuit `npgc sim` runs (relative to this file or to circuits/)
     set_files: list[str] = []  # overrides files (relative to this file), applied over `parameters`
+    events: list[object] = []  # scenario events (npgdsl/events.py, docs/scenarios.md)
 
 
 @dataclass
@@ -87,6 +88,16 @@ class Scenario:
     circuit: Optional[str] = None  # the file's `circuit:` (absolute path), else None (the default)
     set_files: tuple = ()  # the overrides files the file imports (absolute paths)
     circuit_sets: dict = field(default_factory=dict)  # name -> SetEntry: their circuit symbols
+    events: tuple = ()  # npgdsl.events.Event, from the file's `events:` (and --event)
+
+    def with_events(self, events) -> "Scenario":
+        """A copy with more events (``npgc sim --event``), checked against this body's names."""
+        return dataclasses.replace(self, events=tuple(self.events) + tuple(events)) if events else self
+
+    def body_names(self) -> list[str]:
+        from .events import body_names
+
+        return body_names(self.body, self.legs)
 
     def with_overrides(self, sets: dict[str, str] | list[str] | None) -> "Scenario":
         """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked): scenario
@@ -269,6 +280,10 @@ def load_scenario(name_or_path: str | Path, sets=None) -> Scenario:
                             f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
     sc = Scenario(sf.scenario, sf.doc, str(p), body, tuple(sf.legs), sf.root, sf.support, dict(sf.start),
                   params, dims, src, circuit)
+    if sf.events:
+        from ..events import parse_event_entries
+
+        sc = dataclasses.replace(sc, events=tuple(parse_event_entries(src, sf.events, sc.body_names())))
     if sf.set_files:
         sc = _apply_set_files(sc, src, p, sf.set_files)
     return sc.with_overrides(sets)

@@ -210,7 +210,7 @@ def _foot_tables(bw: BodyWorld):
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=None, D=None,
              sig=None, duration: float | None = None, grf_every_step: bool | None = None,
-             timing: bool = False, record_x: dict | None = None, progress=None) -> SimResult:
+             timing: bool = False, record_x: dict | None = None, progress=None, events=None) -> SimResult:
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
     ``step_fn(i, flags, q, dq, imp, F, FI, R, RX)`` is the generated kernel's ``loop_step``, or
@@ -220,7 +220,9 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     ``record_x`` (trace key -> index into ``X``) adds those entries of ``X`` (the
     controller's neuron outputs) to the trace at the sampled steps. ``progress(t, T)``, if
     given, is called about every 0.05 s of simulated time (and once at the end). ``X``,
-    ``sig`` and the binding's ``BS`` are left updated, as the step leaves them."""
+    ``sig`` and the binding's ``BS`` are left updated, as the step leaves them. ``events``: a
+    :class:`npgdsl.body.events.BodyEvents` (or None): the stepping runs in segments that end
+    at its steps, where it applies them (impulses, forces, parameter updates, cuts)."""
     import gc
 
     from . import loop as LP
@@ -304,6 +306,9 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     if nat is not None:
         _warm(drive, (1, 1, bool(grf_every_step), bool(timing), F, FI, R, RX, nat.NP, nat.NF))
     rearms = 0
+    ev = events
+    next_ev = ev.next(0) if ev is not None else 1 << 62
+    reset_cmd = 1
 
     def rearm():
         nonlocal rearms
@@ -319,10 +324,12 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         setF(tau)
         if timing:
             ts = pc()
-            wstep()
+            wstep() if ev is None else wstep(bool(reset_cmd))
             t_step += pc() - ts
-        else:
+        elif ev is None:
             wstep()
+        else:
+            wstep(bool(reset_cmd))
 
     gc_was = gc.isenabled()
     gc.disable()  # the loop makes no reference cycles; a collection pass costs ~1 us per step
@@ -331,6 +338,9 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         for i in range(n_py):
             if i % every == 0 and progress is not None:
                 progress(i * dt, n * dt)
+            if i == next_ev:
+                reset_cmd = ev.apply(i, buf, nat)
+                next_ev = ev.next(i + 1)
             q = getP()
             dq = getV()
             if grf_every_step or i % stride == 0:  # flags and foot forces from DART's contact list
@@ -356,8 +366,11 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             while i < n:
                 if progress is not None and i % every == 0:
                     progress(i * dt, n * dt)
-                j, bad = drive(i, min(n, (i // chunk + 1) * chunk), bool(grf_every_step), bool(timing),
-                               F, FI, R, RX, NP, NF)
+                if i == next_ev:
+                    reset_cmd = ev.apply(i, buf, nat)
+                    next_ev = ev.next(i + 1)
+                j, bad = drive(i, min(n, (i // chunk + 1) * chunk, max(next_ev, i + 1)), bool(grf_every_step),
+                               bool(timing), F, FI, R, RX, NP, NF)
                 if bad == -1:
                     i = j
                     continue
@@ -381,6 +394,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             gc.enable()
         for J in lim_joints:  # leave the world as built (worlds are reused by sweeps)
             J.setLimitEnforcement(True)
+        if ev is not None:
+            ev.finish(nat)
         buf.copy_back()
     steps = i + 1 if status == "ok" else i
     if progress is not None:
@@ -397,6 +412,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall,
             "loop": "native" if nat is not None else "python", "limit_rearms": rearms}
+    if ev is not None:
+        meta["events"] = ev.describe()
     if timing:
         meta["world_step_s"] = t_step
     return SimResult(trace, status, message, steps * dt, steps, wall, meta)
@@ -526,13 +543,15 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
 
 
 def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
-                duration: float | None = None, neurons=None, progress=None) -> tuple[SimResult, object]:
+                duration: float | None = None, neurons=None, progress=None, events=()) -> tuple[SimResult, object]:
     """The product path: compile ``model`` (a CheckedModel), bind it to the scenario's body and
     run the generated kernel's ``coupled_step`` in the loop. Returns (result, compiled); the
     result's trace also holds the neuron outputs at the sampled steps under their paths:
     every neuron (``neurons=None``), none (``()``), or those whose path starts with one of the
-    given prefixes."""
+    given prefixes. ``events``: scenario events (npgdsl.events.Event) in addition to the
+    scenario's own ``events:``."""
     from ..run import compile_model
+    from .events import body_events
 
     sc = load_scenario(scenario, sets) if isinstance(scenario, str) else scenario.with_overrides(sets)
     c = compiled or compile_model(model)
@@ -548,6 +567,7 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     c.kernel.init_outputs(X, P, I, D, sig)
     paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
     rec = {p: lay.output_index(p) for p in paths}
+    evs = body_events(tuple(getattr(sc, "events", ())) + tuple(events or ()), bw, b, c, overrides)
     res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
-                   progress=progress)
+                   progress=progress, events=evs)
     return res, c

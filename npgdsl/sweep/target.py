@@ -430,7 +430,10 @@ class Runtime:
         body_sense(bw.skel.getPositions(), bw.skel.getVelocities(), np.zeros(nf), np.zeros(nf), b.B, b.BI, b.BS, sig)
         body_init_fibres(b.B, b.BI, b.BS)
         c.kernel.init_outputs(X, P, I, D, sig)
-        res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=float(task["duration"]))
+        from ..body.events import body_events
+
+        ev = body_events(sc.events, bw, b, c, {**self.base_circuit, **(task.get("circuit") or {})})
+        res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=float(task["duration"]), events=ev)
         out["sim_seconds"] = float(res.wall)
         diverged = res.status != "ok"
         settle = self.spec.settle

@@ -1,0 +1,430 @@
+"""Scenario events: things that happen to a run at given times (docs/scenarios.md).
+
+Five kinds, written the same way in a scenario file's ``events:`` list and in ``npgc sim
+--event`` options:
+
+========  =====================================  =================================================
+kind      fields                                 what happens
+========  =====================================  =================================================
+impulse   ``body`` (default trunk), ``t``, ``J``  the body's momentum changes by J (N*s, world
+                                                 frame, at its centre of mass): a force J/dt
+                                                 during the one physics step starting at ``t``
+force     ``body``, ``from``, ``to``, ``F``       a constant force F (N, world frame, at the
+                                                 centre of mass) during ``[from, to)``
+step      ``param``, ``t``, ``value``             circuit parameter ``param`` becomes ``value``
+ramp      ``param``, ``from``, ``to``, ``value``, ``param`` goes linearly from ``start``
+          ``start`` (optional)                   (default: its value at ``from``) to ``value``
+cut       ``signal``, ``t``                       sensory signal ``signal`` reads 0 (value and
+                                                 rate) from ``t`` on
+========  =====================================  =================================================
+
+A scenario file::
+
+    events:
+      - {event: impulse, body: trunk, t: 5 s, J: "0, 0.5, 0 N*s"}
+      - {event: ramp, param: ip_drive, from: 3 s, to: 6 s, value: 1.5}
+      - {event: cut, signal: LH.contact, t: 4 s}
+
+and the same on the command line (``KEY=VALUE`` words after the kind; a value runs to the
+next ``KEY=``)::
+
+    npgc sim hindlegs --event 'impulse body=trunk t=5s J=0,0.5,0 N*s'
+
+Times are rounded to the physics step (``t/dt``, to the nearest step); an event at step k
+acts from the start of step k. Vectors are three numbers separated by commas, with one unit
+after the last (or a unit on each). Parameter values are written as ``--set`` writes them.
+
+This module parses and checks what it can without the run (kind, fields, units, times, the
+body's names); the parameter and signal names are checked by the run against its circuit,
+and a mistake is reported at the event's place all the same (:meth:`Event.error`).
+Codes: B060 a bad event (unknown kind, missing or unknown field, syntax), B061 a bad value
+(unit, number, time order), B062 an unknown body, or a body event in a bodyless run, B063 an
+unknown circuit parameter, B064 an unknown signal.
+"""
+from __future__ import annotations
+
+import math
+import re
+from dataclasses import dataclass, field
+from typing import Any, Iterable, Mapping, Sequence
+
+from .errors import UserError
+from .units import FORCE, TIME, Dim, describe_dim, parse_quantity
+
+__all__ = ["Event", "EventError", "parse_event_text", "parse_event_entries", "KINDS", "IMPULSE",
+           "param_schedule", "event_steps"]
+
+IMPULSE = Dim(m=1, kg=1, s=-1)  # N*s
+
+# kind -> (required fields, optional fields)
+KINDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
+    "impulse": (("t", "J"), ("body",)),
+    "force": (("from", "to", "F"), ("body",)),
+    "step": (("param", "t", "value"), ()),
+    "ramp": (("param", "from", "to", "value"), ("start",)),
+    "cut": (("signal", "t"), ()),
+}
+BODY_KINDS = ("impulse", "force")
+PARAM_KINDS = ("step", "ramp")
+
+
+class EventError(UserError):
+    pass
+
+
+@dataclass(frozen=True)
+class Where:
+    """The place of an event: a scenario file's entry (``places``: field -> file:line:col) or
+    the text of an ``--event`` option (``text``, ``cols``: field -> column of its value)."""
+
+    label: str  # "circuits/scenarios/x.yaml:12:5" or "--event"
+    places: tuple = ()  # ((field, "file:line:col"), ...)
+    text: str | None = None
+    cols: tuple = ()  # ((field, column), ...)
+
+    def error(self, code: str, key: str | None, message: str, hint: str | None = None) -> UserError:
+        if self.text is None:
+            where = dict(self.places).get(key, self.label) if key else self.label
+            at = f" at '{key}':" if key else ""
+            return EventError(code, f"{where}: event{at} {message}", hint)
+        col = dict(self.cols).get(key, 0) if key else 0
+        caret = f"\n    {self.text}\n    {' ' * col}^"
+        at = f" at '{key}':" if key else ""
+        return EventError(code, f"--event {self.text!r}:{at} {message}{caret}", hint)
+
+
+@dataclass(frozen=True)
+class Event:
+    """One checked event, values in SI. ``t0``/``t1``: the times (``t1 == t0`` for instants)."""
+
+    kind: str
+    t0: float
+    t1: float
+    body: str | None = None
+    vector: tuple[float, float, float] | None = None  # J (impulse) or F (force), world frame
+    param: str | None = None
+    value: str | None = None  # the text, converted by the run against the circuit's symbols
+    start: str | None = None
+    signal: str | None = None
+    where: Where = field(default_factory=lambda: Where("event"))
+
+    def error(self, code: str, key: str | None, message: str, hint: str | None = None) -> UserError:
+        return self.where.error(code, key, message, hint)
+
+    def describe(self) -> dict[str, Any]:
+        """The event as recorded in a trace's metadata."""
+        d: dict[str, Any] = {"event": self.kind}
+        if self.kind in ("impulse", "step", "cut"):
+            d["t"] = self.t0
+        else:
+            d["from"], d["to"] = self.t0, self.t1
+        for k in ("body", "param", "signal", "value", "start"):
+            v = getattr(self, k)
+            if v is not None:
+                d[k] = v
+        if self.vector is not None:
+            d["J" if self.kind == "impulse" else "F"] = list(self.vector)
+        return d
+
+
+# --------------------------------------------------------------------------
+# Values
+# --------------------------------------------------------------------------
+
+
+def _quantity(text: Any, dim: Dim, what: str) -> float:
+    if isinstance(text, bool):
+        raise ValueError(f"expected {what}, got {text!r}")
+    if isinstance(text, (int, float)):
+        if dim != Dim() and text != 0:
+            raise ValueError(f"{text} needs a unit ({describe_dim(dim)})")
+        return float(text)
+    try:
+        v, d = parse_quantity(str(text).strip())
+    except (KeyError, ValueError) as e:
+        raise ValueError(f"cannot read {text!r} as {what} ({e})") from None
+    if d != dim and not (d == Dim() and v == 0):
+        raise ValueError(f"expected {describe_dim(dim)}, got {text!r}, which is {describe_dim(d)}")
+    if not math.isfinite(v):
+        raise ValueError(f"{text!r} is not finite")
+    return v
+
+
+_UNIT_TAIL = re.compile(r"^\s*([-+0-9.eE]+)\s*(.*?)\s*$")
+
+
+def _vector(text: Any, dim: Dim, what: str) -> tuple[float, float, float]:
+    """Three components: ``"0, 0.5, 0 N*s"`` (one unit after the last applies to all), a unit
+    on each (``"0 N*s, 0.5 N*s, 0 N*s"``), or a YAML list of three such values."""
+    parts = [str(p) for p in text] if isinstance(text, (list, tuple)) else str(text).split(",")
+    if len(parts) != 3:
+        raise ValueError(f"{what} needs three components x, y, z (world frame), got {len(parts)}: {text!r}")
+    m = _UNIT_TAIL.match(parts[-1])
+    unit = m.group(2) if m else ""
+    out = []
+    for p in parts:
+        p = p.strip()
+        mm = _UNIT_TAIL.match(p)
+        if mm and not mm.group(2) and unit:
+            p = f"{mm.group(1)} {unit}"
+        out.append(_quantity(p if p else "nan", dim, what))
+    return out[0], out[1], out[2]
+
+
+# --------------------------------------------------------------------------
+# Parsing
+# --------------------------------------------------------------------------
+
+
+def _build(fields: Mapping[str, Any], where: Where, body_names: Sequence[str] | None) -> Event:
+    kind = fields.get("event")
+    if kind is None:
+        raise where.error("B060", None, "no event kind", "start with the kind: " + ", ".join(KINDS))
+    kind = str(kind).strip()
+    if kind not in KINDS:
+        from .diagnostics import did_you_mean
+
+        raise where.error("B060", "event", f"unknown event kind {kind!r}",
+                          did_you_mean(kind, list(KINDS)) or "kinds: " + ", ".join(KINDS))
+    req, opt = KINDS[kind]
+    for k in fields:
+        if k != "event" and k not in req and k not in opt:
+            from .diagnostics import did_you_mean
+
+            raise where.error("B060", k, f"unknown field {k!r} of a {kind} event",
+                              did_you_mean(k, list(req + opt)) or f"a {kind} event has: " + ", ".join(req + opt))
+    for k in req:
+        if k not in fields or fields[k] is None or str(fields[k]).strip() == "":
+            raise where.error("B060", None, f"a {kind} event needs {k!r}", "its fields: " + ", ".join(req + opt))
+
+    def q(k, dim, what):
+        try:
+            return _quantity(fields[k], dim, what)
+        except ValueError as e:
+            raise where.error("B061", k, str(e)) from None
+
+    if "t" in req:
+        t0 = t1 = q("t", TIME, "a time")
+    else:
+        t0, t1 = q("from", TIME, "a time"), q("to", TIME, "a time")
+        if not t1 > t0:
+            raise where.error("B061", "to", f"'to' ({t1:g} s) must be after 'from' ({t0:g} s)")
+    if t0 < 0:
+        raise where.error("B061", "t" if "t" in req else "from", f"a time before the start ({t0:g} s)")
+    ev: dict[str, Any] = {"kind": kind, "t0": t0, "t1": t1, "where": where}
+    if kind in BODY_KINDS:
+        body = str(fields.get("body", "trunk")).strip()
+        if body_names is not None and body not in body_names:
+            from .diagnostics import did_you_mean
+
+            raise where.error("B062", "body", f"unknown body {body!r}",
+                              did_you_mean(body, list(body_names)) or "bodies: " + ", ".join(body_names))
+        key = "J" if kind == "impulse" else "F"
+        try:
+            ev["vector"] = _vector(fields[key], IMPULSE if kind == "impulse" else FORCE,
+                                   "an impulse (N*s)" if kind == "impulse" else "a force (N)")
+        except ValueError as e:
+            raise where.error("B061", key, str(e)) from None
+        ev["body"] = body
+    elif kind in PARAM_KINDS:
+        ev["param"] = str(fields["param"]).strip()
+        ev["value"] = str(fields["value"]).strip()
+        if fields.get("start") is not None:
+            ev["start"] = str(fields["start"]).strip()
+    else:
+        ev["signal"] = str(fields["signal"]).strip()
+    return Event(**ev)
+
+
+_WORD = re.compile(r"(?:^|\s)([A-Za-z_]\w*)=")
+
+
+def parse_event_text(text: str, body_names: Sequence[str] | None = None) -> Event:
+    """One ``--event`` option: ``KIND KEY=VALUE ...`` (a value runs to the next ``KEY=``)."""
+    s = text.rstrip()
+    m = re.match(r"\s*(\S+)", s)
+    if not m:
+        raise Where("--event", text=text).error("B060", None, "empty event", "e.g. --event 'impulse t=5s J=0,0.5,0 N*s'")
+    fields: dict[str, Any] = {"event": m.group(1)}
+    cols = [("event", m.start(1))]
+    rest_at = m.end(1)
+    keys = list(_WORD.finditer(s, rest_at))
+    where0 = Where("--event", text=text, cols=tuple(cols))
+    if keys and s[rest_at:keys[0].start(1)].strip():
+        junk = s[rest_at:keys[0].start(1)].strip()
+        raise Where("--event", text=text, cols=((None, rest_at + 1),)).error(
+            "B060", None, f"{junk!r} is not KEY=VALUE", "write the fields as KEY=VALUE, e.g. t=5s")
+    if not keys and s[rest_at:].strip():
+        raise where0.error("B060", None, f"{s[rest_at:].strip()!r} is not KEY=VALUE",
+                           "write the fields as KEY=VALUE, e.g. t=5s")
+    for n, k in enumerate(keys):
+        end = keys[n + 1].start(1) if n + 1 < len(keys) else len(s)
+        name = k.group(1)
+        if name in fields:
+            raise Where("--event", text=text, cols=((name, k.start(1)),)).error(
+                "B060", name, f"field {name!r} given twice")
+        fields[name] = s[k.end():end].strip()
+        cols.append((name, k.end()))
+    return _build(fields, Where("--event", text=text, cols=tuple(cols)), body_names)
+
+
+def parse_event_entries(src, entries: Iterable[Any], body_names: Sequence[str] | None = None,
+                        prefix: tuple = ("events",)) -> list[Event]:
+    """The ``events:`` list of a YAML file loaded with locations (``src``: yamlsrc.Located)."""
+    out = []
+    for i, e in enumerate(entries):
+        kp = prefix + (i,)
+        if not isinstance(e, Mapping):
+            raise UserError("B060", f"{src.where(kp)}: at '{'.'.join(map(str, kp))}': an event is a mapping "
+                                    f"such as {{event: impulse, t: 5 s, J: \"0, 0.5, 0 N*s\"}}")
+        places = tuple((k, src.where(kp + (k,))) for k in e)
+        where = Where(src.where(kp), places=places)
+        out.append(_build(dict(e), where, body_names))
+    return out
+
+
+# --------------------------------------------------------------------------
+# Schedules (shared by body and bodyless runs)
+# --------------------------------------------------------------------------
+
+
+def step_of(t: float, dt: float) -> int:
+    return int(round(t / dt))
+
+
+def event_steps(ev: Event, dt: float) -> tuple[int, int]:
+    """(first step, end step) of an event: an instant is [k, k + 1), an interval [k0, k1)."""
+    k0 = step_of(ev.t0, dt)
+    if ev.kind in ("impulse", "step", "cut"):
+        return k0, k0 + 1
+    return k0, max(k0 + 1, step_of(ev.t1, dt))
+
+
+def param_schedule(ev: Event, dt: float, every: int, v_start: float, v_end: float) -> list[tuple[int, float]]:
+    """(step, value) updates of a step or ramp event: a step sets its value at its step; a ramp
+    is applied every ``every`` steps from ``from`` to ``to`` (the value at each update's time,
+    exactly ``value`` at ``to``) and holds between updates."""
+    k0 = step_of(ev.t0, dt)
+    if ev.kind == "step":
+        return [(k0, v_end)]
+    k1 = step_of(ev.t1, dt)
+    out = []
+    k = k0
+    every = max(1, int(every))
+    while k < k1:
+        f = (k * dt - ev.t0) / (ev.t1 - ev.t0)
+        out.append((k, v_start + (v_end - v_start) * min(max(f, 0.0), 1.0)))
+        k += every
+    out.append((k1, v_end))
+    return out
+
+
+class ParamEvents:
+    """The step, ramp and cut events of a run, resolved against its compiled circuit.
+
+    ``updates``: sorted (step, [(name, SI value), ...]); :meth:`arrays_at` gives the P, I and D
+    arrays for the parameter values in effect after an update. Parameters whose P entries are
+    affine in them (a drive, a level, a weight that keeps its sign: checked at three values)
+    are updated from per-parameter slopes and ``kernel.prepare`` (microseconds); any other is
+    evaluated exactly (``Compiled.arrays``, about a millisecond per update).
+    ``cuts``: (step, signal name) of the cut events."""
+
+    def __init__(self, events: Sequence[Event], compiled, overrides: Mapping[str, float] | None, dt: float,
+                 every: int, signals: Sequence[str]):
+        from .symbols import parse_override, symbol_table
+
+        self.comp = compiled
+        self.dt = dt
+        self.overrides = dict(overrides or {})
+        table = symbol_table(compiled.model)
+        evs = sorted([e for e in events if e.kind in PARAM_KINDS], key=lambda e: e.t0)
+        self.cuts: list[tuple[int, str]] = []
+        for e in events:
+            if e.kind == "cut":
+                if e.signal not in signals:
+                    from .diagnostics import did_you_mean
+
+                    raise e.error("B064", "signal", f"{e.signal!r} is not a signal of circuit {compiled.model.name}",
+                                  did_you_mean(e.signal, list(signals)) or
+                                  ("its signals: " + ", ".join(signals[:12]) + (" ..." if len(signals) > 12 else "")
+                                   if signals else "this circuit reads no signals"))
+                self.cuts.append((step_of(e.t0, dt), e.signal))
+        values0, P0, _, I0, D0 = compiled.arrays(self.overrides, dt)
+        self.base = {k: float(v) for k, v in values0.items()}
+        self.P0, self.I0 = P0, I0
+
+        def conv(e: Event, text: str, key: str) -> tuple[str, float]:
+            if e.param not in table:
+                from .diagnostics import did_you_mean
+
+                raise e.error("B063", "param", f"{e.param!r} is not a parameter of circuit {compiled.model.name}",
+                              did_you_mean(e.param, list(table)) or
+                              f"`npgc sim ... --list-params` lists them")
+            try:
+                return parse_override(table, f"{e.param}={text}")
+            except UserError as x:
+                raise e.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+
+        timeline: dict[str, list[tuple[int, float]]] = {}
+        ups: dict[int, list[tuple[str, float]]] = {}
+
+        def value_before(name: str, k: int) -> float:
+            v = self.base[name]
+            for kk, vv in timeline.get(name, []):
+                if kk <= k:
+                    v = vv
+            return v
+
+        self.names: list[str] = []
+        for e in evs:
+            name, v_end = conv(e, e.value, "value")
+            k0 = step_of(e.t0, dt)
+            v_start = conv(e, e.start, "start")[1] if e.start is not None else value_before(name, k0)
+            for k, v in param_schedule(e, dt, every, v_start, v_end):
+                ups.setdefault(k, []).append((name, v))
+                timeline.setdefault(name, []).append((k, v))
+            if name not in self.names:
+                self.names.append(name)
+        self.updates = sorted(ups.items())
+        self.cur = dict(self.base)
+        # slopes of P in each parameter, where P is affine in it and I does not change
+        self.slopes: dict[str, Any] = {}
+        import numpy as np
+
+        touched = np.zeros(P0.shape, dtype=int)
+        for name in self.names:
+            vals = [v for _, v in timeline[name]] + [self.base[name]]
+            lo, hi = min(vals), max(vals)
+            if hi == lo:
+                hi = lo + 1.0
+            Pa = compiled.arrays({**self.overrides, name: lo}, dt)[1:4:2]
+            Pb = compiled.arrays({**self.overrides, name: hi}, dt)[1:4:2]
+            Pm = compiled.arrays({**self.overrides, name: 0.5 * (lo + hi)}, dt)[1:4:2]
+            S = (Pb[0] - Pa[0]) / (hi - lo)
+            affine = (np.array_equal(Pa[1], Pb[1]) and np.array_equal(Pa[1], Pm[1]) and
+                      np.allclose(Pm[0], 0.5 * (Pa[0] + Pb[0]), rtol=1e-12, atol=1e-300))
+            if affine:
+                self.slopes[name] = (S, Pa[0] - S * lo)
+                touched += (S != 0)
+        if np.any(touched > 1):  # two parameters in one entry: no superposition
+            self.slopes = {}
+        self.exact = [n for n in self.names if n not in self.slopes]
+
+    def arrays_at(self, k_updates: Sequence[tuple[str, float]]):
+        """Apply the (name, value) updates of one step; the new (P, I, D)."""
+        import numpy as np
+
+        for name, v in k_updates:
+            self.cur[name] = v
+        if self.exact:
+            ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
+            _, P, _, I, D = self.comp.arrays(ov, self.dt)
+            return P, I, D
+        P = self.P0.copy()
+        for name in self.names:
+            S, c = self.slopes[name]
+            nz = S != 0
+            P[nz] = (c + S * self.cur[name])[nz]
+        D = np.zeros(self.comp.layout.n_d)
+        self.comp.kernel.prepare(P, self.dt, D)
+        return P, self.I0, D
