@@ -411,7 +411,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     meta = {"scenario": sc.name, "dt": dt, "record_dt": stride * dt, "params": dict(Pm),
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall,
-            "loop": "native" if nat is not None else "python", "limit_rearms": rearms}
+            "loop": "native" if nat is not None else "python", "limit_rearms": rearms,
+            "leg_lengths": {leg.name: float(sum(sg.length for sg in leg.segments)) for leg in bw.legs}}
     if ev is not None:
         meta["events"] = ev.describe()
     if timing:

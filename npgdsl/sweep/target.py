@@ -437,7 +437,8 @@ class Runtime:
         out["sim_seconds"] = float(res.wall)
         diverged = res.status != "ok"
         settle = self.spec.settle
-        summary = analyze(res.trace, settle=settle, meta={"steps": res.steps, "wall_time": res.wall})
+        summary = analyze(res.trace, settle=settle, meta={"steps": res.steps, "wall_time": res.wall,
+                                                          "leg_lengths": res.meta.get("leg_lengths")})
         out["metrics"] = body_metrics(summary, res.trace, settle, diverged)
         if diverged:
             out["status"], out["error"] = "diverged", res.message

@@ -50,7 +50,23 @@ divided by its duration (the mean of ``trunk.vx`` when there is no
 *Fall*: the settled height is the median of ``trunk.z`` over the first
 second after ``settle``; the run fell when the height leaves
 ``settled * (1 ± fall_band)`` (default 25 %) after ``settle``, or when it is
-not finite.
+not finite, or when a girdle *collapsed*.
+
+*Collapse* (a half body sitting down on a support that holds the trunk's
+other end, a whole body lying down): for each girdle in the trace
+(``hip.z``, ``shoulder.z``), its standing height is the median height over
+the first second after ``settle``, and its leg length the summed segment
+lengths of its legs (run metadata ``leg_lengths``, written by the body run
+from the body file; else the distances between the trace's stick points at
+the first sample). The girdle collapsed when, after ``settle``, its height
+falls below ``COLLAPSE_DROP`` (0.8) times its standing height, or when its
+standing height itself is below ``COLLAPSE_LEG`` (0.6) times the leg length
+(it sat down before the window started). Both values are ``# not in the paper``
+(docs/deviations.md).
+
+The coordination of the legs (phases relative to LH, footfall order, Danner
+et al.'s class of every stride) is computed in :mod:`npgdsl.analysis.gait`;
+trunk roll/pitch/yaw ranges and heading drift here. docs/analysis.md.
 """
 from __future__ import annotations
 
@@ -70,6 +86,15 @@ META_KEYS = ("steps", "realtime_factor", "wall_time", "dt")
 
 SUMMARY_VERSION = 1
 
+# Debouncing of the contact signal (one set, used by every caller: analyze, plots, walks)
+MIN_GAP = 0.05  # s: contact losses shorter than this are filled (rigid paw chatter)
+MIN_CONTACT = 0.03  # s: contacts shorter than this are dropped (toe scuffs in swing)
+FALL_BAND = 0.25  # relative band of the trunk height around its settled value
+COLLAPSE_DROP = 0.8  # not in the paper: a girdle below this fraction of its standing height collapsed
+COLLAPSE_LEG = 0.6  # not in the paper: a standing girdle height below this fraction of the leg length
+GIRDLE_LEGS = {"hip": ("LH", "RH"), "shoulder": ("LF", "RF")}
+CHAINS = {"hip": ("hip", "knee", "ankle", "toe"), "shoulder": ("shoulder", "elbow", "wrist", "toe")}
+
 
 class _Out(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
@@ -87,6 +112,8 @@ class LegGait(_Out):
     contact_fraction: float | None = Field(None, description="raw (not debounced) fraction of samples in contact")
     contact_losses: int = Field(0, description="brief contact losses filled by the debouncing")
     touchdowns: tuple[float, ...] = Field((), description="debounced touchdown times in the window")
+    cycle_starts: tuple[float, ...] = Field((), description="touchdown time of each complete cycle")
+    cycle_duties: tuple[float, ...] = Field((), description="duty factor of each complete cycle")
 
 
 class JointRange(_Out):
@@ -96,6 +123,40 @@ class JointRange(_Out):
     max: float
     range: float
     mean: float
+
+
+class LegPhase(_Out):
+    """A leg's touchdowns relative to the reference leg's cycles (analysis.gait)."""
+
+    mean: float | None = Field(None, description="circular mean phase, 0-1")
+    strength: float | None = Field(None, description="vector strength, 0-1 (1: the same phase every cycle)")
+    n: int = 0
+
+
+class Stride(_Out):
+    """One stride (a cycle of LH) and its class by Danner et al.'s rule (analysis.gait)."""
+
+    t: float
+    period: float
+    duty: float | None = None
+    lr: float | None = Field(None, description="phase of RH in the stride (hind left-right)")
+    diag: float | None = Field(None, description="phase of RF (diagonal)")
+    fh: float | None = Field(None, description="phase of LF (same-side fore-hind)")
+    gait: str = "unclassified"
+
+
+class Girdle(_Out):
+    """Height of a girdle (hip or shoulder) over the window, and its collapse threshold (m)."""
+
+    standing: float | None = None
+    min: float | None = None
+    max: float | None = None
+    leg_length: float | None = None
+    threshold: float | None = Field(None, description="COLLAPSE_DROP x standing: below it the girdle collapsed")
+    standing_min: float | None = Field(None, description="COLLAPSE_LEG x leg length: a standing height below it "
+                                                         "is a collapse")
+    collapsed: bool = False
+    collapse_time: float | None = None
 
 
 class Rhythm(_Out):
@@ -128,6 +189,22 @@ class GaitSummary(_Out):
     phase_pairs: dict[str, float | None] = Field(default_factory=dict)
     joints: dict[str, JointRange] = Field(default_factory=dict)
     npg: dict[str, Rhythm] = Field(default_factory=dict)
+    # issue 10: collapse, coordination of four legs, the trunk's attitude
+    collapsed: bool | None = Field(None, description="a girdle collapsed (see the module doc)")
+    collapse_time: float | None = None
+    fall_reason: str | None = Field(None, description="trunk height, not finite, or <girdle> collapsed")
+    girdles: dict[str, Girdle] = Field(default_factory=dict)
+    phase_reference: str | None = Field(None, description="the leg the phases are relative to (LH)")
+    phases: dict[str, LegPhase] = Field(default_factory=dict)
+    footfall_order: str | None = None
+    footfall_order_fraction: float | None = None
+    strides: tuple[Stride, ...] = ()
+    gait: str | None = Field(None, description="the most common class of Danner et al.'s rule")
+    gait_fractions: dict[str, float] = Field(default_factory=dict)
+    walk_fraction: float | None = Field(None, description="fraction of strides Danner's rule calls walk")
+    trunk_angles: dict[str, JointRange] = Field(default_factory=dict)
+    heading_drift: float | None = Field(None, description="yaw at the end minus yaw at the start of the window, rad")
+    heading_drift_max: float | None = Field(None, description="largest |yaw - yaw at the start| in the window, rad")
     steps: int | None = None
     realtime_factor: float | None = None
     wall_time: float | None = None
@@ -147,8 +224,26 @@ class GaitSummary(_Out):
         rows.append(("window", f"{f(self.t_start, ' s', '.2f')} .. {f(self.t_end, ' s', '.2f')}"))
         if self.has_body:
             rows.append(("speed_mean", f(self.speed_mean, " m/s")))
-            rows.append(("fell", f(self.fell) + (f" at {self.fall_time:.2f} s" if self.fall_time is not None else "")))
+            rows.append(("fell", f(self.fell) + (f" at {self.fall_time:.2f} s" if self.fall_time is not None else "")
+                         + (f" ({self.fall_reason})" if self.fall_reason else "")))
             rows.append(("phase_left_right", f(self.phase_left_right)))
+            for name, g in self.girdles.items():
+                rows.append((f"{name} height", f"standing {f(g.standing, ' m')}, min {f(g.min, ' m')}, "
+                                                f"collapse below {f(g.threshold, ' m')} "
+                                                f"(standing at least {f(g.standing_min, ' m')})"))
+            if self.phases:
+                rows.append((f"phase vs {self.phase_reference}", ", ".join(
+                    f"{leg} {f(p.mean, '', '.2f')} (R {f(p.strength, '', '.2f')})" for leg, p in self.phases.items())))
+            if self.footfall_order:
+                rows.append(("footfall order", f"{self.footfall_order} ({self.footfall_order_fraction:.0%} of strides)"))
+            if self.gait_fractions:
+                rows.append(("gait (Danner)", ", ".join(f"{g} {v:.0%}" for g, v in self.gait_fractions.items())
+                             + f" of {len(self.strides)} strides"))
+            for name, a in self.trunk_angles.items():
+                rows.append((f"trunk {name}", f"{math.degrees(a.min):.1f} .. {math.degrees(a.max):.1f} deg"))
+            if self.heading_drift is not None:
+                rows.append(("heading drift", f"{math.degrees(self.heading_drift):.1f} deg "
+                                              f"(max {math.degrees(self.heading_drift_max):.1f})"))
         for leg, g in self.legs.items():
             rows.append((f"{leg}", (
                 f"period {f(g.cycle_period, ' s')} (cv {f(g.cycle_period_cv, '', '.1%')}), "
@@ -228,8 +323,10 @@ def _circ_mean(phases: list[float]) -> float | None:
     return float(np.angle(z) / (2 * np.pi)) % 1.0
 
 
-def _cycles(time: np.ndarray, ivals: list[tuple[float, float]], settle: float, t_last: float):
-    """Touchdown-to-touchdown cycles starting at or after ``settle``."""
+def cycles(time: np.ndarray, ivals: list[tuple[float, float]], settle: float, t_last: float):
+    """(onsets, cycles): the on-intervals that start after the first sample, and the
+    touchdown-to-touchdown cycles ``(touchdown, liftoff, next touchdown)`` starting at or
+    after ``settle`` and ending by ``t_last``."""
     # an interval starting at the first sample is not an observed onset
     onsets = [(s, e) for s, e in ivals if s > time[0]]
     cyc = []
@@ -240,11 +337,23 @@ def _cycles(time: np.ndarray, ivals: list[tuple[float, float]], settle: float, t
     return onsets, cyc
 
 
+def contact_on(contact) -> np.ndarray:
+    """The contact signal thresholded at 0.5 (NaN = no contact)."""
+    return np.nan_to_num(np.asarray(contact, dtype=float), nan=0.0) > 0.5
+
+
+def leg_cycles(time, contact, settle: float, min_gap: float = MIN_GAP, min_contact: float = MIN_CONTACT):
+    """(touchdown, liftoff, next touchdown) of each complete cycle of a contact signal after
+    ``settle`` (debounced as :func:`analyze` does)."""
+    t = np.asarray(time, dtype=float)
+    ivals, _ = debounce(t, contact_on(contact), min_gap, min_contact)
+    return cycles(t, ivals, settle, float(t[-1]))[1]
+
+
 def _leg_gait(time, contact, settle, min_gap, min_contact) -> LegGait:
-    c = np.asarray(contact, dtype=float)
-    on = np.nan_to_num(c, nan=0.0) > 0.5
+    on = contact_on(contact)
     ivals, _ = debounce(time, on, min_gap, min_contact)
-    onsets, cyc = _cycles(time, ivals, settle, float(time[-1]))
+    onsets, cyc = cycles(time, ivals, settle, float(time[-1]))
     w = time >= settle
     frac = float(np.mean(on[w])) if np.any(w) else None
     # count the gaps filled inside the window only
@@ -265,6 +374,8 @@ def _leg_gait(time, contact, settle, min_gap, min_contact) -> LegGait:
         contact_fraction=frac,
         contact_losses=filled_w,
         touchdowns=tds,
+        cycle_starts=tuple(float(s0) for s0, _, _ in cyc),
+        cycle_duties=tuple(float(x) for x in stance / T),
     )
 
 
@@ -294,7 +405,7 @@ def _rhythm(time, ext, flx, settle) -> Rhythm:
             state = True
         dom[i] = state
     ivals, _ = debounce(time, dom, 0.0, 0.0)
-    _, cyc = _cycles(time, ivals, settle, float(time[-1]))
+    _, cyc = cycles(time, ivals, settle, float(time[-1]))
     if not cyc:
         return Rhythm(cycles=0)
     T = np.array([s1 - s0 for s0, _, s1 in cyc])
@@ -340,9 +451,9 @@ def analyze(
     settle: float = 2.0,
     *,
     meta: Mapping[str, Any] | None = None,
-    min_gap: float = 0.05,
-    min_contact: float = 0.03,
-    fall_band: float = 0.25,
+    min_gap: float = MIN_GAP,
+    min_contact: float = MIN_CONTACT,
+    fall_band: float = FALL_BAND,
 ) -> GaitSummary:
     """The gait summary of ``trace`` after ``settle`` seconds (see the module doc)."""
     if "time" not in trace:
@@ -413,6 +524,26 @@ def analyze(
         out["fell"] = bool(bad.any())
         if bad.any():
             out["fall_time"] = float(tw[np.argmax(bad)])
+            out["fall_reason"] = "trunk height not finite" if not finite[np.argmax(bad)] else "trunk height"
+
+    # collapse of a girdle
+    girdles = _girdles(trace, md, w, tw, t0)
+    if girdles:
+        out["girdles"] = girdles
+        coll = [(g.collapse_time, name) for name, g in girdles.items() if g.collapsed]
+        out["collapsed"] = bool(coll)
+        if coll:
+            tc, name = min(coll, key=lambda x: (x[0] if x[0] is not None else -1.0))
+            out["collapse_time"] = tc
+            if not out.get("fell"):
+                out["fell"] = True
+                out["fall_time"] = tc
+                out["fall_reason"] = f"{name} collapsed"
+            elif out.get("fall_time") is not None and tc is not None and tc < out["fall_time"]:
+                out["fall_time"] = tc
+                out["fall_reason"] = f"{name} collapsed"
+        elif out.get("fell") is None:
+            out["fell"] = False
 
     # legs
     legs: dict[str, LegGait] = {}
@@ -432,6 +563,8 @@ def analyze(
         if pairs.get(name) is not None:
             out["phase_left_right"] = pairs[name]
             break
+    out.update(_coordination(legs))
+    out.update(_attitude(trace, w))
 
     # joints
     joints: dict[str, JointRange] = {}
@@ -458,3 +591,102 @@ def analyze(
         notes.append("no body keys and no NPG outputs in the trace: nothing to analyse")
     out["notes"] = tuple(notes)
     return GaitSummary(**out)
+
+
+# --------------------------------------------------------------------------
+# issue 10: collapse, coordination, attitude
+# --------------------------------------------------------------------------
+
+
+def leg_lengths(trace: Mapping[str, Any], meta: Mapping[str, Any] | None = None) -> dict[str, float]:
+    """Each leg's length (m, the sum of its segments): run metadata ``leg_lengths`` (the body
+    file's), else the distances between the trace's stick points at the first sample."""
+    given = (meta or {}).get("leg_lengths")
+    if isinstance(given, Mapping) and given:
+        return {k: float(v) for k, v in given.items()}
+    out = {}
+    for girdle, legs in GIRDLE_LEGS.items():
+        chain = CHAINS[girdle]
+        for leg in legs:
+            keys = [(f"{leg}.{p}.x", f"{leg}.{p}.z") for p in chain]
+            if all(kx in trace and kz in trace for kx, kz in keys):
+                pts = [np.array([float(np.asarray(trace[kx]).reshape(-1)[0]), float(np.asarray(trace[kz]).reshape(-1)[0])])
+                       for kx, kz in keys]
+                out[leg] = float(sum(np.linalg.norm(b - a) for a, b in zip(pts, pts[1:])))
+    return out
+
+
+def _girdles(trace, meta, w, tw, t0) -> dict[str, Girdle]:
+    lengths = leg_lengths(trace, meta)
+    out = {}
+    for girdle, legs in GIRDLE_LEGS.items():
+        key = f"{girdle}.z"
+        if key not in trace:
+            continue
+        z = np.asarray(trace[key], dtype=float).reshape(-1)[w]
+        first = tw <= t0 + 1.0
+        finite = np.isfinite(z)
+        stand = float(np.median(z[first])) if np.all(np.isfinite(z[first])) else None
+        L = [lengths[leg] for leg in legs if leg in lengths]
+        leg_len = float(np.mean(L)) if L else None
+        thr = COLLAPSE_DROP * stand if stand is not None else None
+        low = COLLAPSE_LEG * leg_len if leg_len is not None else None
+        collapsed, tc = False, None
+        if stand is not None:
+            if low is not None and stand < low:
+                collapsed, tc = True, float(tw[0])
+            else:
+                bad = ~finite | (z < thr)
+                if bad.any():
+                    collapsed, tc = True, float(tw[np.argmax(bad)])
+        out[girdle] = Girdle(standing=stand, min=float(np.min(z[finite])) if finite.any() else None,
+                             max=float(np.max(z[finite])) if finite.any() else None, leg_length=leg_len,
+                             threshold=thr, standing_min=low, collapsed=collapsed, collapse_time=tc)
+    return out
+
+
+def _coordination(legs: Mapping[str, LegGait]) -> dict[str, Any]:
+    from . import gait as G
+
+    tds = {leg: list(g.touchdowns) for leg, g in legs.items()}
+    if len(tds) < 2:
+        return {}
+    ref = "LH" if "LH" in tds else next(iter(tds))
+    if len(tds[ref]) < 2:
+        return {"phase_reference": ref}
+    out: dict[str, Any] = {"phase_reference": ref,
+                           "phases": {leg: LegPhase(**d) for leg, d in G.relative_phases(tds, ref).items()}}
+    orders = G.footfall_orders(tds, ref)
+    out["footfall_order"], out["footfall_order_fraction"] = G.most_common(orders)
+    duties = {leg: list(zip(g.cycle_starts, g.cycle_duties)) for leg, g in legs.items()}
+    strides = G.classify_strides(tds, duties)
+    if strides:
+        out["strides"] = tuple(Stride(**s) for s in strides)
+        out["gait_fractions"] = G.gait_fractions(strides)
+        out["gait"] = G.most_common([s["gait"] for s in strides])[0]
+        out["walk_fraction"] = out["gait_fractions"].get("walk", 0.0)
+    return out
+
+
+def _attitude(trace, w) -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    angles = {}
+    for name in ("roll", "pitch", "yaw"):
+        key = f"trunk.{name}"
+        if key in trace:
+            a = np.asarray(trace[key], dtype=float).reshape(-1)[w]
+            a = a[np.isfinite(a)]
+            if a.size:
+                if name == "yaw":
+                    a = np.unwrap(a)
+                angles[name] = JointRange(min=float(a.min()), max=float(a.max()), range=float(a.max() - a.min()),
+                                          mean=float(a.mean()))
+    if angles:
+        out["trunk_angles"] = angles
+    if "trunk.yaw" in trace:
+        y = np.asarray(trace["trunk.yaw"], dtype=float).reshape(-1)[w]
+        if y.size and np.all(np.isfinite(y)):
+            y = np.unwrap(y)
+            out["heading_drift"] = float(y[-1] - y[0])
+            out["heading_drift_max"] = float(np.max(np.abs(y - y[0])))
+    return out
