@@ -761,7 +761,7 @@ def sim(
 
         with _activity("drawing figures", enabled=not as_json):
             res = plot_trace(trace, trace_path.parent, stem=trace_path.stem, settle=settle, gif=True,
-                             title=f"{tgt.name} ({sim_time:g} s)")
+                             title=f"{tgt.name} ({sim_time:g} s)", footfall=True)
         record["figures"] = [str(p) for p in res.files]
         record["figure_notes"] = list(res.notes)
     atomic_write_text(summary_path, _dumps(record))
@@ -959,7 +959,7 @@ def plot(
     dest = output if output is not None else Path(trace).parent
     try:
         res = plot_trace(arrays, dest, stem=Path(trace).stem, settle=settle, window=window, gif=gif,
-                         title=Path(trace).stem)
+                         title=Path(trace).stem, footfall=True)
     except ValueError as e:
         raise _user_error("E091", f"{trace}: {e}") from None
     for f in res.files:

@@ -400,9 +400,11 @@ class ParamEvents:
             Pa = compiled.arrays({**self.overrides, name: lo}, dt)[1:4:2]
             Pb = compiled.arrays({**self.overrides, name: hi}, dt)[1:4:2]
             Pm = compiled.arrays({**self.overrides, name: 0.5 * (lo + hi)}, dt)[1:4:2]
-            S = (Pb[0] - Pa[0]) / (hi - lo)
-            affine = (np.array_equal(Pa[1], Pb[1]) and np.array_equal(Pa[1], Pm[1]) and
-                      np.allclose(Pm[0], 0.5 * (Pa[0] + Pb[0]), rtol=1e-12, atol=1e-300))
+            same = (Pa[0] == Pb[0]) & (Pa[0] == Pm[0])  # entries it does not touch (inf included)
+            fin = np.isfinite(Pa[0]) & np.isfinite(Pb[0]) & np.isfinite(Pm[0])
+            S = np.where(same, 0.0, (np.where(fin, Pb[0], 0.0) - np.where(fin, Pa[0], 0.0)) / (hi - lo))
+            affine = (bool(np.all(same | fin)) and np.array_equal(Pa[1], Pb[1]) and np.array_equal(Pa[1], Pm[1])
+                      and np.allclose(Pm[0][fin], 0.5 * (Pa[0][fin] + Pb[0][fin]), rtol=1e-12, atol=1e-300))
             if affine:
                 self.slopes[name] = (S, Pa[0] - S * lo)
                 touched += (S != 0)

@@ -19,8 +19,15 @@ needs; nothing fails because a trace lacks them. For a trace without a body
 flexor modules over time with the NPG's phase bar, then the other outputs
 (motor neurons, ...) stacked.
 
+With ``footfall=True`` (``npgc plot``, ``npgc sim --plot``) and two or more
+legs' contacts, a footfall (Hildebrand) diagram
+``<stem>_footfall.png``: the stance of each leg over the last strides, time in
+cycles of the reference leg (LH), each stride labelled with its class by
+Danner et al.'s rule (npgdsl.analysis.gait).
+
 Figures are PNG and SVG (matplotlib, Agg back end), optionally a GIF of the
-stick figure. Every file is written to a temporary name and renamed, so a
+stick figure: for a free (3D) body two views, side (x-z) and top (x-y, from
+the ``<leg>.<point>.y`` keys), else the side view. Every file is written to a temporary name and renamed, so a
 reader never sees half a figure.
 """
 from __future__ import annotations
@@ -112,8 +119,9 @@ def has_body(trace: Mapping[str, Any]) -> bool:
 def _stance_intervals(time: np.ndarray, contact: np.ndarray):
     from .analysis import debounce
 
-    on = np.nan_to_num(contact, nan=0.0) > 0.5
-    ivals, _ = debounce(time, on, 0.05, 0.03)
+    from .analysis import MIN_CONTACT, MIN_GAP, contact_on
+
+    ivals, _ = debounce(time, contact_on(contact), MIN_GAP, MIN_CONTACT)
     return ivals
 
 
@@ -375,7 +383,13 @@ def _stick_gif(trace, time, t0, t1, path: Path, notes) -> Path | None:
                     np.stack([_arr(trace, f"{leg}.{p}.z") for p in leg_points(trace, leg)])) for leg in legs}
     allx = np.concatenate([X[:, idx].ravel() for X, _ in chains.values()])
     allz = np.concatenate([Z[:, idx].ravel() for _, Z in chains.values()])
-    fig, ax = plt.subplots(figsize=(6, 3))
+    top = all(f"{leg}.{p}.y" in trace for leg in legs for p in leg_points(trace, leg))
+    if top:
+        ys = {leg: np.stack([_arr(trace, f"{leg}.{p}.y") for p in leg_points(trace, leg)]) for leg in legs}
+        ally = np.concatenate([Y[:, idx].ravel() for Y in ys.values()])
+        fig, (ax, axt) = plt.subplots(2, 1, figsize=(6, 5.6))
+    else:
+        fig, ax = plt.subplots(figsize=(6, 3))
     ax.set_xlim(np.nanmin(allx) - 0.05, np.nanmax(allx) + 0.05)
     ax.set_ylim(min(0.0, np.nanmin(allz)) - 0.02, np.nanmax(allz) + 0.05)
     ax.set_aspect("equal")
@@ -383,12 +397,26 @@ def _stick_gif(trace, time, t0, t1, path: Path, notes) -> Path | None:
     lines = {leg: ax.plot([], [], "-o", ms=3, lw=2, label=leg, color=f"C{i}")[0] for i, leg in enumerate(legs)}
     label = ax.text(0.01, 0.95, "", transform=ax.transAxes, va="top", fontsize=8)
     ax.legend(fontsize=7, loc="upper right")
+    tlines = {}
+    if top:
+        ax.set_title("side (x-z)", fontsize=8)
+        axt.set_title("top (x-y)", fontsize=8)
+        axt.set_xlim(ax.get_xlim())
+        axt.set_ylim(np.nanmin(ally) - 0.05, np.nanmax(ally) + 0.05)
+        axt.set_aspect("equal")
+        tlines = {leg: axt.plot([], [], "-o", ms=3, lw=2, color=f"C{i}")[0] for i, leg in enumerate(legs)}
+        (trunk_line,) = axt.plot([], [], "-", lw=5, color="0.5")
 
     def draw(i):
         for leg, (X, Z) in chains.items():
             lines[leg].set_data(X[:, i], Z[:, i])
+            if top:
+                tlines[leg].set_data(X[:, i], ys[leg][:, i])
+        if top:  # the trunk between the girdles' first joints
+            firsts = [(chains[leg][0][0, i], ys[leg][0, i]) for leg in legs]
+            trunk_line.set_data([p[0] for p in firsts], [p[1] for p in firsts])
         label.set_text(f"t = {time[i]:.2f} s")
-        return list(lines.values()) + [label]
+        return list(lines.values()) + list(tlines.values()) + [label]
 
     anim = FuncAnimation(fig, draw, frames=frames, blit=False)
     try:
@@ -413,6 +441,7 @@ def plot_trace(
     window: float | None = 4.0,
     gif: bool = False,
     title: str | None = None,
+    footfall: bool = False,
 ) -> PlotResult:
     """Draw the figures of ``trace`` into ``out_dir`` (see the module doc).
 
@@ -435,6 +464,10 @@ def plot_trace(
             res.files.append(_atomic_savefig(fig, out / f"{stem}.{fmt}", dpi=130))
     finally:
         plt.close(fig)
+    if body and footfall:
+        p = _footfall_figure(trace, time, settle, out / f"{stem}_footfall.png", res.notes)
+        if p is not None:
+            res.files.append(p)
     if gif:
         if body:
             p = _stick_gif(trace, time, t0, t1, out / f"{stem}_stick.gif", res.notes)
@@ -443,3 +476,56 @@ def plot_trace(
         else:
             res.notes.append("animation skipped: a bodyless trace has no stick figure")
     return res
+
+
+def _footfall_figure(trace, time, settle, path: Path, notes, strides: int = 4) -> Path | None:
+    """The footfall (Hildebrand) diagram of the last ``strides`` complete strides of the
+    reference leg: each leg's stance as a bar, time in cycles of the reference leg, each stride
+    labelled with Danner et al.'s class (when four legs) and its phases."""
+    from .analysis import analyze
+
+    legs = [leg for leg in ("LH", "LF", "RF", "RH") if f"{leg}.contact" in trace]
+    if len(legs) < 2:
+        return None
+    s = analyze(trace, settle=settle)
+    ref = s.phase_reference
+    if ref is None or ref not in s.legs or len(s.legs[ref].touchdowns) < 2:
+        notes.append("footfall diagram skipped: fewer than two touchdowns of the reference leg")
+        return None
+    R = list(s.legs[ref].touchdowns)
+    k1 = len(R) - 1
+    k0 = max(0, k1 - strides)
+    a, b = R[k0], R[k1]
+    plt = _mpl()
+    fig, ax = plt.subplots(figsize=(7, 0.5 * len(legs) + 1.4))
+
+    def cyc(t):  # time to cycles of the reference leg (piecewise linear over its strides)
+        return np.interp(t, R, np.arange(len(R), dtype=float)) - k0
+
+    for row, leg in enumerate(legs):
+        y = len(legs) - 1 - row
+        for st, en in _stance_intervals(time, _arr(trace, f"{leg}.contact")):
+            if en < a or st > b:
+                continue
+            x0, x1 = cyc(max(st, a)), cyc(min(en, b))
+            ax.broken_barh([(x0, x1 - x0)], (y + 0.15, 0.7), facecolors=f"C{row}")
+    by_t = {round(st.t, 9): st for st in s.strides}
+    for k in range(k0, k1):
+        ax.axvline(k - k0, color="0.6", lw=0.6)
+        st = by_t.get(round(R[k], 9))
+        if st is not None:
+            txt = st.gait + ("" if st.lr is None else f"\nLR {st.lr:.2f}") + \
+                ("" if st.fh is None else f" FH {st.fh:.2f}") + ("" if st.diag is None else f" D {st.diag:.2f}")
+            ax.text(k - k0 + 0.5, len(legs) + 0.05, txt, ha="center", va="bottom", fontsize=7)
+    ax.set_yticks([len(legs) - 1 - r + 0.5 for r in range(len(legs))])
+    ax.set_yticklabels(legs)
+    ax.set_ylim(0, len(legs) + 0.9)
+    ax.set_xlim(0, k1 - k0)
+    ax.set_xlabel(f"time (cycles of {ref}, touchdown to touchdown)")
+    order = f"; footfall order {s.footfall_order}" if s.footfall_order else ""
+    ax.set_title(f"footfall diagram: stance bars{order}", fontsize=9)
+    fig.tight_layout()
+    try:
+        return _atomic_savefig(fig, path, dpi=130)
+    finally:
+        plt.close(fig)

@@ -677,7 +677,7 @@ def _attitude(trace, w) -> dict[str, Any]:
             a = np.asarray(trace[key], dtype=float).reshape(-1)[w]
             a = a[np.isfinite(a)]
             if a.size:
-                if name == "yaw":
+                if name != "pitch":  # roll and yaw wrap at +-pi (pitch stays in +-pi/2)
                     a = np.unwrap(a)
                 angles[name] = JointRange(min=float(a.min()), max=float(a.max()), range=float(a.max() - a.min()),
                                           mean=float(a.mean()))

@@ -53,3 +53,34 @@ def stick_points(trace: Mapping[str, np.ndarray], legs: Sequence) -> dict[str, n
         out[f"{leg.name}.toe.x"] = px + dx
         out[f"{leg.name}.toe.z"] = pz + dz
     return out
+
+
+def lateral_points(trace: Mapping[str, np.ndarray], legs: Sequence, rot: np.ndarray,
+                   trunk_y: np.ndarray) -> dict[str, np.ndarray]:
+    """The world y (m, to the left) of every joint and toe of each leg, for a free trunk whose
+    rotation matrices ``rot`` (N x 3 x 3) and lateral position ``trunk_y`` are known: keys
+    ``<leg>.<joint>.y`` and ``<leg>.toe.y``, the top and front views of the stick animation.
+    The chain is the one of :func:`stick_points` (every joint about the parent's y), in the
+    trunk's frame, then turned into the world by the trunk's full rotation."""
+    out: dict[str, np.ndarray] = {}
+    n = len(trunk_y)
+    for leg in legs:
+        phi = np.zeros(n)
+        p = np.zeros((n, 3))
+        ok = True
+        for jt in leg.joints:
+            key = f"{leg.name}.{jt.short}.angle"
+            if key not in trace:
+                ok = False
+                break
+            ox, oy, oz = jt.offset
+            dx, dz = _rot(ox, oz, phi)
+            p = p + np.stack([dx, np.full(n, oy), dz], axis=1)
+            out[f"{leg.name}.{jt.short}.y"] = trunk_y + np.einsum("nj,nj->n", rot[:, 1, :], p)
+            phi = phi + np.asarray(trace[key], dtype=float)
+        if not ok or not leg.segments:
+            continue
+        dx, dz = _rot(0.0, -leg.segments[-1].length, phi)
+        p = p + np.stack([dx, np.zeros(n), dz], axis=1)
+        out[f"{leg.name}.toe.y"] = trunk_y + np.einsum("nj,nj->n", rot[:, 1, :], p)
+    return out

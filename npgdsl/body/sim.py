@@ -35,7 +35,7 @@ from . import native as NT
 from .bind import Binding, bind
 from .muscles import body_actuate, body_init_fibres, body_sense
 from .scenario import Scenario, load_scenario
-from .kinematics import stick_points
+from .kinematics import lateral_points, stick_points
 from .world import BodyWorld, build_world
 
 
@@ -507,6 +507,9 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
         tr[f"{ms.name}.length"] = mus[:, m, 2]
         tr[f"{ms.name}.velocity"] = mus[:, m, 3]
     tr.update(stick_points(tr, bw.legs))  # <leg>.<joint>.x/.z and <leg>.toe.x/.z (m)
+    if bw.root == "free":  # the lateral position, for the top and front views (plots)
+        tr["trunk.y"] = q[:, 4]
+        tr.update(lateral_points(tr, bw.legs, Rm, q[:, 4]))
     return tr
 
 

@@ -147,8 +147,10 @@ def _agg(vals: Sequence[float], how: str):
     raise ValueError(how)
 
 
-def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverged: bool) -> dict[str, Any]:
-    """Every metric of a body run: the flattened gait summary plus the aggregates."""
+def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverged: bool,
+                 walk: Mapping[str, Any] | None = None) -> dict[str, Any]:
+    """Every metric of a body run: the flattened gait summary plus the aggregates, and ``walk``
+    (npgdsl.analysis.walks.walk_metrics: ``walks``, ``walk_score``, ...) when given."""
     d = summary.model_dump(exclude={"notes"})
     out = flatten(d)
     legs = d.get("legs") or {}
@@ -165,6 +167,8 @@ def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverg
         out["effort"] = None
     out["diverged"] = bool(diverged)
     out["sim_time"] = float(t[-1]) if t.size else 0.0
+    if walk:
+        out.update(walk)
     return out
 
 
@@ -196,4 +200,18 @@ def metric_names(kind: str, legs: Sequence[str] = (), joints: Sequence[str] = ()
     for j in joints:
         names += [f"joints.{j}.{f}" for f in _scalar_fields(JointRange)]
     names += list(BODY_DERIVED)
+    from ..analysis import GIRDLE_LEGS, Girdle, LegPhase
+    from ..analysis.walks import WALK_METRICS
+
+    for g, pair in GIRDLE_LEGS.items():
+        if any(leg in legs for leg in pair):
+            names += [f"girdles.{g}.{f}" for f in _scalar_fields(Girdle)]
+    ref = "LH" if "LH" in legs else (legs[0] if legs else None)
+    for leg in legs:
+        if leg != ref:
+            names += [f"phases.{leg}.{f}" for f in _scalar_fields(LegPhase)]
+    names += [f"trunk_angles.{a}.{f}" for a in (("roll", "pitch", "yaw") if len(legs) > 2 else ("pitch",))
+              for f in _scalar_fields(JointRange)]
+    if any(set(legs) == set(pair) for pair in GIRDLE_LEGS.values()):
+        names += list(WALK_METRICS)
     return list(dict.fromkeys(names))

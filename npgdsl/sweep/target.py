@@ -439,7 +439,10 @@ class Runtime:
         settle = self.spec.settle
         summary = analyze(res.trace, settle=settle, meta={"steps": res.steps, "wall_time": res.wall,
                                                           "leg_lengths": res.meta.get("leg_lengths")})
-        out["metrics"] = body_metrics(summary, res.trace, settle, diverged)
+        from ..analysis.walks import walk_metrics
+
+        out["metrics"] = body_metrics(summary, res.trace, settle, diverged,
+                                      walk_metrics(res.trace, res.status, sc.body, sc.legs, settle))
         if diverged:
             out["status"], out["error"] = "diverged", res.message
         if task.get("trace"):
