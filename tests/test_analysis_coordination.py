@@ -1,0 +1,164 @@
+"""Issue 10's measures: phases relative to LH, footfall order, Danner et al.'s class of every stride
+(synthetic footfalls of each gait of the rule), trunk attitude and heading drift, and the collapse
+criterion of ``fell`` (synthetic, and a short real run of the hind legs on a lowered support)."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from npgdsl.analysis import analyze
+from npgdsl.analysis.gait import circ_stats, danner_class
+
+DT = 0.001
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def quad_trace(offsets, duty=0.65, period=1.0, duration=12.0, hip=0.22, shoulder=0.22):
+    """Four legs stepping with the given touchdown offsets (fractions of a cycle after LH)."""
+    t = np.arange(0.0, duration, DT)
+    tr = {"time": t, "trunk.x": 0.6 * t, "trunk.z": np.full_like(t, 0.22),
+          "trunk.pitch": 0.02 * np.sin(2 * np.pi * t), "trunk.roll": 0.05 * np.sin(2 * np.pi * t + 1.0),
+          "trunk.yaw": 0.01 * t, "hip.z": np.full_like(t, hip), "shoulder.z": np.full_like(t, shoulder)}
+    for leg in ("LH", "RH", "LF", "RF"):
+        c = np.zeros_like(t)
+        t0 = 0.1 + offsets.get(leg, 0.0) * period
+        k = 0
+        while t0 + k * period < duration:
+            a = t0 + k * period
+            c[(t >= a) & (t < a + duty * period)] = 1.0
+            k += 1
+        tr[f"{leg}.contact"] = c
+    return tr
+
+
+GAITS = {
+    # gait: (offsets of LH, RH, LF, RF after LH; duty)
+    "walk": ({"RH": 0.5, "LF": 0.25, "RF": 0.75}, 0.65),  # the cat's lateral-sequence walk
+    "trot": ({"RH": 0.5, "LF": 0.5, "RF": 0.0}, 0.45),
+    "pace": ({"RH": 0.5, "LF": 0.0, "RF": 0.5}, 0.45),
+    "gallop": ({"RH": 0.1, "LF": 0.5, "RF": 0.6}, 0.35),
+    "bound": ({"RH": 0.0, "LF": 0.5, "RF": 0.5}, 0.35),
+}
+
+
+@pytest.mark.parametrize("gait", sorted(GAITS))
+def test_every_gait_of_the_rule_on_synthetic_footfalls(gait):
+    offs, duty = GAITS[gait]
+    s = analyze(quad_trace(offs, duty=duty), settle=2.0)
+    assert s.phase_reference == "LH"
+    for leg, want in offs.items():
+        p = s.phases[leg]
+        assert min(abs(p.mean - want), 1 - abs(p.mean - want)) < 0.003, (leg, p.mean)
+        assert p.strength == pytest.approx(1.0, abs=1e-9)
+    assert len(s.strides) >= 8
+    assert s.gait == gait
+    assert s.gait_fractions == {gait: 1.0}
+    assert s.walk_fraction == (1.0 if gait == "walk" else 0.0)
+
+
+def test_walk_footfall_order_and_phases():
+    s = analyze(quad_trace(GAITS["walk"][0]), settle=2.0)
+    assert s.footfall_order == "LH-LF-RH-RF" and s.footfall_order_fraction == 1.0
+    st = s.strides[0]
+    assert st.lr == pytest.approx(0.5, abs=0.002) and st.fh == pytest.approx(0.25, abs=0.002)
+    assert st.diag == pytest.approx(0.75, abs=0.002) and st.duty == pytest.approx(0.65, abs=0.002)
+    trot = analyze(quad_trace(GAITS["trot"][0], duty=0.45), settle=2.0)
+    assert trot.footfall_order in ("LH-RF-LF-RH", "LH-RF-RH-LF")  # diagonal pair together
+
+
+def test_rule_boundaries():
+    # a walk's phases with a duty of 0.5 or less is no walk, and nothing else either
+    assert danner_class(0.45, 0.5, 0.75, 0.25) == "unclassified"
+    assert danner_class(0.65, 0.5, 0.75, 0.25) == "walk"
+    assert danner_class(0.65, 0.5, 0.5, 0.5) == "unclassified"  # diagonal 0.5: no rule
+    assert danner_class(0.3, 0.98, 0.5, 0.5) == "bound"
+    assert danner_class(0.3, 0.8, 0.5, 0.5) == "gallop"
+    assert danner_class(0.3, 0.5, 0.95, 0.5) == "trot"
+    assert danner_class(None, None, 0.5, 0.5) == "unclassified"
+
+
+def test_jittered_phases_vector_strength():
+    rng = np.random.default_rng(1)
+    ph = 0.3 + 0.05 * rng.standard_normal(2000)
+    m, r = circ_stats(ph)
+    assert m == pytest.approx(0.3, abs=0.01)
+    assert r == pytest.approx(math.exp(-0.5 * (2 * math.pi * 0.05) ** 2), abs=0.01)
+    m, r = circ_stats(rng.uniform(0, 1, 5000))
+    assert r < 0.05
+
+
+def test_trunk_attitude_and_heading_drift():
+    s = analyze(quad_trace(GAITS["walk"][0]), settle=2.0)
+    assert s.trunk_angles["roll"].range == pytest.approx(0.1, abs=1e-4)
+    assert s.trunk_angles["pitch"].max == pytest.approx(0.02, abs=1e-4)
+    assert s.heading_drift == pytest.approx(0.01 * (s.t_end - s.t_start), abs=1e-9)
+    assert s.heading_drift_max == pytest.approx(s.heading_drift, abs=1e-12)
+    # yaw through +-pi is unwrapped: no jump of 2 pi
+    tr = quad_trace(GAITS["walk"][0])
+    tr["trunk.yaw"] = np.angle(np.exp(1j * (math.pi - 0.1 + 0.02 * tr["time"])))
+    s = analyze(tr, settle=2.0)
+    assert s.heading_drift == pytest.approx(0.02 * (s.t_end - s.t_start), abs=1e-9)
+
+
+# --------------------------------------------------------------------------
+# collapse
+# --------------------------------------------------------------------------
+
+
+def test_collapse_synthetic():
+    meta = {"leg_lengths": {"LH": 0.27, "RH": 0.27, "LF": 0.245, "RF": 0.245}}
+    ok = analyze(quad_trace(GAITS["walk"][0]), settle=2.0, meta=meta)
+    assert ok.fell is False and ok.collapsed is False
+    assert ok.girdles["hip"].threshold == pytest.approx(0.8 * 0.22)
+    assert ok.girdles["hip"].standing_min == pytest.approx(0.6 * 0.27)
+    # hips sink to 1 cm above the ground at the end; the trunk's centre stays up
+    tr = quad_trace(GAITS["walk"][0])
+    t = tr["time"]
+    tr["hip.z"] = np.where(t > 8.0, 0.22 - (0.21 * np.minimum(1.0, (t - 8.0) / 2.0)), 0.22)
+    s = analyze(tr, settle=2.0, meta=meta)
+    assert s.fell is True and s.collapsed is True and s.fall_reason == "hip collapsed"
+    assert 8.0 < s.fall_time < 8.5 and s.girdles["hip"].min == pytest.approx(0.01, abs=1e-3)
+    assert s.girdles["shoulder"].collapsed is False
+    # sat down before the window: a standing height below 0.6 leg lengths
+    s = analyze(quad_trace(GAITS["walk"][0], hip=0.135), settle=2.0, meta=meta)
+    assert s.fell is True and s.collapsed is True and s.fall_time == 2.0
+    # the leg lengths from the trace's stick points when the metadata has none
+    tr = quad_trace(GAITS["walk"][0], hip=0.135)
+    for leg in ("LH", "RH"):
+        for i, p in enumerate(("hip", "knee", "ankle", "toe")):
+            tr[f"{leg}.{p}.x"] = np.zeros_like(t)
+            tr[f"{leg}.{p}.z"] = np.full_like(t, 0.3 - [0.0, 0.1, 0.205, 0.27][i])
+    s = analyze(tr, settle=2.0)
+    assert s.girdles["hip"].leg_length == pytest.approx(0.27) and s.collapsed is True
+
+
+@pytest.fixture(scope="module")
+def hind():
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.frontend import check_files
+    from npgdsl.run import compile_model
+
+    sc = load_scenario("hindlegs")
+    m = check_files([str(ROOT / "circuits" / "hindlegs.circuit")], body_checker=body_checker(sc.body)).models[0]
+    return m, compile_model(m)
+
+
+def test_hindlegs_on_a_lowered_support_collapses(hind):
+    """issue 10: the support 1.5 cm lower, the hind legs sit down (hips about 0.14 m); before,
+    ``fell`` said false."""
+    from npgdsl.body.sim import run_circuit
+
+    model, comp = hind
+    low, _ = run_circuit(model, "hindlegs", sets=["support_height=0.2222 m"], compiled=comp, duration=3.5,
+                         neurons=())
+    s = analyze(low.trace, settle=2.0, meta=low.meta)
+    assert s.fell is True and s.collapsed is True and s.fall_reason == "hip collapsed"
+    assert s.girdles["hip"].standing < 0.6 * 0.27 and s.girdles["hip"].leg_length == pytest.approx(0.27)
+    nom, _ = run_circuit(model, "hindlegs", compiled=comp, duration=3.5, neurons=())
+    s = analyze(nom.trace, settle=2.0, meta=nom.meta)
+    assert s.fell is False and s.collapsed is False
+    assert s.girdles["hip"].standing > 0.2
