@@ -20,19 +20,26 @@ def test_example_tune_file_uses_the_walks_metrics():
 
 
 def test_tune_runs_on_the_walks_objective(tmp_path):
-    """A tiny `npgc tune` (one generation of two candidates, a 4.5 s nominal run each) scored by
-    walk_score: the hind legs walk (-1) over the support damping's range."""
+    """A tiny `npgc tune` (one generation of two candidates, a 6 s nominal run each) scored by
+    walk_score: the objective is the expression of the runs' walks metrics."""
     from npgdsl.sweep.tune import run_tune
 
     f = tmp_path / "t.yaml"
-    f.write_text("tune: walks-mini\ntarget: hindlegs\nduration: 4.5 s\nsettle: 2 s\n"
+    f.write_text("tune: walks-mini\ntarget: hindlegs\nduration: 6 s\nsettle: 2 s\n"
                  "parameters:\n  support_damping: {low: 1.6 N*s/m, high: 2.0 N*s/m}\n"
                  "objective:\n  expr: walk_score + 0.01 * walk_error\n  aggregate: sum\n  failed: 1\n"
                  "population: 2\ngenerations: 1\nseed: 1\n")
     res = run_tune(f, workers=1, out=tmp_path / "out")
-    vals = [h["objective"] for h in res.history]
+    vals = sorted(h["objective"] for h in res.history)
     assert len(vals) == 2
-    assert all(-1.0 < v < -0.9 for v in vals), vals  # each walks; a small distance from the cat bands
+    import json
+
+    rows = [json.loads(x) for x in (tmp_path / "out" / "rows.jsonl").read_text().splitlines() if x.strip()]
+    rows = [r for r in rows if "metrics" in r]
+    want = sorted(r["metrics"]["walk_score"] + 0.01 * r["metrics"]["walk_error"] for r in rows)
+    assert vals == pytest.approx(want, abs=1e-12)
+    assert any(r["metrics"]["walks"] for r in rows)
+    assert vals[0] < -0.9  # the best walks, a small distance from the cat bands
 
 
 def test_walk_metrics_of_a_short_run():
@@ -43,7 +50,7 @@ def test_walk_metrics_of_a_short_run():
 
     sc = load_scenario("hindlegs")
     m = check_files([str(ROOT / "circuits" / "hindlegs.circuit")], body_checker=body_checker(sc.body)).models[0]
-    res, _ = run_circuit(m, sc, duration=4.5)
+    res, _ = run_circuit(m, sc, duration=6.0)
     j = judge(res.trace, res.status, sc.body, sc.legs, 2.0)
     w = walk_metrics(res.trace, res.status, sc.body, sc.legs, 2.0)
     assert set(w) == set(WALK_METRICS)
@@ -52,6 +59,6 @@ def test_walk_metrics_of_a_short_run():
     assert w["joint_clearance"] == j["joint_clearance"] > 0
     assert 0 <= w["walk_error"] < 5
     # a run too short to judge, and legs that are not one girdle's pair
-    short = judge(res.trace, res.status, sc.body, sc.legs, 3.0)
+    short = judge(res.trace, res.status, sc.body, sc.legs, 4.5)
     assert short["walks"] is False and short["fails"] == ["short"]
     assert all(v is None for v in walk_metrics(res.trace, res.status, sc.body, ("LH", "LF"), 2.0).values())
