@@ -87,9 +87,9 @@ META_KEYS = ("steps", "realtime_factor", "wall_time", "dt")
 SUMMARY_VERSION = 1
 
 # Debouncing of the contact signal (one set, used by every caller: analyze, plots, walks)
-MIN_GAP = 0.05  # s: contact losses shorter than this are filled (rigid paw chatter)
-MIN_CONTACT = 0.03  # s: contacts shorter than this are dropped (toe scuffs in swing)
-FALL_BAND = 0.25  # relative band of the trunk height around its settled value
+MIN_GAP = 0.05  # not in the paper: s; contact losses shorter than this are filled (rigid paw chatter)
+MIN_CONTACT = 0.03  # not in the paper: s; contacts shorter than this are dropped (toe scuffs in swing)
+FALL_BAND = 0.25  # not in the paper: relative band of the trunk height around its settled value
 COLLAPSE_DROP = 0.8  # not in the paper: a girdle below this fraction of its standing height collapsed
 COLLAPSE_LEG = 0.6  # not in the paper: a standing girdle height below this fraction of the leg length
 GIRDLE_LEGS = {"hip": ("LH", "RH"), "shoulder": ("LF", "RF")}

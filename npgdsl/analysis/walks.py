@@ -20,14 +20,14 @@ import numpy as np
 
 from .summary import GIRDLE_LEGS, analyze, leg_cycles
 
-# The walking verdict's bands (issue 4; docs/walking.md). Values not in the paper:
-WALK_SPEED = (0.5, 0.7)  # m/s
-WALK_PHASE_TOL = 0.1  # |left-right phase - 0.5|
-WALK_CV_MAX = 0.05
-WALK_CYCLES_MIN = 4
-WALK_GIRDLE_MIN = 0.17  # m: a standing girdle lower than this does not walk (cat hip 0.20-0.24 m)
-WALK_LIMIT_TOL = math.radians(1.0)  # "near a hard limit"
-WALK_LIMIT_MAX = 0.002  # fraction of the window allowed near a hard limit
+# The walking verdict's bands (issue 4; docs/walking.md, docs/deviations.md section 5)
+WALK_SPEED = (0.5, 0.7)  # not in the paper: m/s
+WALK_PHASE_TOL = 0.1  # not in the paper: |left-right phase - 0.5|
+WALK_CV_MAX = 0.05  # not in the paper
+WALK_CYCLES_MIN = 4  # not in the paper
+WALK_GIRDLE_MIN = 0.17  # not in the paper: m; a standing girdle lower than this does not walk (cat hip 0.20-0.24 m)
+WALK_LIMIT_TOL = math.radians(1.0)  # not in the paper: "near a hard limit"
+WALK_LIMIT_MAX = 0.002  # not in the paper: fraction of the window allowed near a hard limit
 
 GIRDLE_JOINTS = {"hip": ("hip", "knee", "ankle"), "shoulder": ("shoulder", "elbow", "wrist")}
 
