@@ -281,3 +281,35 @@ def test_cli_event_text_errors(text, code, msg):
     with pytest.raises(UserError) as e:
         parse_event_text(text, ["trunk"])
     assert e.value.code == code and msg in e.value.message
+
+
+def test_bodyless_cut_of_a_scripted_signal(tmp_path):
+    """A cut in a run with scripted inputs: the signal's column reads 0 from the cut on; before it
+    the run is the run without the cut, bit for bit; the sensory neurons that read it then
+    differ, and read what they read when the file holds 0 for it from there on."""
+    from npgdsl.run import read_inputs
+
+    m = check_files([str(ROOT / "circuits" / "hindlegs.circuit")]).models[0]
+    comp = compile_model(m)
+    csv = ROOT / "tests" / "golden" / "inputs" / "hindleg_scripted.csv"
+    inputs = read_inputs(csv, comp.layout.signals)
+    assert "LH.Sol.force" in inputs.columns
+    ev = parse_event_text("cut signal=LH.Sol.force t=1.5s")
+    a = run_bodyless(comp, 3.0, DT, None, inputs=inputs)
+    b = run_bodyless(comp, 3.0, DT, None, inputs=inputs, events=[ev])
+    k = int(round(1.5 / DT))
+    changed = [p for p in a.outputs if not np.array_equal(a.outputs[p][k + 1:], b.outputs[p][k + 1:])]
+    for p in a.outputs:
+        assert np.array_equal(a.outputs[p][:k + 1], b.outputs[p][:k + 1]), p
+    assert changed
+    # the same as a file whose column is 0 from the cut on (rows at the cut and after)
+    T = inputs.time
+    col = inputs.columns["LH.Sol.force"].copy()
+    t_new = np.sort(np.unique(np.concatenate([T, [1.5 - 1e-12, 1.5]])))
+    cols = {n: np.interp(t_new, T, c) for n, c in inputs.columns.items()}
+    cols["LH.Sol.force"] = np.where(t_new >= 1.5, 0.0, np.interp(t_new, T, col))
+    from npgdsl.run import ScriptedInputs
+
+    c = run_bodyless(comp, 3.0, DT, None, inputs=ScriptedInputs(t_new, cols))
+    for p in changed:
+        assert np.allclose(c.outputs[p][k + 2:], b.outputs[p][k + 2:], atol=1e-9), p
