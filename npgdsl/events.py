@@ -359,7 +359,7 @@ class ParamEvents:
 
                 raise e.error("B063", "param", f"{e.param!r} is not a parameter of circuit {compiled.model.name}",
                               did_you_mean(e.param, list(table)) or
-                              f"`npgc sim ... --list-params` lists them")
+                              "`npgc sim ... --list-params` lists them")
             try:
                 return parse_override(table, f"{e.param}={text}")
             except UserError as x:

@@ -162,3 +162,41 @@ def test_hindlegs_on_a_lowered_support_collapses(hind):
     s = analyze(nom.trace, settle=2.0, meta=nom.meta)
     assert s.fell is False and s.collapsed is False
     assert s.girdles["hip"].standing > 0.2
+
+
+def test_footfall_diagram(tmp_path):
+    from npgdsl.plots import plot_trace
+
+    res = plot_trace(quad_trace(GAITS["walk"][0]), tmp_path, footfall=True)
+    names = sorted(p.name for p in res.files)
+    assert names == ["fig6.png", "fig6.svg", "fig6_footfall.png"]
+    assert (tmp_path / "fig6_footfall.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert not [n for n in res.notes if "footfall" in n]
+
+
+def test_lateral_points_of_the_free_body(tmp_path):
+    """The top view's keys: world y of every joint and toe, from the trunk's full rotation."""
+    from npgdsl.body.bind import bind
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.body.sim import simulate
+    from npgdsl.body.world import build_world
+    from npgdsl.plots import plot_trace
+
+    sc = load_scenario("free", ["start_height=0.4 m", "solve_feet=0"])
+    bw = build_world(sc)
+    b = bind(bw)
+    r = simulate(bw, b, None, np.zeros(len(b.muscles)), duration=0.1)
+    tr = r.trace
+    for leg in sc.legs:
+        off = next(j for j in sc.body.legs[leg].joints).offset
+        assert tr[f"{leg}.{sc.body.legs[leg].joints[0].short}.y"][0] == pytest.approx(off[1], abs=1e-9)
+        for j in sc.body.legs[leg].joints[1:]:
+            assert f"{leg}.{j.short}.y" in tr
+        assert f"{leg}.toe.y" in tr
+    assert np.all(tr["trunk.y"] == tr["trunk.y"][0])  # falls straight down
+    # the side view's x and z and the top view's y are one chain: segment lengths are kept
+    L = [s.length for s in sc.body.legs["LH"].segments]
+    p = [np.array([tr[f"LH.{n}.x"][-1], tr[f"LH.{n}.y"][-1], tr[f"LH.{n}.z"][-1]]) for n in ("hip", "knee")]
+    assert np.linalg.norm(p[1] - p[0]) == pytest.approx(L[0], rel=1e-9)
+    res = plot_trace(tr, tmp_path, settle=0.0, gif=True, formats=("png",))
+    assert any(f.name.endswith("_stick.gif") for f in res.files)

@@ -3,7 +3,6 @@ body's momentum by what they say, parameter steps and ramps reach their values a
 a cut zeroes its signal, every mistake is a located error with its code. Short runs."""
 from __future__ import annotations
 
-import json
 from pathlib import Path
 
 import numpy as np

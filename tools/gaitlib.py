@@ -27,7 +27,6 @@ import math
 from pathlib import Path
 from typing import Any, Mapping
 
-import numpy as np
 
 ROOT = Path(__file__).resolve().parents[1]
 CIRCUITS = {"hindlegs": "circuits/hindlegs.circuit", "forelegs": "circuits/forelegs.circuit"}

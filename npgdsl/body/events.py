@@ -23,7 +23,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..events import BODY_KINDS, Event, ParamEvents, event_steps, step_of
+from ..events import BODY_KINDS, ParamEvents, event_steps, step_of
 from . import muscles as MK
 from . import native as NT
 
