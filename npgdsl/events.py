@@ -13,7 +13,8 @@ force     ``body``, ``from``, ``to``, ``F``       a constant force F (N, world f
                                                  centre of mass) during ``[from, to)``
 step      ``param``, ``t``, ``value``             circuit parameter ``param`` becomes ``value``
 ramp      ``param``, ``from``, ``to``, ``value``, ``param`` goes linearly from ``start``
-          ``start`` (optional)                   (default: its value at ``from``) to ``value``
+          ``start``, ``every`` (optional)        (default: its value at ``from``) to ``value``,
+                                                 updated every ``every`` (default 5 ms)
 cut       ``signal``, ``t``                       sensory signal ``signal`` reads 0 (value and
                                                  rate) from ``t`` on
 ========  =====================================  =================================================
@@ -61,10 +62,11 @@ KINDS: dict[str, tuple[tuple[str, ...], tuple[str, ...]]] = {
     "impulse": (("t", "J"), ("body",)),
     "force": (("from", "to", "F"), ("body",)),
     "step": (("param", "t", "value"), ()),
-    "ramp": (("param", "from", "to", "value"), ("start",)),
+    "ramp": (("param", "from", "to", "value"), ("start", "every")),
     "cut": (("signal", "t"), ()),
 }
 BODY_KINDS = ("impulse", "force")
+RAMP_EVERY = 5e-3  # not in the paper: s between a ramp's updates (the `every` field overrides it)
 PARAM_KINDS = ("step", "ramp")
 
 
@@ -105,6 +107,7 @@ class Event:
     param: str | None = None
     value: str | None = None  # the text, converted by the run against the circuit's symbols
     start: str | None = None
+    every: float | None = None  # ramp: s between updates (default RAMP_EVERY)
     signal: str | None = None
     where: Where = field(default_factory=lambda: Where("event"))
 
@@ -118,7 +121,7 @@ class Event:
             d["t"] = self.t0
         else:
             d["from"], d["to"] = self.t0, self.t1
-        for k in ("body", "param", "signal", "value", "start"):
+        for k in ("body", "param", "signal", "value", "start", "every"):
             v = getattr(self, k)
             if v is not None:
                 d[k] = v
@@ -231,6 +234,10 @@ def _build(fields: Mapping[str, Any], where: Where, body_names: Sequence[str] | 
         ev["value"] = str(fields["value"]).strip()
         if fields.get("start") is not None:
             ev["start"] = str(fields["start"]).strip()
+        if fields.get("every") is not None:
+            ev["every"] = q("every", TIME, "a time")
+            if not ev["every"] > 0:
+                raise where.error("B061", "every", "a ramp's update interval must be positive")
     else:
         ev["signal"] = str(fields["signal"]).strip()
     return Event(**ev)
@@ -300,17 +307,18 @@ def event_steps(ev: Event, dt: float) -> tuple[int, int]:
     return k0, max(k0 + 1, step_of(ev.t1, dt))
 
 
-def param_schedule(ev: Event, dt: float, every: int, v_start: float, v_end: float) -> list[tuple[int, float]]:
+def param_schedule(ev: Event, dt: float, v_start: float, v_end: float) -> list[tuple[int, float]]:
     """(step, value) updates of a step or ramp event: a step sets its value at its step; a ramp
-    is applied every ``every`` steps from ``from`` to ``to`` (the value at each update's time,
-    exactly ``value`` at ``to``) and holds between updates."""
+    is applied every ``every`` seconds (default ``RAMP_EVERY``, rounded to steps) from ``from``
+    to ``to`` (the value at each update's time, exactly ``value`` at ``to``) and holds between
+    updates."""
     k0 = step_of(ev.t0, dt)
     if ev.kind == "step":
         return [(k0, v_end)]
     k1 = step_of(ev.t1, dt)
     out = []
     k = k0
-    every = max(1, int(every))
+    every = max(1, int(round((ev.every or RAMP_EVERY) / dt)))
     while k < k1:
         f = (k * dt - ev.t0) / (ev.t1 - ev.t0)
         out.append((k, v_start + (v_end - v_start) * min(max(f, 0.0), 1.0)))
@@ -322,7 +330,7 @@ def param_schedule(ev: Event, dt: float, every: int, v_start: float, v_end: floa
 class ParamEvents:
     """The step, ramp and cut events of a run, resolved against its compiled circuit.
 
-    ``updates``: sorted (step, [(name, SI value), ...]); :meth:`arrays_at` gives the P, I and D
+    ``updates``: sorted (step, [(name, SI value), ...]) (a ramp every ``RAMP_EVERY``); :meth:`arrays_at` gives the P, I and D
     arrays for the parameter values in effect after an update. Parameters whose P entries are
     affine in them (a drive, a level, a weight that keeps its sign: checked at three values)
     are updated from per-parameter slopes and ``kernel.prepare`` (microseconds); any other is
@@ -330,7 +338,7 @@ class ParamEvents:
     ``cuts``: (step, signal name) of the cut events."""
 
     def __init__(self, events: Sequence[Event], compiled, overrides: Mapping[str, float] | None, dt: float,
-                 every: int, signals: Sequence[str]):
+                 signals: Sequence[str]):
         from .symbols import parse_override, symbol_table
 
         self.comp = compiled
@@ -380,7 +388,7 @@ class ParamEvents:
             name, v_end = conv(e, e.value, "value")
             k0 = step_of(e.t0, dt)
             v_start = conv(e, e.start, "start")[1] if e.start is not None else value_before(name, k0)
-            for k, v in param_schedule(e, dt, every, v_start, v_end):
+            for k, v in param_schedule(e, dt, v_start, v_end):
                 ups.setdefault(k, []).append((name, v))
                 timeline.setdefault(name, []).append((k, v))
             if name not in self.names:
@@ -422,11 +430,15 @@ class ParamEvents:
             ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
             _, P, _, I, D = self.comp.arrays(ov, self.dt)
             return P, I, D
-        P = self.P0.copy()
-        for name in self.names:
+        if not hasattr(self, "_P"):
+            self._P = self.P0.copy()
+            self._D = np.zeros(self.comp.layout.n_d)
+            self._nz = {n: np.flatnonzero(self.slopes[n][0]) for n in self.names}
+            k_updates = [(n, self.cur[n]) for n in self.names]
+        P = self._P
+        for name, _ in k_updates:
             S, c = self.slopes[name]
-            nz = S != 0
-            P[nz] = (c + S * self.cur[name])[nz]
-        D = np.zeros(self.comp.layout.n_d)
-        self.comp.kernel.prepare(P, self.dt, D)
-        return P, self.I0, D
+            nz = self._nz[name]
+            P[nz] = c[nz] + S[nz] * self.cur[name]
+        self.comp.kernel.prepare(P, self.dt, self._D)
+        return P, self.I0, self._D

@@ -246,7 +246,7 @@ def _run_with_events(comp: Compiled, events, overrides, n: int, dt: float, every
         if e.kind in BODY_KINDS:
             raise e.error("B062", "body", f"a {e.kind} event needs a body; this run has none",
                           "run a body scenario (npgc sim hindlegs ...), or drop the event")
-    pe = ParamEvents(events, comp, overrides, dt, 1, comp.layout.signals)
+    pe = ParamEvents(events, comp, overrides, dt, comp.layout.signals)
     sigtab = np.array(sigtab, copy=True)
     for k, name in pe.cuts:
         if sigtab.shape[0] > 1 and k < sigtab.shape[0]:

@@ -122,6 +122,7 @@ def test_bodyless_ramp_and_step_reach_their_values(fictive):
     assert at(0.5) == 1.0 and at(0.9995) == 1.0
     assert at(1.0) == pytest.approx(1.0, abs=1e-12)
     assert at(1.5) == pytest.approx(0.75, abs=1e-12)
+    assert at(1.504) == pytest.approx(0.75, abs=1e-12) and at(1.505) == pytest.approx(0.7475, abs=1e-12)
     assert at(2.0) == pytest.approx(0.5, abs=1e-12) and at(2.4) == pytest.approx(0.5, abs=1e-12)
     assert at(2.5) == 2.0 and at(2.9) == 2.0
     assert [e["event"] for e in tr.meta["events"]] == ["ramp", "step"]
@@ -147,9 +148,9 @@ def test_body_ramp_reaches_its_values(hind):
     ev = parse_event_text("ramp param=LH.ti.level from=0.2s to=0.6s start=0.5 value=1.5")
     res, _ = run_circuit(model, "hindlegs", compiled=comp, duration=0.8, neurons=("LH.ti",), events=[ev])
     t, u = res.trace["time"], res.trace["LH.ti"]
-    # updated every record interval (1 ms), the value at the update's time, held in between; a
+    # updated every 5 ms (RAMP_EVERY), the value at the update's time, held in between; a
     # body trace's row at t holds the outputs of the controller step at t
-    for tt, want in ((0.1, None), (0.2, 0.5), (0.4, 1.0), (0.6, 1.5), (0.75, 1.5)):
+    for tt, want in ((0.1, None), (0.2, 0.5), (0.204, 0.5), (0.205, 0.5125), (0.4, 1.0), (0.6, 1.5), (0.75, 1.5)):
         i = int(np.argmin(abs(t - tt)))
         if want is None:
             assert u[i] != 0.5

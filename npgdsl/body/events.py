@@ -19,6 +19,7 @@ native driver, or the Python loop) in segments that end at the events' steps and
 """
 from __future__ import annotations
 
+import bisect
 from dataclasses import dataclass
 
 import numpy as np
@@ -45,7 +46,7 @@ class _Pulse:
 
 
 class BodyEvents:
-    def __init__(self, events, bw, binding, compiled=None, overrides=None, every: int = 1):
+    def __init__(self, events, bw, binding, compiled=None, overrides=None):
         self.events = list(events)
         dt = bw.dt
         self.dt = dt
@@ -70,7 +71,7 @@ class BodyEvents:
         self.params = None
         self.cuts: list[tuple[int, str]] = []
         if compiled is not None:
-            self.params = ParamEvents(self.events, compiled, overrides, dt, every, sig_names)
+            self.params = ParamEvents(self.events, compiled, overrides, dt, sig_names)
             self.cuts = self.params.cuts
         else:
             for e in self.events:
@@ -92,10 +93,8 @@ class BodyEvents:
 
     def next(self, i: int) -> int:
         """The first event step >= i (a huge number when none)."""
-        for k in self.steps:
-            if k >= i:
-                return k
-        return 1 << 62
+        j = bisect.bisect_left(self.steps, i)
+        return self.steps[j] if j < len(self.steps) else 1 << 62
 
     def apply(self, i: int, buf, nat) -> int:
         """Everything that happens at step i, before it runs; returns World::step's resetCommand."""
@@ -139,5 +138,4 @@ def body_events(events, bw, binding, compiled=None, overrides=None) -> BodyEvent
     """The run's events resolved, or None when there are none."""
     if not events:
         return None
-    stride = max(1, int(round(bw.scenario.params["record_dt"] / bw.dt)))
-    return BodyEvents(events, bw, binding, compiled, overrides, every=stride)
+    return BodyEvents(events, bw, binding, compiled, overrides)
