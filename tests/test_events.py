@@ -313,3 +313,29 @@ def test_bodyless_cut_of_a_scripted_signal(tmp_path):
     c = run_bodyless(comp, 3.0, DT, None, inputs=ScriptedInputs(t_new, cols))
     for p in changed:
         assert np.allclose(c.outputs[p][k + 2:], b.outputs[p][k + 2:], atol=1e-9), p
+
+
+def test_a_scenario_file_that_extends_another(tmp_path):
+    sc = load_scenario(str(ROOT / "examples" / "scenarios" / "hindlegs_push.yaml"))
+    base = load_scenario("hindlegs")
+    assert sc.name == "hindlegs_push" and sc.legs == base.legs and sc.body is not None
+    assert sc.params["duration"] == 10.0 and sc.params["support_height"] == base.params["support_height"]
+    assert [e.kind for e in sc.events] == ["impulse", "impulse", "force"]
+    assert sc.circuit.endswith("hindlegs.circuit")
+    # an extension of the extension adds its events after the base's
+    p = tmp_path / "x.yaml"
+    p.write_text(f"scenario: x\nextends: {ROOT / 'examples' / 'scenarios' / 'hindlegs_push.yaml'}\n"
+                 "parameters: {support_height: 0.24 m}\nevents:\n  - {event: cut, signal: LH.foot.contact, t: 9 s}\n")
+    x = load_scenario(str(p))
+    assert [e.kind for e in x.events] == ["impulse", "impulse", "force", "cut"]
+    assert x.params["support_height"] == pytest.approx(0.24) and x.params["duration"] == 10.0
+    for text, code, what in (("scenario: y\nextends: hindlgs\n", "B053", "unknown scenario 'hindlgs'"),
+                             ("scenario: y\nextends: hindlegs\nparameters: {suport_height: 1 cm}\n", "B051",
+                              "unknown scenario parameter"),
+                             ("scenario: y\nextends: hindlegs\nlegs: [LH]\n", "B051", "legs"),
+                             ("scenario: y\nextends: y.yaml\n", "B052", "loop")):
+        q = tmp_path / "y.yaml"
+        q.write_text(text)
+        with pytest.raises(UserError) as e:
+            load_scenario(str(q))
+        assert e.value.code == code and what in e.value.message and str(q) in e.value.message, e.value.message

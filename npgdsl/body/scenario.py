@@ -58,6 +58,19 @@ class StartLeg(_M):
     foot_still: bool = False  # set the leg's joint speeds so that the toe starts at rest (stance leg)
 
 
+class ExtendingFile(_M):
+    """A scenario file that starts from another scenario (``extends:``) and changes only its
+    name, doc, parameters, circuit, overrides files and events (docs/scenarios.md)."""
+
+    scenario: str
+    extends: str  # a scenario name, or a .yaml path relative to this file
+    doc: str = ""
+    parameters: dict[str, object] = {}
+    circuit: Optional[str] = None
+    set_files: list[str] = []
+    events: list[object] = []
+
+
 class ScenarioFile(_M):
     scenario: str
     doc: str = ""
@@ -217,7 +230,7 @@ def list_scenarios() -> list[tuple[str, str]]:
     return out
 
 
-def load_scenario(name_or_path: str | Path, sets=None) -> Scenario:
+def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scenario:
     p = Path(name_or_path)
     if not p.suffix:
         cand = scenario_dir() / f"{name_or_path}.yaml"
@@ -226,6 +239,8 @@ def load_scenario(name_or_path: str | Path, sets=None) -> Scenario:
                             suggest(str(name_or_path), [q.stem for q in scenario_dir().glob('*.yaml')]))
         p = cand
     src = load_located(p, "B050")
+    if isinstance(src.data, dict) and "extends" in src.data:
+        return _load_extending(src, p, _depth).with_overrides(sets)
     try:
         sf = ScenarioFile.model_validate(src.data)
     except ValidationError as e:
@@ -326,3 +341,61 @@ def _param_dim(k: str, body: BodySpec, legs) -> Dim | None:
         if j in [x.short for x in leg.joints]:
             return ANGULAR_SPEED if m.group("what") == "speed" else ANGLE
     return None
+
+
+def _load_extending(src: Located, p: Path, depth: int) -> Scenario:
+    """A scenario file with ``extends: BASE``: the base scenario (loaded and checked on its own),
+    then this file's parameters (over the base's), circuit, ``set_files`` (after the base's) and
+    events (after the base's)."""
+    try:
+        ef = ExtendingFile.model_validate(src.data)
+    except ValidationError as e:
+        raise_validation(src, e, ExtendingFile, "B051", "B052")
+    if depth > 8:
+        raise src.error("B052", ("extends",), "scenario files extend each other in a loop (or too deep)")
+    ref = ef.extends
+    if Path(ref).suffix:
+        bp = Path(ref) if Path(ref).is_absolute() else p.parent / ref
+        if not bp.is_file():
+            raise src.error("B053", ("extends",), f"scenario file not found: {ref}",
+                            f"paths are taken from the scenario file's folder ({p.parent})")
+        base = load_scenario(bp, _depth=depth + 1)
+    else:
+        if not (scenario_dir() / f"{ref}.yaml").is_file():
+            raise src.error("B053", ("extends",), f"unknown scenario '{ref}'",
+                            suggest(ref, [q.stem for q in scenario_dir().glob('*.yaml')]))
+        base = load_scenario(ref, _depth=depth + 1)
+    params, dims = dict(base.params), dict(base.param_dims)
+    for k, v in ef.parameters.items():
+        dim = _param_dim(k, base.body, base.legs)
+        if dim is None:
+            names = list(base.params) + list(PARAMS)
+            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
+        try:
+            params[k] = _convert(v, dim, k)
+        except UserError as e:
+            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
+        dims[k] = dim
+    circuit = base.circuit
+    if circuit is None and (circuits_dir() / f"{base.name}.circuit").is_file():
+        circuit = str((circuits_dir() / f"{base.name}.circuit").resolve())  # the base's default circuit
+    if ef.circuit is not None:
+        for b in (p.parent, circuits_dir()):
+            if (b / ef.circuit).is_file():
+                circuit = str((b / ef.circuit).resolve())
+                break
+        else:
+            raise src.error("B053", ("circuit",), f"circuit file not found: {ef.circuit}",
+                            f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
+    sc = dataclasses.replace(base, name=ef.scenario, doc=ef.doc or base.doc, path=str(p), params=params,
+                             param_dims=dims, source=src, circuit=circuit)
+    if ef.set_files:
+        new = _apply_set_files(sc, src, p, ef.set_files)
+        sc = dataclasses.replace(new, set_files=tuple(base.set_files) + new.set_files,
+                                 circuit_sets={**base.circuit_sets, **new.circuit_sets})
+    if ef.events:
+        from ..events import parse_event_entries
+
+        sc = dataclasses.replace(sc, events=tuple(base.events) +
+                                 tuple(parse_event_entries(src, ef.events, sc.body_names())))
+    return sc
