@@ -7,9 +7,10 @@ both walking experiments, with the repository's own files (no candidate), printe
     .venv/bin/python tools/acceptance.py --no-ranges     # skip the range scans
 
 Every run goes through the product path (``npgdsl.body.sim.run_circuit`` via tools/gaitlib.py),
-12 s each, metrics over seconds 2-12 (``npgdsl.analysis.analyze`` plus gaitlib's checks). A run
-*walks* when gaitlib.judge finds no fall, >= 4 cycles per leg, speed 0.5-0.7 m/s, period CV < 5 %,
-phase 0.5 +- 0.1 and knee/ankle (elbow/wrist) joints clear of the ground. The script exits 1 if a
+12 s each, metrics over seconds 2-12 (``npgdsl.analysis.analyze`` plus the checks of
+``npgdsl.analysis.walks``). A run *walks* when ``walks.judge`` finds no fall, >= 4 cycles per leg,
+speed 0.5-0.7 m/s, period CV < 5 %, phase 0.5 +- 0.1 and knee/ankle (elbow/wrist) joints clear of
+the ground. The script exits 1 if a
 nominal acceptance criterion of issue 4 fails.
 """
 from __future__ import annotations
