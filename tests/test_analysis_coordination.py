@@ -200,3 +200,26 @@ def test_lateral_points_of_the_free_body(tmp_path):
     assert np.linalg.norm(p[1] - p[0]) == pytest.approx(L[0], rel=1e-9)
     res = plot_trace(tr, tmp_path, settle=0.0, gif=True, formats=("png",))
     assert any(f.name.endswith("_stick.gif") for f in res.files)
+
+
+def test_recovery_after_a_push():
+    """Synthetic walk whose LF is 0.2 of a cycle late for the two strides after a push at 6.05 s,
+    then back: two strides to recover; the speed dips 10 % over the same strides."""
+    from npgdsl.analysis.gait import recovery
+
+    offs, duty = GAITS["walk"]
+    t = np.arange(0.0, 14.0, DT)
+    tr = quad_trace(offs, duty=duty, duration=14.0)
+    c = np.zeros_like(t)
+    for k in range(14):
+        a = 0.1 + k + offs["LF"] + (0.2 if k in (6, 7) else 0.0)
+        c[(t >= a) & (t < a + duty)] = 1.0
+    tr["LF.contact"] = c
+    v = np.where((t >= 6.1) & (t < 8.1), 0.54, 0.6)
+    tr["trunk.x"] = np.concatenate([[0.0], np.cumsum(v[:-1] * DT)])
+    r = recovery(tr, 6.05, settle=2.0)
+    assert r["reference"] == "LH" and r["strides"] == 2
+    assert r["phases"]["LF"] == pytest.approx(0.25, abs=0.003) and r["speed"] == pytest.approx(0.6, rel=1e-3)
+    assert [round(x["phase_dev"], 2) for x in r["after"][:3]] == [0.2, 0.2, 0.0]
+    clean = recovery(quad_trace(offs, duty=duty), 6.05, settle=2.0)
+    assert clean["strides"] == 0
