@@ -32,7 +32,7 @@ import time as _time
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Optional, Sequence
 
 import numpy as np
 import typer
@@ -578,49 +578,22 @@ def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
     return o / f"{name}.npz", o / f"{name}.summary.json"
 
 
-def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
-    """--set items for the scenario (body values, support, start state, dt) and for the circuit."""
-    from .body.overrides import is_body_name
-    from .body.scenario import LEG_PARAM_RE, PARAMS
+def _namespace(t: Target):
+    """The target's one parameter namespace (circuit symbols, scenario parameters, body values,
+    the run's dt without a body: npgdsl.params)."""
+    from .params import Namespace
 
-    from .symbols import symbol_table
-
-    symbols = symbol_table(t.model) if t.model is not None else {}
-    scen, circ = [], []
-    for item in sets:
-        name = item.split("=", 1)[0].strip()
-        if name in symbols:
-            circ.append(item)
-        elif name in t.scenario.params or name in PARAMS or LEG_PARAM_RE.match(name) or is_body_name(name):
-            scen.append(item)
-        else:
-            from .diagnostics import did_you_mean
-
-            hint = did_you_mean(name, list(symbols) + list(t.scenario.params) + list(PARAMS))
-            raise _user_error("E090", f"--set {name}: neither a parameter of circuit "
-                                      f"{t.model.name if t.model else '?'} nor of scenario {t.scenario.name}",
-                              hint or f"`npgc sim {t.name} --list-params` lists them")
-    return scen, circ
+    return Namespace(t.model, t.scenario, run_dt=DEFAULT_DT if t.scenario is None else None)
 
 
-def _check_set_file_entries(t: Target, entries) -> None:
+def _check_set_file_entries(ns, entries) -> None:
     """Each entry of the --set-file files, checked on its own so that a mistake is reported at
-    its ``file:line:col`` (the run then takes them as --set strings)."""
+    its ``file:line:col``."""
     from .errors import UserError
-    from .symbols import parse_override, symbol_table
 
-    table = symbol_table(t.model) if t.model is not None else {}
     for e in entries:
-        item = f"{e.name}={e.text()}"
         try:
-            if t.scenario is not None:
-                scen, circ = _split_sets(t, [item])
-                if scen:
-                    t.scenario.with_overrides(scen)
-                else:
-                    parse_override(table, item)
-            else:
-                parse_override(table, item)
+            ns.assign([(e.name, e.text())])
         except UserError as x:
             raise e.error_from(x) from None
 
@@ -643,15 +616,14 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         from .body.sim import run_circuit
         from .symbols import Overrides
 
-        scen_sets, circ_sets = _split_sets(t, sets)
-        if dt is not None:
-            scen_sets.append(f"dt={dt!r} s")
+        ns = _namespace(t)
+        given = ns.assign(sets)
+        sc = t.scenario.with_values({**given.scenario, **({"dt": dt} if dt is not None else {})})
         # circuit symbols: the scenario's set_files first, then --set-file and --set
-        given = Overrides.parse(t.model, circ_sets)
-        base = t.scenario.circuit_overrides(t.model)
-        overrides = Overrides({**base, **given},
-                              {**{k: e.text() for k, e in t.scenario.circuit_sets.items()}, **given.texts})
-        res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=overrides,
+        overrides = Overrides({**ns.base_circuit, **given.circuit},
+                              {**{k: e.text() for k, e in t.scenario.circuit_sets.items()},
+                               **{k: given.texts[k] for k in given.circuit}})
+        res, _ = run_circuit(t.model, sc, overrides=overrides,
                              duration=duration, progress=progress, events=events)
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
@@ -664,9 +636,11 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         from .run import simulate
         from .symbols import Overrides
 
-        overrides = Overrides.parse(t.model, sets)
-        trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration,
-                         DEFAULT_DT if dt is None else dt, overrides, inputs=inputs, events=events)
+        given = _namespace(t).assign(sets)
+        overrides = Overrides(given.circuit, {k: given.texts[k] for k in given.circuit})
+        step = dt if dt is not None else given.run.get("dt", DEFAULT_DT)
+        trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration, step, overrides,
+                         inputs=inputs, events=events)
         status, message = trace.meta.get("status", "ok"), trace.meta.get("message")
     wall = _time.perf_counter() - t0
     meta = trace.meta
@@ -747,12 +721,12 @@ def sim(
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
     if list_params:
-        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json, filter_)
+        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json, filter_, list(sets or ()))
         return
     if inputs is not None:
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
-    _check_set_file_entries(tgt, entries)
+    _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
@@ -790,32 +764,12 @@ def sim(
                           f"the trace up to that point is in {trace_path}")
 
 
-def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None) -> None:
-    """The overridable parameters of a target: its circuit's symbols (and its scenario's
-    parameters and body values), those matching ``pattern`` (a glob, or a substring)."""
-    import fnmatch
-
-    from .symbols import evaluate_symbols
-    from .units import format_dim
-
-    rows: list[dict[str, Any]] = []
-    sc = tgt.scenario
-    if sc is not None:
-        for k, v in sc.params.items():
-            d = sc.param_dims.get(k)
-            rows.append({"name": k, "value": v, "unit": format_dim(d) if d is not None else "",
-                         "origin": "scenario", "doc": ""})
-        for bp in sc.body_parameters():
-            rows.append({"name": bp.name, "value": bp.value, "unit": bp.unit, "origin": "body",
-                         "doc": bp.what + ("" if bp.stated else ", default")})
-    if tgt.model is not None:
-        values = evaluate_symbols(tgt.model, sc.circuit_overrides(tgt.model) if sc is not None else None)
-        for sym in tgt.model.symbols:
-            rows.append({"name": sym.name, "value": values.get(sym.name), "unit": format_dim(sym.dim),
-                         "origin": sym.origin, "doc": (sym.doc.strip().splitlines() or [""])[0]})
-    if pattern:
-        glob = any(c in pattern for c in "*?[")
-        rows = [r for r in rows if (fnmatch.fnmatchcase(r["name"], pattern) if glob else pattern in r["name"])]
+def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None, sets: Sequence[str] = ()) -> None:
+    """The overridable parameters of a target (npgdsl.params.Namespace): its circuit's symbols,
+    its scenario's parameters and body values, those matching ``pattern`` (a glob, or a
+    substring), each with its value after ``sets`` (the command line's --set)."""
+    ns = _namespace(tgt)
+    rows = ns.rows(ns.assign(sets), pattern)
     if as_json:  # JSON has no infinity: a window that never closes (t_end = inf) is "inf"
         import math
 
@@ -826,7 +780,7 @@ def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None) -> N
         return
     t = Table(show_header=True, box=None)
     cells = [(r["name"], f"{r['value']:g}" if isinstance(r["value"], (int, float)) else str(r["value"]),
-              r["unit"], r["origin"], r["doc"]) for r in rows]
+              r["unit"], r["origin"] + (" (--set)" if r["set"] else ""), r["doc"]) for r in rows]
     for i, c in enumerate(("name", "value (SI)", "unit", "origin")):  # never cut a name or a value
         t.add_column(c, no_wrap=True, min_width=max([len(c)] + [len(x[i]) for x in cells]))
     t.add_column("doc")

@@ -98,13 +98,13 @@ def evaluate_symbols(model: CheckedModel, overrides: Mapping[str, float] | None 
 # --------------------------------------------------------------------------
 
 
-def _unknown(name: str, table: Mapping[str, Symbol]) -> UserError:
+def _unknown(name: str, table: Mapping[str, Symbol], where: str = "--set") -> UserError:
     close = difflib.get_close_matches(name, list(table), n=3, cutoff=0.6)
     if close:
         hint = "did you mean " + " or ".join(repr(c) for c in close) + "?"
     else:
         hint = "`npgc sim --list-params` (or the compiled model's JSON) lists the symbols"
-    return UserError("E090", f"--set: no parameter named {name!r}", hint)
+    return UserError("E090", f"{where}: no parameter named {name!r}", hint)
 
 
 def _example(dim: Dim) -> str:
@@ -112,52 +112,71 @@ def _example(dim: Dim) -> str:
     return ex.get(format_dim(dim), f"1 {format_dim(dim)}")
 
 
-def _unit_hint(name: str, value: str, dim: Dim, current: float | None) -> str:
+def _eg(where: str, name: str, value: str) -> str:
+    """An example of writing ``name`` = ``value`` where the user wrote it."""
+    return f"--set {name}={value}" if where.startswith("--set") else f"{name}: {value}"  # a file entry
+
+
+def _unit_hint(where: str, name: str, value: str, dim: Dim, current: float | None) -> str:
     """Give the unit: the one the current value reads best in (``500 ms`` for a time of 0.25 s)."""
     if current is not None:
         best = unit_for_value(current, dim)
         if best is not None:
             unit, now = best
-            return f"give the unit, e.g. --set {name}={value}{unit} (it is now {now:g} {unit})"
+            return f"give the unit, e.g. {_eg(where, name, value + unit)} (it is now {now:g} {unit})"
     text = format_dim(dim)
-    return f"give the unit, e.g. --set {name}={value}{text if text in ('s', 'N', 'm') else ' ' + text}"
+    return f"give the unit, e.g. {_eg(where, name, value + (text if text in ('s', 'N', 'm') else ' ' + text))}"
+
+
+def parse_value(sym: Symbol, value, where: str = "--set", current: float | None = None) -> float:
+    """The SI value of ``value`` (a number, or text such as ``"120 ms"``) for symbol ``sym``,
+    checking its unit; messages begin with ``where`` (``--set``, a file's entry, ...)."""
+    name = sym.name
+    lead = f"{where} {name}" if where else name  # how a message names what was given
+    if isinstance(value, bool) or not isinstance(value, (int, float, str)):
+        raise UserError("E090", f"{lead}: expected a number or a quantity such as '120 ms', got {value!r}")
+    value = repr(float(value)) if isinstance(value, (int, float)) else value.strip()
+    m = QUANTITY_RE.match(value)
+    if not value or not m:
+        raise UserError("E090", f"{lead}: {value!r} is not a number with an optional unit",
+                        f"{name} is {describe_dim(sym.dim)}; e.g. "
+                        f"{_eg(where, name, _example(sym.dim) if not is_dimensionless(sym.dim) else '0.5')}")
+    try:
+        si, dim = parse_quantity(value)
+    except KeyError as exc:
+        raise UserError("E090", f"{lead}: unknown unit {exc.args[0]!r} in {value!r}",
+                        f"{name} is {describe_dim(sym.dim)}") from None
+    except ValueError:
+        raise UserError("E090", f"{lead}: bad unit in {value!r}", f"{name} is {describe_dim(sym.dim)}") from None
+    has_unit = bool(m.group("unit"))
+    if not has_unit:
+        if not is_dimensionless(sym.dim) and si != 0.0:
+            raise UserError("E090", f"{lead}={value}: a bare number, but {name} is {describe_dim(sym.dim)}",
+                            _unit_hint(where, name, value, sym.dim, current))
+    elif dim != sym.dim:
+        raise UserError("E090", f"{lead}={value}: {describe_dim(dim)} given, but {name} is "
+                                f"{describe_dim(sym.dim)}",
+                        f"e.g. {_eg(where, name, _example(sym.dim) if not is_dimensionless(sym.dim) else '0.5')}")
+    if not math.isfinite(si) and not (math.isinf(si) and current == si):  # an unbounded window may stay so
+        raise UserError("E090", f"{lead}={value}: {si!r} is not a finite number",
+                        f"{name} is now {current!r}" if current is not None else None)
+    return float(si)
 
 
 def parse_override(model: CheckedModel | Mapping[str, Symbol], text: str,
-                   current: Mapping[str, float] | None = None) -> tuple[str, float]:
+                   current: Mapping[str, float] | None = None, where: str = "--set") -> tuple[str, float]:
     """Parse one ``NAME=VALUE`` into (symbol name, SI value), checking name and unit.
     ``current`` (name -> SI value), when given, lets a message suggest the unit in use."""
     table = model if isinstance(model, Mapping) else symbol_table(model)
     if "=" not in text:
-        raise UserError("E090", f"--set {text!r}: expected NAME=VALUE", "e.g. --set LH.npg.extensor.T1.tau=120ms")
+        raise UserError("E090", f"{where} {text!r}: expected NAME=VALUE", "e.g. --set LH.npg.extensor.T1.tau=120ms")
     name, _, value = text.partition("=")
     name, value = name.strip(), value.strip()
     if not name:
-        raise UserError("E090", f"--set {text!r}: the name is empty", "e.g. --set moss_gate=-2")
+        raise UserError("E090", f"{where} {text!r}: the name is empty", "e.g. --set moss_gate=-2")
     if name not in table:
-        raise _unknown(name, table)
-    sym = table[name]
-    current = current.get(name) if current is not None else None
-    m = QUANTITY_RE.match(value)
-    if not value or not m:
-        raise UserError("E090", f"--set {name}: {value!r} is not a number with an optional unit",
-                        f"{name} is {describe_dim(sym.dim)}; e.g. --set {name}={_example(sym.dim) if not is_dimensionless(sym.dim) else '0.5'}")
-    try:
-        si, dim = parse_quantity(value)
-    except KeyError as exc:
-        raise UserError("E090", f"--set {name}: unknown unit {exc.args[0]!r} in {value!r}",
-                        f"{name} is {describe_dim(sym.dim)}") from None
-    except ValueError:
-        raise UserError("E090", f"--set {name}: bad unit in {value!r}", f"{name} is {describe_dim(sym.dim)}") from None
-    has_unit = bool(m.group("unit"))
-    if not has_unit:
-        if not is_dimensionless(sym.dim) and si != 0.0:
-            raise UserError("E090", f"--set {name}={value}: a bare number, but {name} is {describe_dim(sym.dim)}",
-                            _unit_hint(name, value, sym.dim, current))
-    elif dim != sym.dim:
-        raise UserError("E090", f"--set {name}={value}: {describe_dim(dim)} given, but {name} is {describe_dim(sym.dim)}",
-                        f"e.g. --set {name}={_example(sym.dim) if not is_dimensionless(sym.dim) else '0.5'}")
-    return name, float(si)
+        raise _unknown(name, table, where)
+    return name, parse_value(table[name], value, where, current.get(name) if current is not None else None)
 
 
 class Overrides(Mapping[str, float]):

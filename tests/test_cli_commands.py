@@ -189,7 +189,7 @@ def test_compile_writes_model_kernel_manifest(capsys, tmp_path, ring):
 def test_compile_unknown_pass(capsys, tmp_path, ring):
     code, _, err = run(capsys, "compile", ring, "-o", tmp_path, "--dump", "lowr")
     assert code == 1
-    assert "error[E090]" in err and "lower" in err
+    assert "error[E089]" in err and "lower" in err
 
 
 def test_compile_without_files_compiles_project_circuits(capsys, tmp_path, monkeypatch):

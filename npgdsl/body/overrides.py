@@ -256,7 +256,7 @@ def relevance(p: BodyParam, body: BodySpec, legs, root: str, support, scenario_p
 # --------------------------------------------------------------------------
 
 
-def _unknown(name: str, table: Mapping[str, BodyParam], body: BodySpec) -> UserError:
+def _unknown(name: str, table: Mapping[str, BodyParam], body: BodySpec, given: str = "--set") -> UserError:
     parts = name[len(PREFIX):].split(".") if name.startswith(PREFIX) else name.split(".")
     bf = body.file
     hint = None
@@ -294,7 +294,7 @@ def _unknown(name: str, table: Mapping[str, BodyParam], body: BodySpec) -> UserE
             obj, i = nxt, i + 1
     if hint is None:
         hint = suggest(name, table) or "`npgc sim SCENARIO --list-params --filter body.` lists them"
-    return UserError("B054", f"--set {name}: unknown body parameter (no such value in {body.path})", hint)
+    return UserError("B054", f"{given} {name}".strip() + f": unknown body parameter (no such value in {body.path})", hint)
 
 
 def _put(data: dict, kp: tuple, value, defaults: BodyFile) -> None:
@@ -321,7 +321,7 @@ def _show(v) -> str:
     return f"{float(v)!r} (SI)" if isinstance(v, SI) else str(v)
 
 
-def apply_overrides(body: BodySpec, values: Mapping[str, Any]) -> BodySpec:
+def apply_overrides(body: BodySpec, values: Mapping[str, Any], given: str = "--set") -> BodySpec:
     """A new BodySpec: ``body`` with ``values`` (``body.<key path>`` -> a value as the file
     would write it, ``"50 N"``, or an :class:`~npgdsl.body.schema.SI` float) applied on top
     of the overrides ``body`` already has. Raises ``UserError`` B054."""
@@ -329,7 +329,7 @@ def apply_overrides(body: BodySpec, values: Mapping[str, Any]) -> BodySpec:
     table = body_params(base)
     for n in values:
         if n not in table:
-            raise _unknown(n, table, base)
+            raise _unknown(n, table, base, given)
     merged: dict[str, Any] = {n: SI(v) for n, v in body.overrides.items()}
     merged.update(values)
     if not merged:
@@ -353,13 +353,13 @@ def apply_overrides(body: BodySpec, values: Mapping[str, Any]) -> BodySpec:
         if "expected" in msg or "unit" in msg or "number" in msg:
             hint = f"{name} is {p.what}" + (" (write 'deg' or 'rad')" if p.angle else
                                            (f", e.g. '{float(p.value):.4g} {p.unit}'" if p.unit else ""))
-        raise UserError("B054", f"--set {name}={_show(merged[name])}: {msg}", hint) from None
+        raise UserError("B054", f"{given} {name}={_show(merged[name])}".strip() + f": {msg}", hint) from None
     src = Located(base.source.path, data, base.source.marks, base.source.key_marks)
     try:
         spec = resolve(bf, src)
     except UserError as e:
         shown = ", ".join(f"{n}={_show(v)}" for n, v in values.items()) or ", ".join(merged)
         msg = e.message.split(": at ", 1)[-1]
-        raise UserError("B054", f"--set {shown}: the body does not accept it: at {msg}", e.hint) from None
+        raise UserError("B054", f"{given} {shown}".strip() + f": the body does not accept it: at {msg}", e.hint) from None
     out = dataclasses.replace(spec, base=base)
     return dataclasses.replace(out, overrides={n: body_value(out, n) for n in merged})

@@ -93,9 +93,18 @@ class Scenario:
 
         return body_names(self.body, self.legs)
 
-    def with_overrides(self, sets: dict[str, str] | list[str] | None) -> "Scenario":
+    def param_dim(self, name: str):
+        """The dimension of scenario parameter ``name`` (per-leg names included), or None."""
+        return self.param_dims.get(name) or _param_dim(name, self.body, self.legs)
+
+    def value(self, name: str) -> float:
+        """The SI value of a scenario parameter or a body value ``body.<key path>``."""
+        return body_value(self.body, name) if is_body_name(name) else float(self.params[name])
+
+    def with_overrides(self, sets: dict[str, str] | list[str] | None, where: str = "--set") -> "Scenario":
         """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked): scenario
-        parameters, and body values ``body.<key path>`` (a new BodySpec)."""
+        parameters, and body values ``body.<key path>`` (a new BodySpec). Messages begin with
+        ``where``."""
         if not sets:
             return self
         if isinstance(sets, (list, tuple)):
@@ -116,10 +125,11 @@ class Scenario:
             dim = dims.get(k) or _param_dim(k, self.body, self.legs)
             if dim is None:
                 names = set(params) | set(PARAMS)
-                raise UserError("B054", f"--set {k}: unknown scenario parameter of '{self.name}'", suggest(k, names))
-            params[k] = _convert(v, dim, f"--set {k}")
+                raise UserError("B054", f"{where} {k}".strip() + f": unknown scenario parameter of '{self.name}'",
+                                suggest(k, names))
+            params[k] = _convert(v, dim, f"{where} {k}".strip())
             dims[k] = dim
-        body = self._body_with(body_sets) if body_sets else self.body
+        body = self._body_with(body_sets, where) if body_sets else self.body
         return dataclasses.replace(self, body=body, params=params, param_dims=dims)
 
     def with_values(self, values) -> "Scenario":
@@ -137,7 +147,7 @@ class Scenario:
         sc = dataclasses.replace(self, params=params)
         return dataclasses.replace(sc, body=sc._body_with(body)) if body else sc
 
-    def _body_with(self, values) -> BodySpec:
+    def _body_with(self, values, where: str = "--set") -> BodySpec:
         base = self.body.base or self.body
         table = body_params(base)
         for k in values:
@@ -146,8 +156,9 @@ class Scenario:
                 continue  # apply_overrides names it, with a did-you-mean
             why = relevance(p, base, self.legs, self.root, self.support, self.params)
             if why is not None:
-                raise UserError("B054", f"--set {k}: no effect in scenario '{self.name}': {why[0]}", why[1])
-        return apply_overrides(self.body, values)
+                raise UserError("B054", f"{where} {k}".strip() + f": no effect in scenario '{self.name}': {why[0]}",
+                                why[1])
+        return apply_overrides(self.body, values, where)
 
     def body_parameters(self) -> list[BodyParam]:
         """The body values that matter to this scenario, with their current values (SI)."""

@@ -287,9 +287,9 @@ def _unknown_param(info: TargetInfo, name: str, value=0) -> tuple[str, str | Non
             hint = "body values (body.<key path>) are parameters of body scenarios"
         else:  # the body's own words: unknown key path, or no effect in this scenario
             try:
-                info.scenario.with_overrides({name: value})
+                info.scenario.with_overrides({name: value}, where="")
             except UserError as e:
-                msg, hint = e.message.replace("--set ", "", 1), e.hint
+                msg, hint = e.message, e.hint
     return msg, hint
 
 

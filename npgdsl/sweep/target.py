@@ -33,18 +33,9 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
+from ..params import Namespace, Param
 
 __all__ = ["Param", "TargetInfo", "TargetSpec", "Runtime", "resolve_target", "runtime_for", "NON_WORLD_PARAMS"]
-
-
-@dataclass(frozen=True)
-class Param:
-    name: str
-    origin: str  # "circuit" | "scenario" | "body" | "run"
-    dim: Any
-    default: float | None  # SI
-    doc: str = ""
-    unit: str | None = None  # the SI unit a value is written with (None: from dim)
 
 
 @dataclass(frozen=True)
@@ -88,73 +79,26 @@ class TargetInfo:
         return TargetSpec.make(kind=self.kind, name=self.name, model_json=self.model.model_dump_json(),
                                scenario=sc, npg=self.npg, settle=float(settle))
 
+    namespace: Any = None  # npgdsl.params.Namespace
+
     def convert(self, name: str, value: Any) -> float:
         """A value from a file (number or ``"120 ms"``) as the SI float of parameter ``name``.
 
-        Raises ``UserError`` (unknown name, bad unit); the caller adds the place."""
-        p = self.params.get(name)
-        if p is None:
+        Raises ``UserError`` (S012 unknown name, S011 bad value); the caller adds the place."""
+        if name not in self.params:
             from ..body.yamlsrc import suggest
 
             raise UserError("S012", f"unknown parameter '{name}' of target '{self.name}'",
                             suggest(name, self.params) or "`npgc sim TARGET --list-params` lists them")
-        if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-            raise UserError("S011", f"{name}: expected a number or a quantity such as '120 ms', got {value!r}")
-        text = repr(float(value)) if isinstance(value, (int, float)) else value.strip()
-        if p.origin == "circuit":
-            from ..symbols import parse_override
-
-            try:
-                _, v = parse_override(self._symtab, f"{name}={text}")
-            except UserError as e:
-                raise UserError("S011", e.message.replace("--set ", ""), e.hint) from None
-            return v
-        if p.origin == "scenario":
-            try:
-                return float(self.scenario.with_overrides({name: value if not isinstance(value, str) else text})
-                             .params[name])
-            except UserError as e:
-                raise UserError("S011", e.message.replace("--set ", ""), e.hint) from None
-        if p.origin == "body":
-            from ..body.overrides import body_value
-
-            try:
-                sc = self.scenario.with_overrides({name: value if not isinstance(value, str) else text})
-            except UserError as e:
-                raise UserError("S011", e.message.replace("--set ", ""), e.hint) from None
-            return body_value(sc.body, name)
-        # run parameter (dt of a bodyless run): a time
-        from ..units import TIME, describe_dim, parse_quantity
-
         try:
-            v, d = parse_quantity(text)
-        except (KeyError, ValueError):
-            raise UserError("S011", f"{name}: cannot read {text!r} as a quantity") from None
-        if d != TIME:
-            raise UserError("S011", f"{name}: {text!r} is {describe_dim(d)}, but {name} is a time",
-                            f"e.g. {name}: 0.25 ms")
-        return v
-
-    @property
-    def _symtab(self):
-        from ..symbols import symbol_table
-
-        if not hasattr(self, "_st"):
-            self._st = symbol_table(self.model)
-        return self._st
+            return self.namespace.convert(name, value, where="")
+        except UserError as e:
+            raise UserError("S011", e.message, e.hint) from None
 
     def split(self, values: Mapping[str, float]) -> tuple[dict, dict, float | None]:
         """(circuit overrides, scenario overrides and body values, dt of a bodyless run)."""
-        circ, scen, dt = {}, {}, None
-        for k, v in values.items():
-            o = self.params[k].origin
-            if o == "circuit":
-                circ[k] = float(v)
-            elif o in ("scenario", "body"):
-                scen[k] = float(v)
-            else:
-                dt = float(v)
-        return circ, scen, dt
+        v = self.namespace.split(values)
+        return v.circuit, v.scenario, v.run.get("dt")
 
 
 def _check_circuit(path: Path):
@@ -186,10 +130,7 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
     """``target``: a .circuit file (bodyless), a bodyless scenario name (``fictive``), or a body
     scenario (name in circuits/scenarios, or a .yaml path); ``circuit`` (body only) defaults to
     ``circuits/<scenario>.circuit``. Relative paths are taken from ``base`` (the file's folder)."""
-    from ..body.scenario import PARAMS as SC_PARAMS
     from ..body.scenario import load_scenario, scenario_dir
-    from ..symbols import evaluate_symbols
-    from ..units import TIME
     from .summary import metric_names
 
     def rel(p: str) -> Path:
@@ -230,33 +171,17 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
         info = TargetInfo("fictive", target, model, circuit_path=str(p))
     if circuit and info.kind == "fictive":
         raise UserError("S020", "`circuit` goes with a body scenario; a bodyless target is its own circuit")
-    # a body scenario's set_files may name circuit symbols: they are the circuit's defaults here
-    base_circuit = info.scenario.circuit_overrides(info.model) if info.kind == "body" else {}
-    values = evaluate_symbols(info.model, base_circuit)
-    params: dict[str, Param] = {}
-    for s in info.model.symbols:
-        params[s.name] = Param(s.name, "circuit", s.dim, values.get(s.name), (s.doc or "").strip())
+    # the one parameter namespace: circuit symbols (a body scenario's set_files are their
+    # defaults here), scenario parameters and body values, or the run's dt without a body
+    ns = Namespace(info.model, info.scenario if info.kind == "body" else None,
+                   run_dt=info.default_dt if info.kind != "body" else None)
+    info.namespace = ns
+    params = {k: p for k, p in ns.params.items() if k != "duration"}
     if info.kind == "body":
         sc = info.scenario
-        names = set(sc.params) | set(SC_PARAMS)
-        for leg in sc.legs:
-            for j in sc.body.legs[leg].joints:
-                names |= {f"{leg}.{j.short}", f"{leg}.{j.short}.speed"}
-            names.add(f"{leg}.foot_height")
-        for n in sorted(names):
-            if n in ("duration",) or n in params:
-                continue
-            try:
-                dim = sc.with_overrides({n: 0}).param_dims[n]
-            except UserError:
-                continue
-            params[n] = Param(n, "scenario", dim, sc.params.get(n))
-        for bp in sc.body_parameters():
-            params[bp.name] = Param(bp.name, "body", bp.dim, bp.value, bp.what, bp.unit)
         joints = [j.name for leg in sc.legs for j in sc.body.legs[leg].joints]
         info.metrics = metric_names("body", sc.legs, joints)
     else:
-        params["dt"] = Param("dt", "run", TIME, info.default_dt, "time step of the bodyless run")
         hs = [n.path if hasattr(n, "path") else str(n) for n in info.model.neurons]
         ext = [h[: -len(".extensor.H")] for h in hs if h.endswith(".extensor.H")]
         if npg is not None:

@@ -20,7 +20,7 @@ def apply_set_files(decl: S.ModuleDecl, net: Netlist,
     statement for a missing file (E092). ``set_files``: what the parse pass read
     (:func:`npgdsl.lang.passes.parse.read_set_files`)."""
     from ...errors import UserError
-    from ...symbols import parse_override
+    from ...symbols import parse_value
 
     stmts = [st for st in decl.body if isinstance(st, S.MSetFile)]
     if not stmts:
@@ -56,10 +56,9 @@ def apply_set_files(decl: S.ModuleDecl, net: Netlist,
                                             "`npgc sim FILE --list-params` lists the symbols", note))
                 continue
             try:
-                _, v = parse_override(table, f"{e.name}={e.text()}")
+                v = parse_value(table[e.name], e.text(), where="")
             except UserError as x:
-                diags.append(Diagnostic("E097", x.message.replace("--set ", "", 1), vspan,
-                                        x.hint.replace("--set ", "") if x.hint else None, note))
+                diags.append(Diagnostic("E097", x.message, vspan, x.hint, note))
                 continue
             sym = table[e.name]
             doc = (sym.doc + " " if sym.doc else "") + f"(set by {shown})"
