@@ -85,7 +85,7 @@ def main():
     a = ap.parse_args()
     from npgdsl.body.bind import bind
     from npgdsl.body.scenario import load_scenario
-    from npgdsl.body.sim import run_circuit, simulate
+    from npgdsl.body.sim import run_bound, run_circuit, simulate
     from npgdsl.body.world import build_world
 
     def open_loop(name, exc, sets, timing=False):
@@ -113,12 +113,8 @@ def main():
         from npgdsl.body.scenario import load_scenario as ls
         def coupled(timing):
             sc = ls("hindlegs")
-            bw = build_world(sc)
-            values, P, X, I, D = comp.arrays(None, dt=bw.dt)
-            lay = comp.layout
-            b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
-            sig = np.zeros(2 * max(lay.n_signals, 1))
-            return simulate(bw, b, comp.kernel.loop_step, X, P, I, D, sig, duration=a.seconds, timing=timing), bw.dt
+            bw = build_world(sc)  # the one body-run path (what npgc sim and the sweeps run)
+            return run_bound(bw, sc, model, comp, duration=a.seconds, neurons=(), timing=timing), bw.dt
 
         _row(f"hindlegs + generated controller ({res0.status})", coupled, a.repeats)
         import npgdsl.body.sim as S

@@ -563,12 +563,24 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     given prefixes. ``events``: scenario events (npgdsl.events.Event) in addition to the
     scenario's own ``events:``."""
     from ..run import compile_model
-    from .events import body_events
 
     sc = load_scenario(scenario, sets) if isinstance(scenario, str) else scenario.with_overrides(sets)
     c = compiled or compile_model(model)
     bw = build_world(sc)
-    values, P, X, I, D = c.arrays(overrides, dt=bw.dt)
+    res = run_bound(bw, sc, model, c, overrides, duration=duration, neurons=neurons, progress=progress,
+                    events=events)
+    return res, c
+
+
+def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None = None, *, arrays=None,
+              neurons=None, progress=None, events=(), timing: bool = False) -> SimResult:
+    """The one body-run path, on a built world ``bw`` of scenario ``sc`` (npgc sim, sweeps,
+    tuning, the benchmarks): the controller's arrays (``arrays`` from a caller's memo, else
+    ``c.arrays(overrides)``), bound to the body; the signals at time 0 and u(0) from them
+    (docs/internals.md); the scenario's events and ``events``; then the loop."""
+    from .events import body_events
+
+    values, P, X, I, D = arrays if arrays is not None else c.arrays(overrides, dt=bw.dt)
     lay = c.layout
     b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
     sig = np.zeros(2 * max(lay.n_signals, 1))
@@ -580,6 +592,5 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
     rec = {p: lay.output_index(p) for p in paths}
     evs = body_events(tuple(getattr(sc, "events", ())) + tuple(events or ()), bw, b, c, overrides)
-    res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
-                   progress=progress, events=evs)
-    return res, c
+    return simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
+                    progress=progress, events=evs, timing=timing)

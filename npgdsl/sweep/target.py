@@ -30,7 +30,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-import numpy as np
 
 from ..errors import UserError
 from ..params import Namespace, Param
@@ -339,26 +338,14 @@ class Runtime:
 
     def _run_body(self, task, out):
         from ..analysis import analyze
-        from ..body.bind import bind
-        from ..body.muscles import body_init_fibres, body_sense
-        from ..body.sim import simulate
+        from ..body.sim import run_bound
         from .summary import body_metrics
 
         sc = self.scenario.with_values(task.get("scenario") or {})
         bw = self.world(sc)
-        c = self.comp
-        lay = c.layout
-        values, P, X, I, D = self._arrays({**self.base_circuit, **(task.get("circuit") or {})}, bw.dt)
-        b = bind(bw, self.model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
-        sig = np.zeros(2 * max(lay.n_signals, 1))
-        nf = len(bw.feet)
-        body_sense(bw.skel.getPositions(), bw.skel.getVelocities(), np.zeros(nf), np.zeros(nf), b.B, b.BI, b.BS, sig)
-        body_init_fibres(b.B, b.BI, b.BS)
-        c.kernel.init_outputs(X, P, I, D, sig)
-        from ..body.events import body_events
-
-        ev = body_events(sc.events, bw, b, c, {**self.base_circuit, **(task.get("circuit") or {})})
-        res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=float(task["duration"]), events=ev)
+        circuit = {**self.base_circuit, **(task.get("circuit") or {})}
+        res = run_bound(bw, sc, self.model, self.comp, circuit, duration=float(task["duration"]),
+                        arrays=self._arrays(circuit, bw.dt), neurons=())
         out["sim_seconds"] = float(res.wall)
         diverged = res.status != "ok"
         settle = self.spec.settle
