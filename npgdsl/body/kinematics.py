@@ -24,6 +24,26 @@ def _rot(x, z, a):
     return x * c + z * s, -x * s + z * c
 
 
+def _chain(trace: Mapping[str, np.ndarray], leg, phi0):
+    """The steps along one leg in the trunk's frame: (point name, dx, oy, dz) from the previous
+    point to each joint and then the toe (every joint about the parent's y), or None when the
+    trace lacks one of its angles."""
+    phi = phi0
+    steps = []
+    for jt in leg.joints:
+        key = f"{leg.name}.{jt.short}.angle"
+        if key not in trace:
+            return None
+        ox, oy, oz = jt.offset
+        dx, dz = _rot(ox, oz, phi)
+        steps.append((jt.short, dx, oy, dz))
+        phi = phi + np.asarray(trace[key], dtype=float)
+    if leg.segments:
+        dx, dz = _rot(0.0, -leg.segments[-1].length, phi)
+        steps.append(("toe", dx, 0.0, dz))
+    return steps
+
+
 def stick_points(trace: Mapping[str, np.ndarray], legs: Sequence) -> dict[str, np.ndarray]:
     """Joint and toe positions of each leg (``LegSpec``) over a trace."""
     out: dict[str, np.ndarray] = {}
@@ -33,25 +53,11 @@ def stick_points(trace: Mapping[str, np.ndarray], legs: Sequence) -> dict[str, n
     zo = np.asarray(trace["trunk.z"], dtype=float)
     pitch = np.asarray(trace["trunk.pitch"], dtype=float)
     for leg in legs:
-        phi = pitch.copy()
         px, pz = xo, zo
-        ok = True
-        for jt in leg.joints:
-            key = f"{leg.name}.{jt.short}.angle"
-            if key not in trace:
-                ok = False
-                break
-            ox, _, oz = jt.offset
-            dx, dz = _rot(ox, oz, phi)
+        for name, dx, _, dz in _chain(trace, leg, pitch.copy()) or ():
             px, pz = px + dx, pz + dz
-            out[f"{leg.name}.{jt.short}.x"] = px
-            out[f"{leg.name}.{jt.short}.z"] = pz
-            phi = phi + np.asarray(trace[key], dtype=float)
-        if not ok or not leg.segments:
-            continue
-        dx, dz = _rot(0.0, -leg.segments[-1].length, phi)
-        out[f"{leg.name}.toe.x"] = px + dx
-        out[f"{leg.name}.toe.z"] = pz + dz
+            out[f"{leg.name}.{name}.x"] = px
+            out[f"{leg.name}.{name}.z"] = pz
     return out
 
 
@@ -60,27 +66,13 @@ def lateral_points(trace: Mapping[str, np.ndarray], legs: Sequence, rot: np.ndar
     """The world y (m, to the left) of every joint and toe of each leg, for a free trunk whose
     rotation matrices ``rot`` (N x 3 x 3) and lateral position ``trunk_y`` are known: keys
     ``<leg>.<joint>.y`` and ``<leg>.toe.y``, the top and front views of the stick animation.
-    The chain is the one of :func:`stick_points` (every joint about the parent's y), in the
-    trunk's frame, then turned into the world by the trunk's full rotation."""
+    The chain is the one of :func:`stick_points`, in the trunk's frame, then turned into the
+    world by the trunk's full rotation."""
     out: dict[str, np.ndarray] = {}
     n = len(trunk_y)
     for leg in legs:
-        phi = np.zeros(n)
         p = np.zeros((n, 3))
-        ok = True
-        for jt in leg.joints:
-            key = f"{leg.name}.{jt.short}.angle"
-            if key not in trace:
-                ok = False
-                break
-            ox, oy, oz = jt.offset
-            dx, dz = _rot(ox, oz, phi)
+        for name, dx, oy, dz in _chain(trace, leg, np.zeros(n)) or ():
             p = p + np.stack([dx, np.full(n, oy), dz], axis=1)
-            out[f"{leg.name}.{jt.short}.y"] = trunk_y + np.einsum("nj,nj->n", rot[:, 1, :], p)
-            phi = phi + np.asarray(trace[key], dtype=float)
-        if not ok or not leg.segments:
-            continue
-        dx, dz = _rot(0.0, -leg.segments[-1].length, phi)
-        p = p + np.stack([dx, np.zeros(n), dz], axis=1)
-        out[f"{leg.name}.toe.y"] = trunk_y + np.einsum("nj,nj->n", rot[:, 1, :], p)
+            out[f"{leg.name}.{name}.y"] = trunk_y + np.einsum("nj,nj->n", rot[:, 1, :], p)
     return out

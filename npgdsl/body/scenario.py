@@ -208,6 +208,15 @@ def _convert(v, dim: Dim, where: str) -> float:
     return value
 
 
+def _circuit_file(name: str, p: Path, src) -> str:
+    """A scenario file's ``circuit:``: beside the scenario file, then in circuits/ (B053)."""
+    for base in (p.parent, circuits_dir()):
+        if (base / name).is_file():
+            return str((base / name).resolve())
+    raise src.error("B053", ("circuit",), f"circuit file not found: {name}",
+                    f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
+
+
 def scenario_dir() -> Path:
     return circuits_dir() / "scenarios"
 
@@ -276,15 +285,7 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
     for req in ("dt", "duration", "record_dt"):
         if req not in params:
             raise src.error("B052", ("parameters",), f"missing parameter '{req}'")
-    circuit = None
-    if sf.circuit is not None:
-        for base in (p.parent, circuits_dir()):
-            if (base / sf.circuit).is_file():
-                circuit = str((base / sf.circuit).resolve())
-                break
-        else:
-            raise src.error("B053", ("circuit",), f"circuit file not found: {sf.circuit}",
-                            f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
+    circuit = _circuit_file(sf.circuit, p, src) if sf.circuit is not None else None
     sc = Scenario(sf.scenario, sf.doc, str(p), body, tuple(sf.legs), sf.root, sf.support, dict(sf.start),
                   params, dims, src, circuit)
     if sf.events:
@@ -372,13 +373,7 @@ def _load_extending(src: Located, p: Path, depth: int) -> Scenario:
     if circuit is None and (circuits_dir() / f"{base.name}.circuit").is_file():
         circuit = str((circuits_dir() / f"{base.name}.circuit").resolve())  # the base's default circuit
     if ef.circuit is not None:
-        for b in (p.parent, circuits_dir()):
-            if (b / ef.circuit).is_file():
-                circuit = str((b / ef.circuit).resolve())
-                break
-        else:
-            raise src.error("B053", ("circuit",), f"circuit file not found: {ef.circuit}",
-                            f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
+        circuit = _circuit_file(ef.circuit, p, src)
     sc = dataclasses.replace(base, name=ef.scenario, doc=ef.doc or base.doc, path=str(p), params=params,
                              param_dims=dims, source=src, circuit=circuit)
     if ef.set_files:
