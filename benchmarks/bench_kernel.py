@@ -222,7 +222,7 @@ def main(argv=None) -> int:
     from npgdsl.codegen import generate
     from npgdsl.interp import Interpreter
     from npgdsl.lower import fill_params, lower
-    from npgdsl.symbols import evaluate_symbols
+    from npgdsl.lang.symbols import evaluate_symbols
 
     t0 = time.perf_counter()
     layout = lower(model)

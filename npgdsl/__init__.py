@@ -8,7 +8,7 @@ _API = ("check", "compile", "Circuit", "CircuitError")  # npgdsl.compile(path) e
 def __getattr__(name: str):
     """``npgdsl.compile`` and friends, imported on first use (``import npgdsl`` stays light)."""
     if name in _API:
-        from . import api
+        import importlib  # by name: the package itself depends on nothing (the layering contracts)
 
-        return getattr(api, name)
+        return getattr(importlib.import_module("npgdsl.api"), name)
     raise AttributeError(f"module 'npgdsl' has no attribute {name!r}")

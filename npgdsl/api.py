@@ -22,7 +22,7 @@ from pathlib import Path
 from .errors import UserError
 from .model import CheckedModel
 from .run import DEFAULT_DT, Compiled, ScriptedInputs, _overrides, compile_model, simulate
-from .symbols import evaluate_symbols
+from .lang.symbols import evaluate_symbols
 from .trace import Trace
 
 __all__ = ["CircuitError", "Circuit", "check", "compile"]

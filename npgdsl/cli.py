@@ -332,7 +332,7 @@ def graph(
 
 
 def _weights(model) -> dict[str, float]:
-    from .symbols import evaluate_symbols
+    from .lang.symbols import evaluate_symbols
 
     try:
         return evaluate_symbols(model)
@@ -614,7 +614,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
             raise _user_error("E091", "--inputs scripts the signals of a bodyless run; a body scenario "
                                       "computes its signals", "drop --inputs, or give a .circuit file")
         from .body.sim import run_circuit
-        from .symbols import Overrides
+        from .lang.symbols import Overrides
 
         ns = _namespace(t)
         given = ns.assign(sets)
@@ -634,7 +634,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         status, message = res.status, res.message
     else:
         from .run import simulate
-        from .symbols import Overrides
+        from .lang.symbols import Overrides
 
         given = _namespace(t).assign(sets)
         overrides = Overrides(given.circuit, {k: given.texts[k] for k in given.circuit})

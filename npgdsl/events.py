@@ -339,7 +339,7 @@ class ParamEvents:
 
     def __init__(self, events: Sequence[Event], compiled, overrides: Mapping[str, float] | None, dt: float,
                  signals: Sequence[str]):
-        from .symbols import parse_override, symbol_table
+        from .lang.symbols import parse_override, symbol_table
 
         self.comp = compiled
         self.dt = dt

@@ -3,7 +3,7 @@
 It walks the kinds' Expr trees with Python floats, one neuron at a time, and
 follows the step semantics of docs/internals.md literally. It shares nothing
 with lowering or code generation: no layout, no offsets, no generated text,
-only the checked model (and the symbol values of :mod:`npgdsl.symbols`).
+only the checked model (and the symbol values of :mod:`npgdsl.lang.symbols`).
 
 Floating-point behaviour is IEEE like the kernel's (Numba with
 ``error_model="numpy"``): x/0 is ±inf or nan, exp overflows to inf, log and

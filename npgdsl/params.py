@@ -2,7 +2,7 @@
 parameters, per-leg start values and body values (``body.<key path>``).
 
 A name given to ``--set``, a scenario's or circuit's ``set`` file or a sweep is one of
-* a circuit symbol (``npgdsl.symbols``: every ``param``, neuron parameter and weight);
+* a circuit symbol (``npgdsl.lang.symbols``: every ``param``, neuron parameter and weight);
 * a scenario parameter (:data:`PARAMS`), or a per-leg start value (:data:`LEG_PARAM_RE`);
 * a body value (``body.`` + the key path of the body file).
 
@@ -101,7 +101,7 @@ class Namespace:
     through its methods; this module imports nothing of the body)."""
 
     def __init__(self, model=None, scenario=None, run_dt: float | None = None):
-        from .symbols import evaluate_symbols, symbol_table
+        from .lang.symbols import evaluate_symbols, symbol_table
 
         self.model, self.scenario = model, scenario
         self.params: dict[str, Param] = {}
@@ -177,7 +177,7 @@ class Namespace:
         """``value`` (a number, or text such as ``"120 ms"``) as the SI float of parameter ``name``;
         a UserError whose message begins with ``where`` (``--set``, a file's entry, ...)."""
         from .errors import UserError
-        from .symbols import parse_value
+        from .lang.symbols import parse_value
 
         p = self.params.get(name)
         if p is None:
@@ -252,7 +252,7 @@ class Namespace:
     def _after(self, given: Values) -> dict[str, float]:
         out = dict(given.scenario) | dict(given.run)
         if given.circuit and self.model is not None:
-            from .symbols import evaluate_symbols
+            from .lang.symbols import evaluate_symbols
 
             out.update(evaluate_symbols(self.model, {**self.base_circuit, **given.circuit}))
         return out

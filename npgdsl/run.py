@@ -27,7 +27,7 @@ from .codegen import KernelSource, generate
 from .errors import UserError, missing_file
 from .lower import Layout, fill_params, lower
 from .model import CheckedModel
-from .symbols import Overrides, evaluate_symbols
+from .lang.symbols import Overrides, evaluate_symbols
 from .trace import Trace
 
 __all__ = ["Compiled", "compile_model", "ScriptedInputs", "read_inputs", "signal_table", "simulate"]

@@ -8,7 +8,7 @@ import pytest
 from npgdsl.diagnostics import render
 from npgdsl.frontend import check_files
 from npgdsl.resources import data_dir
-from npgdsl.symbols import evaluate_symbols
+from npgdsl.lang.symbols import evaluate_symbols
 
 FICTIVE = (data_dir("examples") / "fictive.circuit").read_text()
 INIT = "    init npg.extensor.H.xp = 2      # start in the extensor phase\n"

@@ -38,7 +38,7 @@ from npgdsl.export.lems import LemsExportError, export_lems, write_lems  # noqa:
 from npgdsl.frontend import check_files  # noqa: E402
 from npgdsl.interp import interpret  # noqa: E402
 from npgdsl.run import simulate  # noqa: E402
-from npgdsl.symbols import evaluate_symbols  # noqa: E402
+from npgdsl.lang.symbols import evaluate_symbols  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 FICTIVE = ROOT / "examples/fictive.circuit"

@@ -106,7 +106,7 @@ def test_cycles_among_params_and_kind_defaults(tmp_path):
     assert [c for c, *_ in _codes(res)] == ["E048"]
     _, res = _check(tmp_path, "kind K(a = 2 * b, b = 1) { output a }\ncircuit C { k = K() }\n")
     assert res.ok  # a default may refer to a later parameter
-    from npgdsl.symbols import evaluate_symbols
+    from npgdsl.lang.symbols import evaluate_symbols
 
     assert evaluate_symbols(res.models[0])["k.a"] == 2.0
 

@@ -18,7 +18,7 @@ from npgdsl.interp import interpret  # noqa: E402
 from npgdsl.model import (ODE, Affine, Binary, Call, Clamp, InputDecl, KindDef, Num, ParamDecl, Ref,  # noqa: E402
                           Reset, SignalDecl, StateDecl, Unary)
 from npgdsl.run import simulate  # noqa: E402
-from npgdsl.symbols import evaluate_symbols  # noqa: E402
+from npgdsl.lang.symbols import evaluate_symbols  # noqa: E402
 
 DT = 0.5e-3
 RTOL = 1e-12

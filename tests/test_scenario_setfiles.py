@@ -127,7 +127,7 @@ generations: 1
 def test_a_tuned_best_yaml_round_trips_through_a_scenario_and_set_file(tmp_path):
     from npgdsl.sweep.commands import set_file_args
     from npgdsl.sweep.spec import load_tune, write_set_file
-    from npgdsl.symbols import Overrides
+    from npgdsl.lang.symbols import Overrides
 
     (tmp_path / "t.yaml").write_text(TUNE)
     plan = load_tune(tmp_path / "t.yaml")

@@ -14,7 +14,7 @@ from npgdsl.model import Ref
 
 def SRef(name):
     return Ref(name=name, role="symbol")
-from npgdsl.symbols import Overrides, evaluate_symbols, parse_override  # noqa: E402
+from npgdsl.lang.symbols import Overrides, evaluate_symbols, parse_override  # noqa: E402
 
 
 def _model(extra=()):

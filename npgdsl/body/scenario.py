@@ -174,7 +174,7 @@ class Scenario:
         CheckedModel), checked: an unknown name or a bad unit is an error at its entry."""
         if not self.circuit_sets:
             return {}
-        from ..symbols import parse_override, symbol_table
+        from ..lang.symbols import parse_override, symbol_table
 
         table = symbol_table(model)
         out = {}

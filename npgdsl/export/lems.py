@@ -69,7 +69,7 @@ from ..lang.builtins import BUILTINS
 from ..lang.expr import refs
 from ..lower import fill_params, lower
 from ..model import Binary, Call, CheckedModel, Dim, Expr, KindDef, Num, Ref, Span, Unary
-from ..symbols import Overrides, evaluate_symbols
+from ..lang.symbols import Overrides, evaluate_symbols
 from ..units import DIMENSIONS, UNITS, ddiv, dmul, dpow, is_dimensionless
 
 __all__ = ["LemsExport", "LemsExportError", "export_lems", "write_lems"]

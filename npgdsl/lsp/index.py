@@ -740,7 +740,7 @@ class Index:
             for model in self.result.models:
                 for sym in model.symbols:
                     if sym.origin == "param" and sym.name == d.name:
-                        from ..symbols import evaluate_symbols  # noqa: PLC0415 - language side
+                        from ..lang.symbols import evaluate_symbols  # noqa: PLC0415 - language side
 
                         try:
                             return _format_value(evaluate_symbols(model)[d.name], sym.dim)

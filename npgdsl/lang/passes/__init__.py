@@ -1,1 +1,1 @@
-"""The front-end passes, one module each (the order is npgdsl.lang.driver.PASSES)."""
+"""The front-end passes, one module each (the order is npgdsl.frontend.PASSES)."""

@@ -5,22 +5,23 @@ from __future__ import annotations
 from ... import model as M
 from ... import syntax as S
 from ...diagnostics import Diagnostic, did_you_mean
-from ...params import run_parameter_kind
 from .elaborate import Netlist
 from .parse import set_file_key
 
 
 
-def apply_set_files(decl: S.ModuleDecl, net: Netlist,
-                    set_files: dict) -> tuple[Netlist, tuple[Diagnostic, ...]]:
+def apply_set_files(decl: S.ModuleDecl, net: Netlist, set_files: dict,
+                    run_parameter_kind=None) -> tuple[Netlist, tuple[Diagnostic, ...]]:
     """The ``set "FILE"`` statements of circuit ``decl``, in order (a later one wins): each
     entry of the overrides file must name a symbol of the circuit and carry its unit; its
     value replaces the symbol's default (symbols whose defaults refer to it follow, and
     ``--set`` still wins over it). Diagnostics point into the YAML file (E097), or at the
     statement for a missing file (E092). ``set_files``: what the parse pass read
-    (:func:`npgdsl.lang.passes.parse.read_set_files`)."""
+    (:func:`npgdsl.lang.passes.parse.read_set_files`). ``run_parameter_kind(name, legs)``, given by
+    the driver, says what a name that is no symbol is, if the run knows it (a scenario parameter,
+    a body value): the language itself knows nothing of the run."""
     from ...errors import UserError
-    from ...symbols import parse_value
+    from ..symbols import parse_value
 
     stmts = [st for st in decl.body if isinstance(st, S.MSetFile)]
     if not stmts:
@@ -43,7 +44,8 @@ def apply_set_files(decl: S.ModuleDecl, net: Netlist,
             kspan = M.Span(path=shown, line=kl, col=kc, end_line=kl, end_col=kc + len(e.name))
             vspan = M.Span(path=shown, line=vl, col=vc)
             if e.name not in table:
-                what = run_parameter_kind(e.name, [leg.path.rsplit(".", 1)[-1] for leg in net.legs])
+                what = (run_parameter_kind(e.name, [leg.path.rsplit(".", 1)[-1] for leg in net.legs])
+                        if run_parameter_kind is not None else None)
                 if what is not None:
                     diags.append(Diagnostic(
                         "E097", f"'{e.name}' is {what}, not a symbol of circuit {decl.name}: a circuit's `set` takes "

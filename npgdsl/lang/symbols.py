@@ -19,11 +19,11 @@ import difflib
 import math
 from collections.abc import Iterable, Iterator, Mapping
 
-from .errors import UserError
-from .lang.domains import describe_bound, violations
-from .lang.expr import EvalError, evaluate, refs
-from .model import CheckedModel, Dim, Expr, Symbol
-from .units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity, unit_for_value
+from ..errors import UserError
+from ..model import CheckedModel, Dim, Expr, Symbol
+from ..units import QUANTITY_RE, describe_dim, format_dim, is_dimensionless, parse_quantity, unit_for_value
+from .domains import describe_bound, violations
+from .expr import EvalError, evaluate, refs
 
 __all__ = ["evaluate_symbols", "Overrides", "parse_override", "symbol_table", "sexpr_refs"]
 
