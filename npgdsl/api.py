@@ -23,7 +23,7 @@ from .errors import UserError
 from .model import CheckedModel
 from .run import DEFAULT_DT, Compiled, ScriptedInputs, _overrides, compile_model, simulate
 from .lang.symbols import evaluate_symbols
-from .trace import Trace
+from .io.trace import Trace
 
 __all__ = ["CircuitError", "Circuit", "check", "compile"]
 

@@ -40,7 +40,7 @@ from rich.console import Console
 from rich.table import Table
 
 from . import __version__
-from .atomic import atomic_write_bytes, atomic_write_text
+from .io.atomic import atomic_write_bytes, atomic_write_text
 
 # The target of `npgc sim` without TARGET (and so of `make sim`): the paper's
 # hind-leg experiment (issue 4). The one place to change it.
@@ -602,7 +602,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
               progress=None, event_texts=()):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
     from .events import parse_event_text
-    from .trace import Trace
+    from .io.trace import Trace
 
     events = [parse_event_text(e, t.scenario.body_names() if t.scenario is not None else None)
               for e in event_texts or ()]
@@ -656,7 +656,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
 
 
 def _write_trace(trace, path: Path) -> Path:
-    from .trace import write_npz
+    from .io.trace import write_npz
 
     return write_npz(path, trace)
 
@@ -711,7 +711,7 @@ def sim(
         return
     entries = []
     if set_files:  # issue 5: the overrides file of `npgc tune` (npgdsl/sweep)
-        from .setfile import read_set_file
+        from .io.setfile import read_set_file
 
         for f in set_files:
             _require_file(f, "--set-file")

@@ -591,7 +591,7 @@ def circuit_files(paths: Iterable[str]) -> list[Path]:
 
 def format_file(path: str | Path, write: bool = False) -> FmtResult:
     """Format one file; with ``write``, replace it (atomically) if it changes."""
-    from .atomic import atomic_write_text
+    from .io.atomic import atomic_write_text
 
     path = Path(path)
     try:

@@ -22,13 +22,12 @@ from __future__ import annotations
 
 from typing import Annotated, Literal, Union
 
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import Field
+
+from .frozen import Frozen
+from .units import Dim  # the dimension lives with the unit table (no import cycle)
 
 SCHEMA_VERSION = 2  # 2: symbol defaults are Exprs (one expression tree)
-
-
-class Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", ser_json_inf_nan="strings")
 
 
 class Span(Frozen):
@@ -39,24 +38,6 @@ class Span(Frozen):
     col: int
     end_line: int | None = None
     end_col: int | None = None
-
-
-# --------------------------------------------------------------------------
-# Dimensions: exponents over the SI base dimensions used here.
-# --------------------------------------------------------------------------
-
-
-class Dim(Frozen):
-    """A physical dimension as exponents of metre, kilogram and second."""
-
-    m: int = 0
-    kg: int = 0
-    s: int = 0
-
-    def __str__(self) -> str:  # pragma: no cover - trivial
-        from .units import format_dim
-
-        return format_dim(self)
 
 
 # --------------------------------------------------------------------------

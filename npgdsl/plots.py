@@ -41,7 +41,7 @@ from typing import Any
 
 import numpy as np
 
-from .atomic import atomic_path
+from .io.atomic import atomic_path
 
 LEG_TYPES = {"hind": ("LH", "RH"), "fore": ("LF", "RF")}
 LEG_TITLES = {"hind": "Hind legs", "fore": "Forelegs"}

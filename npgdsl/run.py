@@ -28,7 +28,7 @@ from .errors import UserError, missing_file
 from .lower import Layout, fill_params, lower
 from .model import CheckedModel
 from .lang.symbols import Overrides, evaluate_symbols
-from .trace import Trace
+from .io.trace import Trace
 
 __all__ = ["Compiled", "compile_model", "ScriptedInputs", "read_inputs", "signal_table", "simulate"]
 

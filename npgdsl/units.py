@@ -9,7 +9,18 @@ from __future__ import annotations
 import math
 import re
 
-from .model import Dim
+from .frozen import Frozen
+
+
+class Dim(Frozen):
+    """A physical dimension as exponents of metre, kilogram and second."""
+
+    m: int = 0
+    kg: int = 0
+    s: int = 0
+
+    def __str__(self) -> str:  # pragma: no cover - trivial
+        return format_dim(self)
 
 DIMENSIONLESS = Dim()
 TIME = Dim(s=1)

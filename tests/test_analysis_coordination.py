@@ -205,7 +205,7 @@ def test_lateral_points_of_the_free_body(tmp_path):
 def test_recovery_after_a_push():
     """Synthetic walk whose LF is 0.2 of a cycle late for the two strides after a push at 6.05 s,
     then back: two strides to recover; the speed dips 10 % over the same strides."""
-    from npgdsl.analysis.gait import recovery
+    from npgdsl.analysis.recovery import recovery
 
     offs, duty = GAITS["walk"]
     t = np.arange(0.0, 14.0, DT)

@@ -251,7 +251,7 @@ def test_cli_event_option(capsys, tmp_path):
                  "--event", "impulse body=trunk t=0.02s J=0,0.1,0 N*s", "--event", "step param=ip_drive t=0.01 s value=1.2"])
     cap = capsys.readouterr()
     assert code == 0, cap.err
-    from npgdsl.trace import read_npz
+    from npgdsl.io.trace import read_npz
 
     meta = read_npz(tmp_path / "h.npz").meta
     assert [e["event"] for e in meta["events"]] == ["impulse", "step"]

@@ -10,7 +10,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import kernel_models as km  # noqa: E402
 from npgdsl.errors import UserError  # noqa: E402
 from npgdsl.run import ScriptedInputs, read_inputs, signal_table, simulate  # noqa: E402
-from npgdsl.trace import Trace, read_npz, write_npz  # noqa: E402
+from npgdsl.io.trace import Trace, read_npz, write_npz  # noqa: E402
 
 SIGNALS = ["L.x.length", "L.y.force"]
 

@@ -94,7 +94,7 @@ def _world_points(data, leg):
 def test_support_poses_are_the_traces_stick_points(runs):
     """On a support the page's joints and toes are the trace's own world positions (the
     sagittal kinematics of the run), every frame kept."""
-    from npgdsl.trace import read_npz
+    from npgdsl.io.trace import read_npz
     from npgdsl.viewer import view_data
 
     tr = read_npz(runs["hindlegs"])
@@ -118,7 +118,7 @@ def test_free_poses_match_dart_in_3d(runs):
     from npgdsl.body import sim as S
     from npgdsl.body.scenario import load_scenario
     from npgdsl.body.world import build_world
-    from npgdsl.trace import read_npz
+    from npgdsl.io.trace import read_npz
     from npgdsl.viewer import view_data
 
     tr = read_npz(runs["free"])
@@ -149,7 +149,7 @@ def test_bad_signals_glob_and_a_bodyless_trace_are_user_errors(runs, tmp_path, c
     assert _npgc("view", runs["hindlegs"], "-o", tmp_path / "x.html", "--signals", "LH.mn.XX*") == 1
     err = capsys.readouterr().err
     assert "error[V002]" in err and "LH.mn.XX*" in err and "Traceback" not in err
-    from npgdsl.trace import Trace, write_npz
+    from npgdsl.io.trace import Trace, write_npz
 
     write_npz(tmp_path / "fictive.npz", Trace(np.arange(3.0), {"npg.H": np.zeros(3)}, {"circuit": "Fictive"}))
     assert _npgc("view", tmp_path / "fictive.npz", "-o", tmp_path / "y.html") == 1
@@ -329,7 +329,7 @@ def test_hindlegs_page_in_chromium(browser, pages):
             assert changed > 0.002, changed  # a frame at another time is another picture
         # the panel's current values are the trace's at that frame
         txt = c.eval("document.querySelectorAll('#traces text.val')[0].textContent")
-        from npgdsl.trace import read_npz
+        from npgdsl.io.trace import read_npz
 
         tr = read_npz(pages["hindlegs"].with_suffix(".npz"))
         t2 = c.eval(f"npgcView.times[{f2}]")

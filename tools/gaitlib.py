@@ -105,7 +105,7 @@ class Runner:
     def __init__(self, scenario: str, scenario_path: str | None = None):
         from npgdsl.body.bind import body_checker
         from npgdsl.body.scenario import load_scenario
-        from npgdsl.body.yamlsrc import load_located
+        from npgdsl.io.yamlsrc import load_located
         from npgdsl.frontend import check_files
         from npgdsl.run import compile_model
 

@@ -42,7 +42,7 @@ from ..model import Dim
 from ..units import DIMENSIONLESS
 from . import muscles as MK
 from .schema import SI, BodyFile, BodySpec, Muscle, resolve
-from .yamlsrc import Located, _data_path, suggest
+from ..io.yamlsrc import Located, _data_path, suggest
 
 __all__ = ["PREFIX", "BodyParam", "body_params", "apply_overrides", "is_body_name", "body_value", "relevance"]
 

@@ -23,7 +23,7 @@ from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, LENGTH, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
 from .schema import ANGULAR_SPEED, SI, BodySpec, load_body
-from .yamlsrc import Located, load_located, raise_validation, suggest
+from ..io.yamlsrc import Located, load_located, raise_validation, suggest
 
 ANGLE = DIMENSIONLESS
 
@@ -300,7 +300,7 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
 def _apply_set_files(sc: Scenario, src: Located, p: Path, files: list[str]) -> Scenario:
     """Apply the overrides files of a scenario file, in order (a later file wins): scenario
     parameters and body values now, circuit symbols kept for the circuit (checked then)."""
-    from ..setfile import read_set_file
+    from ..io.setfile import read_set_file
 
     paths, circ = [], {}
     for i, f in enumerate(files):

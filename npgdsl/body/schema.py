@@ -28,7 +28,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationEr
 from ..model import Dim
 from ..units import DIMENSIONLESS, FORCE, LENGTH, MASS, TIME, TORQUE, describe_dim, parse_quantity
 from . import muscles as MK
-from .yamlsrc import Located, load_located, raise_validation, suggest
+from ..io.yamlsrc import Located, load_located, raise_validation, suggest
 
 # --------------------------------------------------------------------------
 # Quantities: "0.10 m", "3.5 kg", "-30 deg", "85 percent".

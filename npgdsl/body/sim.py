@@ -523,7 +523,7 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
 
 def write_trace(path: str | Path, result: SimResult) -> Path:
     """Write the trace (and the run's metadata) as NPZ, whole or not at all."""
-    from ..trace import write_npz
+    from ..io.trace import write_npz
 
     return write_npz(Path(path), result.trace, result.meta)
 

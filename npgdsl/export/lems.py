@@ -62,7 +62,7 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..atomic import atomic_write_text
+from ..io.atomic import atomic_write_text
 from ..diagnostics import Diagnostic, render
 from ..errors import UserError
 from ..lang.builtins import BUILTINS

@@ -18,7 +18,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
 from ..errors import UserError
-from ..body.yamlsrc import Located, load_located, raise_validation, suggest
+from ..io.yamlsrc import Located, load_located, raise_validation, suggest
 from .expr import Expr, ExprError, parse_expr
 from .target import TargetInfo, resolve_target
 
@@ -308,14 +308,14 @@ def _convert(src: Located, info: TargetInfo, name: str, value, kp: tuple, key_kp
 
 def load_set_file(path: str | Path) -> dict[str, Value]:
     """The ``set`` mapping of an overrides file (as ``npgc tune`` writes it)."""
-    from ..setfile import read_set_file
+    from ..io.setfile import read_set_file
 
     return {e.name: e.value for e in read_set_file(path)}
 
 
 def set_file_args(path: str | Path) -> list[str]:
     """An overrides file as ``--set NAME=VALUE`` strings (for ``npgc sim --set-file``)."""
-    from ..setfile import read_set_file
+    from ..io.setfile import read_set_file
 
     return [f"{e.name}={e.text()}" for e in read_set_file(path)]
 
@@ -333,7 +333,7 @@ def _unit(p) -> str:
 
 def write_set_file(path: Path, values: dict[str, float], info: TargetInfo, header: str) -> Path:
     """Write SI values with their units (reads back through ``--set``, exactly)."""
-    from ..cli import atomic_write_text
+    from ..io.atomic import atomic_write_text
 
     lines = [f"# {line}" for line in header.splitlines()]
     lines += [f"target: {json.dumps(info.name)}", "set:"]
@@ -359,7 +359,7 @@ def _common(src: Located, f: _Common, base: Path, body_settle: float = 2.0):
     if settle >= duration:
         raise src.error("S014", ("settle",), f"settle ({settle:g} s) must be shorter than the duration ({duration:g} s)")
     fixed: dict[str, float] = {}
-    from ..setfile import read_set_file
+    from ..io.setfile import read_set_file
 
     for i, sf in enumerate(f.set_files):
         p = Path(sf) if Path(sf).is_absolute() else base / sf

@@ -23,7 +23,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..atomic import atomic_write_bytes
+from ..io.atomic import atomic_write_bytes
 
 __all__ = ["RunStore", "clean"]
 

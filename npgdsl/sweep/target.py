@@ -85,7 +85,7 @@ class TargetInfo:
 
         Raises ``UserError`` (S012 unknown name, S011 bad value); the caller adds the place."""
         if name not in self.params:
-            from ..body.yamlsrc import suggest
+            from ..io.yamlsrc import suggest
 
             raise UserError("S012", f"unknown parameter '{name}' of target '{self.name}'",
                             suggest(name, self.params) or "`npgc sim TARGET --list-params` lists them")
@@ -161,7 +161,7 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
         p = _bodyless(target)
         if p is None:
             from ..body.scenario import list_scenarios
-            from ..body.yamlsrc import suggest
+            from ..io.yamlsrc import suggest
 
             known = ["fictive"] + [n for n, _ in list_scenarios()]
             raise UserError("S020", f"no such target: {target!r} (a .circuit file, 'fictive' or a body scenario)",
@@ -185,7 +185,7 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
         ext = [h[: -len(".extensor.H")] for h in hs if h.endswith(".extensor.H")]
         if npg is not None:
             if npg not in ext:
-                from ..body.yamlsrc import suggest
+                from ..io.yamlsrc import suggest
 
                 raise UserError("S020", f"no NPG {npg!r} in {info.name} (no neuron {npg}.extensor.H)",
                                 suggest(npg, ext))
@@ -332,7 +332,7 @@ class Runtime:
         if not s.finite:
             out["status"], out["error"] = "diverged", f"{self.spec.npg}.extensor.H is not finite"
         if task.get("trace"):
-            from ..trace import write_npz
+            from ..io.trace import write_npz
 
             write_npz(task["trace"], tr)
 
@@ -358,7 +358,7 @@ class Runtime:
         if diverged:
             out["status"], out["error"] = "diverged", res.message
         if task.get("trace"):
-            from ..trace import Trace, write_npz
+            from ..io.trace import Trace, write_npz
 
             t = res.trace
             write_npz(task["trace"], Trace(time=t["time"], outputs={k: v for k, v in t.items() if k != "time"},

@@ -31,7 +31,7 @@ from .engine import make_engine
 from .spec import TunePlan, load_tune, run_id, write_set_file
 from .store import RunStore
 from .sweep import progress_bar, warm_up
-from ..atomic import atomic_write_bytes
+from ..io.atomic import atomic_write_bytes
 
 __all__ = ["run_tune", "TuneResult", "plot_history"]
 

@@ -81,7 +81,7 @@ def _match(globs: Sequence[str], keys: Sequence[str], where: str) -> list[str]:
     for g in globs:
         hit = [k for k in keys if fnmatch.fnmatchcase(k, g)]
         if not hit:
-            from ..body.yamlsrc import suggest
+            from ..io.yamlsrc import suggest
 
             # a near key (glob characters dropped), else examples of what a glob looks like
             hint = suggest(g.replace("*", "").replace("?", ""), keys) if not any(c in g for c in "*?[") else None
@@ -98,7 +98,7 @@ def _split_globs(signals) -> list[str]:
 
 def view_data(trace, where: str = "trace", signals: Sequence[str] | None = None,
               rate: float = DEFAULT_RATE) -> ViewData:
-    """The page's data from a :class:`~npgdsl.trace.Trace`: trunk pose, leg points in the
+    """The page's data from a :class:`~npgdsl.io.trace.Trace`: trunk pose, leg points in the
     trunk frame, contacts, the chosen signals, every ``1/rate`` s of simulated time."""
     from ..body.kinematics import stick_points
 
@@ -238,8 +238,8 @@ def _html_escape(s: str) -> str:
 def write_view(trace_path: str | Path, out: str | Path, signals: Sequence[str] | None = None,
                rate: float = DEFAULT_RATE) -> tuple[Path, ViewData]:
     """Read a trace, write its page to ``out`` (atomically). Returns (path, data)."""
-    from ..atomic import atomic_write_text
-    from ..trace import read_npz
+    from ..io.atomic import atomic_write_text
+    from ..io.trace import read_npz
 
     try:
         tr = read_npz(trace_path)

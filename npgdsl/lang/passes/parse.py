@@ -128,7 +128,7 @@ def read_set_file_statement(st: S.MSetFile):
     """Read the overrides file of one `set "FILE"` statement (relative to its circuit file):
     (shown path, sha256, entries), or the Diagnostic (E092 not found, E097 a bad file)."""
     from ...errors import UserError
-    from ...setfile import read_set_file
+    from ...io.setfile import read_set_file
 
     p = Path(st.target)
     found = p if p.is_absolute() else Path(st.span.path).parent / p

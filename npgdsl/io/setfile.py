@@ -12,8 +12,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from .body.yamlsrc import Located, load_located
-from .errors import UserError
+from .yamlsrc import Located, load_located
+from ..errors import UserError
 
 __all__ = ["SetEntry", "read_set_file"]
 

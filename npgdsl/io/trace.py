@@ -18,7 +18,7 @@ import numpy as np
 
 from .atomic import atomic_path
 
-from .errors import missing_file
+from ..errors import missing_file
 
 __all__ = ["Trace", "write_npz", "read_npz", "META_KEY"]
 
