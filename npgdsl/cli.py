@@ -30,7 +30,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.table import Table
@@ -133,7 +132,7 @@ def _body_checker_for(body: Optional[str]):
         return None
     from .body.bind import body_checker
 
-    scen = _body_scenarios()
+    scen = _body_scenario_names()
     if body in scen:
         from .body.scenario import load_scenario
 
@@ -483,6 +482,13 @@ def _body_scenarios() -> dict[str, str]:
     return {name: doc for name, doc in sc.list_scenarios()}
 
 
+def _body_scenario_names() -> list[str]:
+    """The body scenarios' names, without loading them (nor importing the body)."""
+    from .body.catalog import scenario_names
+
+    return scenario_names()
+
+
 def scenarios() -> dict[str, str]:
     """Every named scenario and its one-line description."""
     names: dict[str, str] = {}
@@ -495,12 +501,12 @@ def scenarios() -> dict[str, str]:
 
 def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
-    if circuit is not None and target not in _body_scenarios() and p.suffix not in (".yaml", ".yml"):
+    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml"):
         raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
                           "e.g. npgc sim hindlegs --circuit my_legs.circuit")
     # a scenario's name wins over a folder of the same name that is not a compiled output
     # (e.g. the output folder of an earlier `npgc sim free --out free/`)
-    named = target in _body_scenarios() or target in BODYLESS_SCENARIOS
+    named = target in _body_scenario_names() or target in BODYLESS_SCENARIOS
     if p.is_dir() and not (named and not (p / "manifest.json").is_file()):
         man = p / "manifest.json"
         if not man.is_file():
@@ -522,11 +528,11 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         if len(models) != 1:
             raise _user_error("E052", f"{target} defines {len(models)} circuits; sim runs one")
         return Target(name=p.stem, kind="circuit", model=models[0])
-    body = _body_scenarios()
-    if target in body:
+    if target in _body_scenario_names():
         from .body.scenario import load_scenario
 
-        return _scenario_target(target, load_scenario(target), circuit, body[target])
+        sc = load_scenario(target)
+        return _scenario_target(target, sc, circuit, sc.doc)
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
         path = _find_bodyless_circuit(fname)
@@ -634,6 +640,8 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
                               {**{k: e.text() for k, e in t.scenario.circuit_sets.items()}, **given.texts})
         res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=overrides,
                              duration=duration, progress=progress)
+        import numpy as np
+
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
         meta = dict(res.meta)

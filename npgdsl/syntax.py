@@ -348,7 +348,9 @@ class SourceFileTree:
 
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
-    return Lark(
+    from .parsecache import cached_parser  # the LALR tables are kept in the user cache
+
+    return cached_parser(
         grammar_path().read_text(),
         parser="lalr",
         lexer="contextual",

@@ -23,6 +23,7 @@ from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, FORCE, LENGTH, MASS, TIME, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
 from .schema import ANGULAR_SPEED, LIN_DAMPING, SI, SPEED, BodySpec, load_body
+from .catalog import scenario_dir
 from .yamlsrc import Located, load_located, raise_validation, suggest
 
 ANGLE = DIMENSIONLESS
@@ -190,10 +191,6 @@ def _convert(v, dim: Dim, where: str) -> float:
     if d != dim:
         raise UserError("B054", f"{where}: expected {describe_dim(dim)}, got {v!r}, which is {describe_dim(d)}")
     return value
-
-
-def scenario_dir() -> Path:
-    return circuits_dir() / "scenarios"
 
 
 def list_scenarios() -> list[tuple[str, str]]:

@@ -6,6 +6,7 @@ Used by the body files (codes B0xx) and the scenario files (codes B05x).
 from __future__ import annotations
 
 import difflib
+import os
 from pathlib import Path
 from typing import Any, Iterable
 
@@ -72,42 +73,117 @@ def _scalar(node: yaml.ScalarNode) -> Any:
     return v
 
 
+# Limits of a YAML file (safety limits, not in the paper): nesting depth, and the number of
+# nodes that aliases may repeat (a "billion laughs" file expands 9 aliases of 9 into 9**9 nodes).
+MAX_DEPTH = 200
+MAX_ALIAS_NODES = 100_000
+
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when PyYAML was built with it
+_MEMO: dict[tuple, tuple] = {}  # (resolved path, mtime, size, code) -> (data, marks, key_marks)
+
+
+def read_text(path: str | Path, code: str, what: str = "file") -> str:
+    """The text of a UTF-8 file, or a UserError with ``code`` that says why it cannot be read
+    (a folder, no permission, bytes that are not UTF-8 -- at their line and column)."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except FileNotFoundError:
+        raise UserError("E092", f"{what} not found: {path}", "check the path") from None
+    except IsADirectoryError:
+        raise UserError(code, f"{path}: is a folder, not a {what}", "give a file") from None
+    except OSError as e:
+        raise UserError(code, f"{path}: cannot be read: {e.strerror or e}", "check the path and its permissions") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as e:
+        line = data.count(b"\n", 0, e.start) + 1
+        col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
+        raise UserError(code, f"{path}:{line}:{col}: not UTF-8 text (byte 0x{data[e.start]:02x})",
+                        f"save the {what} as UTF-8") from None
+
+
 def load_located(path: str | Path, code_syntax: str = "B001") -> Located:
+    """The data of a YAML file with its places. Each file is read and composed once per
+    process (memoised by resolved path, mtime and size); the caller gets its own copy."""
+    import copy
+
     path = str(path)
     try:
-        text = Path(path).read_text(encoding="utf-8")
+        st = os.stat(path)
+        key = (os.path.realpath(path), st.st_mtime_ns, st.st_size, st.st_ino, code_syntax)
     except OSError:
-        raise UserError("E092", f"file not found: {path}", "check the path")
+        key = None
+    hit = _MEMO.get(key) if key is not None else None
+    if hit is None:
+        hit = _compose(path, code_syntax)
+        if key is not None:
+            _MEMO[key] = hit
+    data, marks, key_marks = hit
+    return Located(path, copy.deepcopy(data), marks, key_marks)
+
+
+def _compose(path: str, code_syntax: str):
+    text = read_text(path, code_syntax, "YAML file")
     try:
-        root = yaml.compose(text, Loader=yaml.SafeLoader)
+        root = yaml.compose(text, Loader=_LOADER)
     except yaml.YAMLError as e:
         mark = getattr(e, "problem_mark", None)
         where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark else path
         problem = getattr(e, "problem", None) or str(e)
         raise UserError(code_syntax, f"{where}: not valid YAML: {problem}", "check the indentation and the ':' after each key")
+    except RecursionError:
+        raise UserError(code_syntax, f"{path}: not valid YAML: nested too deeply",
+                        f"a YAML file may nest at most {MAX_DEPTH} levels") from None
     marks: dict[tuple, tuple[int, int]] = {}
     key_marks: dict[tuple, tuple[int, int]] = {}
+    seen: set[int] = set()  # nodes converted once (a second visit comes through an alias)
+    active: set[int] = set()  # nodes being converted (an alias to one of them is a cycle)
+    repeated = [0]
 
-    def conv(node, kp):
+    def at(node) -> str:
+        return f"{path}:{node.start_mark.line + 1}:{node.start_mark.column + 1}"
+
+    def conv(node, kp, depth, via_alias):
+        if depth > MAX_DEPTH:
+            raise UserError(code_syntax, f"{at(node)}: nested more than {MAX_DEPTH} levels deep",
+                            "a body, scenario, sweep or overrides file needs only a few levels")
+        nid = id(node)
+        if nid in active:
+            raise UserError(code_syntax, f"{at(node)}: a recursive alias (this value contains itself)",
+                            "an alias (*name) may only refer to a value that is complete before it")
+        if nid in seen:
+            via_alias = True
+        seen.add(nid)
+        if via_alias:
+            repeated[0] += 1
+            if repeated[0] > MAX_ALIAS_NODES:
+                raise UserError(code_syntax, f"{at(node)}: aliases expand to more than {MAX_ALIAS_NODES:,} values",
+                                "write the values out, or use fewer nested aliases")
         marks[kp] = (node.start_mark.line + 1, node.start_mark.column + 1)
         if isinstance(node, yaml.MappingNode):
+            active.add(nid)
             out = {}
             for knode, vnode in node.value:
                 k = _scalar(knode) if isinstance(knode, yaml.ScalarNode) else None
                 if not isinstance(k, (str, int, float)) or isinstance(k, bool):
-                    raise UserError(code_syntax, f"{path}:{knode.start_mark.line + 1}:{knode.start_mark.column + 1}: a key must be a name")
+                    raise UserError(code_syntax, f"{at(knode)}: a key must be a name")
                 k = str(k)
                 if k in out:
-                    raise UserError(code_syntax, f"{path}:{knode.start_mark.line + 1}:{knode.start_mark.column + 1}: key '{k}' given twice")
+                    raise UserError(code_syntax, f"{at(knode)}: key '{k}' given twice")
                 key_marks[kp + (k,)] = (knode.start_mark.line + 1, knode.start_mark.column + 1)
-                out[k] = conv(vnode, kp + (k,))
+                out[k] = conv(vnode, kp + (k,), depth + 1, via_alias)
+            active.discard(nid)
             return out
         if isinstance(node, yaml.SequenceNode):
-            return [conv(n, kp + (i,)) for i, n in enumerate(node.value)]
+            active.add(nid)
+            out_l = [conv(n, kp + (i,), depth + 1, via_alias) for i, n in enumerate(node.value)]
+            active.discard(nid)
+            return out_l
         return _scalar(node)
 
-    data = conv(root, ()) if root is not None else {}
-    return Located(path, data, marks, key_marks)
+    data = conv(root, (), 0, False) if root is not None else {}
+    return data, marks, key_marks
 
 
 def suggest(name: str, candidates: Iterable[str]) -> str | None:
