@@ -1,26 +1,38 @@
 """The kernel cache: generated modules on disk, imported as real modules.
 
-A kernel is written as ``<cache>/npgk_<hash>.py`` and imported with
-``importlib.import_module`` so that Numba's ``cache=True`` can find it again in
-the next process (numba-notes.md: a module loaded under a made-up name breaks
-the cache). The hash covers everything that shapes the compiled code:
+A kernel is written as ``<cache>/npgk_<hash>.py`` and imported by that name so that Numba's
+``cache=True`` finds its machine code again in the next process (numba-notes.md: a module
+loaded under a made-up name breaks the cache). The cache folder is never put on ``sys.path``:
+a finder on ``sys.meta_path`` answers only for names ``npgk_`` + 20 hex digits, so a
+``matplotlib.py`` left in the cache is never imported. The hash covers everything that shapes
+the compiled code:
 
-* the generated source text,
+* the generated source text without its comments (which name the circuit files and lines the
+  code came from: the same circuit reached by another path, or a copy of it, is one kernel),
 * the npgdsl, numba, llvmlite, numpy and Python versions,
-* the source of ``npgdsl/body/muscles.py`` and ``loop.py`` (called from ``loop_step``;
-  Numba's cache does not see changes in other modules, numba#1833).
+* the source of ``npgdsl/body/muscles.py``, ``loop.py`` and ``native.py`` (called from
+  ``loop_step``; Numba's cache does not see changes in other modules, numba#1833).
 
-The cache directory is ``$NPGDSL_CACHE`` if set, else
-``$XDG_CACHE_HOME/npgdsl`` (``~/.cache/npgdsl``). Writers take a lock file and
-rename a temporary file into place, so racing processes are safe; an existing
-kernel file is never rewritten (its mtime is part of Numba's cache key).
+Before a kernel file is imported it is checked against the hash in its name; a file that
+does not match (truncated, edited, half-written by a disk that filled up) is replaced, and so
+are Numba's index and data files (``__pycache__/npgk_*.nbi``, ``.nbc``) when they cannot be
+loaded. A read-only cache that holds the kernel still serves it; a cache that cannot hold it
+(a file, ``/dev/null``, a read-only folder without the kernel) is an error E098.
+
+The cache directory is ``$NPGDSL_CACHE`` if set, else ``$XDG_CACHE_HOME/npgdsl``
+(``~/.cache/npgdsl``). Writers take a lock file and rename a temporary file into place, so
+racing processes are safe; a valid kernel file is never rewritten (its mtime is part of
+Numba's cache key).
 """
 from __future__ import annotations
 
 import contextlib
 import hashlib
 import importlib
+import importlib.abc
+import importlib.util
 import os
+import re
 import sys
 import tempfile
 import time
@@ -29,6 +41,7 @@ from pathlib import Path
 from types import ModuleType
 
 from . import __version__
+from .errors import UserError
 
 __all__ = ["cache_dir", "kernel_hash", "kernel_name", "load_kernel", "Kernel", "warm_up", "body_source_hash"]
 
@@ -70,9 +83,23 @@ def _versions() -> str:
             f"numpy={numpy.__version__};python={sys.version_info[0]}.{sys.version_info[1]}")
 
 
+def content_key(text: str) -> str:
+    """The kernel text as the cache keys it: its Python tokens without the comments. The
+    comments name the circuit files and lines the code came from, which differ for the same
+    circuit reached by another path or copied elsewhere; they do not change the code."""
+    import io
+    import tokenize
+
+    try:
+        toks = tokenize.generate_tokens(io.StringIO(text).readline)
+        return "\x1f".join(t.string for t in toks if t.type not in (tokenize.COMMENT, tokenize.NL))
+    except (tokenize.TokenError, SyntaxError, IndentationError):  # not Python: the text itself
+        return text
+
+
 def kernel_hash(source) -> str:
     """``source``: a KernelSource (npgdsl.codegen) or its text."""
-    text = _text(source)
+    text = content_key(_text(source))
     h = hashlib.sha256()
     for part in (text, _versions(), body_source_hash()):
         h.update(part.encode("utf-8"))
@@ -88,15 +115,43 @@ def kernel_name(source) -> str:
     return PREFIX + kernel_hash(source)[:20]
 
 
+HEADER = "# kernel {name}  (hash over source, versions and npgdsl/body/muscles.py, loop.py, native.py)\n"
+_NAME_RE = re.compile(r"npgk_[0-9a-f]{20}")
+
+
+def _cache_error(directory: Path, what: str, hint: str | None = None) -> UserError:
+    return UserError("E098", f"kernel cache {directory}: {what}",
+                     hint or "point NPGDSL_CACHE at a folder you can write (or unset it for ~/.cache/npgdsl)")
+
+
+def _usable_dir(directory: Path) -> Path:
+    """``directory``, created if missing; E098 if it is a file, a device or cannot be made."""
+    try:
+        directory.mkdir(parents=True, exist_ok=True)
+    except FileExistsError:
+        raise _cache_error(directory, "is not a folder") from None
+    except OSError as e:
+        if not directory.is_dir():
+            raise _cache_error(directory, f"cannot be created ({e.strerror or e})") from None
+    if not directory.is_dir():
+        raise _cache_error(directory, "is not a folder")
+    return directory
+
+
 @contextlib.contextmanager
 def _locked(path: Path):
-    """An exclusive advisory lock on ``path`` (POSIX flock; a no-op elsewhere)."""
+    """An exclusive advisory lock on ``path`` (POSIX flock; a no-op elsewhere, and in a
+    folder nobody can write: nothing is written there to race over)."""
     try:
         import fcntl
     except ImportError:  # pragma: no cover - not POSIX
         yield
         return
-    fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
+    except OSError:
+        yield
+        return
     try:
         fcntl.flock(fd, fcntl.LOCK_EX)
         yield
@@ -119,29 +174,120 @@ class Kernel:
         return getattr(self.module, item)
 
 
+def _verified(path: Path, name: str) -> bool:
+    """The file is a kernel whose text hashes to ``name`` (the first line is the header)."""
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError):
+        return False
+    head, sep, body = text.partition("\n")
+    return bool(sep) and head.startswith(f"# kernel {name} ") and kernel_name(body) == name
+
+
+def _numba_files(directory: Path, name: str) -> list[Path]:
+    return sorted((directory / "__pycache__").glob(f"{name}.*.nb[ic]"))
+
+
+def _remove(paths) -> None:
+    for q in paths:
+        with contextlib.suppress(FileNotFoundError):
+            os.unlink(q)
+
+
 def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool]:
-    """Write the kernel file if it is not there yet; returns (module name, path, written)."""
+    """Write the kernel file unless a valid one is there; returns (module name, path, written).
+
+    A file of that name that does not match its hash is replaced (with Numba's files for it)."""
     text = _text(source)
-    directory = Path(directory) if directory is not None else cache_dir()
-    directory.mkdir(parents=True, exist_ok=True)
+    directory = _usable_dir(Path(directory) if directory is not None else cache_dir())
     name = kernel_name(text)
     path = directory / f"{name}.py"
     written = False
-    if not path.exists():
-        with _locked(directory / f".{name}.lock"):
-            if not path.exists():
-                fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
-                try:
-                    with os.fdopen(fd, "w", encoding="utf-8") as f:
-                        f.write(f"# kernel {name}  (hash over source, versions and npgdsl/body/muscles.py, loop.py)\n")
-                        f.write(text)
-                    os.replace(tmp, path)
-                    written = True
-                except BaseException:
-                    with contextlib.suppress(FileNotFoundError):
-                        os.unlink(tmp)
-                    raise
+    if path.exists() and _verified(path, name):
+        return name, path, False
+    with _locked(directory / f".{name}.lock"):
+        if path.exists() and _verified(path, name):
+            return name, path, False
+        try:
+            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
+        except OSError as e:
+            what = "does not hold a valid " if path.exists() else "has no "
+            raise _cache_error(directory, f"{what}kernel {name} and cannot be written ({e.strerror or e})") from None
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as f:
+                f.write(HEADER.format(name=name))
+                f.write(text)
+            _remove(_numba_files(directory, name))  # machine code of a file that was not this one
+            os.replace(tmp, path)
+            written = True
+        except OSError as e:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(tmp)
+            raise _cache_error(directory, f"kernel {name} cannot be written ({e.strerror or e})") from None
+        except BaseException:
+            with contextlib.suppress(FileNotFoundError):
+                os.unlink(tmp)
+            raise
     return name, path, written
+
+
+class _KernelFinder(importlib.abc.MetaPathFinder):
+    """Finds ``npgk_<20 hex>`` top-level modules in the kernel cache folders, and nothing
+    else: the cache is never on ``sys.path``. Only a file that matches its name's hash is
+    imported (a forked or spawned worker imports kernels by name, e.g. when unpickling)."""
+
+    dirs: list[Path] = []
+
+    def find_spec(self, fullname, path=None, target=None):
+        if path is not None or not _NAME_RE.fullmatch(fullname):
+            return None
+        try:
+            dirs = [*self.dirs, cache_dir()]
+        except Exception:  # noqa: BLE001
+            dirs = list(self.dirs)
+        for d in dirs:
+            f = d / f"{fullname}.py"
+            if f.is_file() and _verified(f, fullname):
+                return importlib.util.spec_from_file_location(fullname, f)
+        return None
+
+
+_FINDER = _KernelFinder()
+
+
+def _install_locator() -> None:
+    """Numba looks for a kernel's machine code beside it even when that folder is read-only
+    (its own in-tree locator insists on a writable one and would fall back to compiling)."""
+    from numba.core import caching
+
+    if any(getattr(c, "_npgdsl", False) for c in caching.CacheImpl._locator_classes):
+        return
+
+    class KernelCacheLocator(caching.InTreeCacheLocator):
+        _npgdsl = True
+
+        def ensure_cache_path(self):
+            path = self.get_cache_path()
+            if os.path.isdir(path) and os.access(path, os.R_OK | os.X_OK) and not os.access(path, os.W_OK):
+                return  # read-only: serve hits; a miss compiles and is not saved (warm_up)
+            super().ensure_cache_path()
+
+        @classmethod
+        def from_function(cls, py_func, py_file):
+            p = Path(py_file)
+            if not _NAME_RE.fullmatch(p.stem) or p.parent.resolve() not in _KernelFinder.dirs:
+                return None
+            return super().from_function(py_func, py_file)
+
+    caching.CacheImpl._locator_classes.insert(0, KernelCacheLocator)
+
+
+def _install_finder(directory: Path) -> None:
+    if _FINDER not in sys.meta_path:
+        sys.meta_path.append(_FINDER)
+    d = directory.resolve()
+    if d not in _KernelFinder.dirs:
+        _KernelFinder.dirs.insert(0, d)
 
 
 def kernel_signature():
@@ -153,8 +299,28 @@ def kernel_signature():
 
 
 def warm_up(module: ModuleType) -> None:
-    """Compile _kernel for its signature, or load it from Numba's cache."""
-    module._kernel.compile(kernel_signature())
+    """Compile _kernel for its signature, or load it from Numba's cache.
+
+    Numba's index and data files of a kernel that cannot be loaded (truncated, garbage) are
+    removed and the kernel compiled again."""
+    try:
+        module._kernel.compile(kernel_signature())
+    except OSError:  # compiled, but Numba's cache is read-only: nothing saved
+        if not module._kernel.signatures:
+            raise
+    except Exception:  # noqa: BLE001 - Numba raises what pickle or its loader raised
+        if not getattr(module, "__file__", None):
+            raise
+        bad = _numba_files(Path(module.__file__).parent, module.__name__)
+        if not bad:
+            raise
+        try:
+            _remove(bad)
+        except OSError:  # a read-only cache: compile in memory, without Numba's cache
+            from numba.core.caching import NullCache
+
+            module._kernel._cache = NullCache()
+        module._kernel.compile(kernel_signature())
 
 
 def load_kernel(source, directory: Path | None = None, warm: bool = True) -> Kernel:
@@ -166,15 +332,20 @@ def load_kernel(source, directory: Path | None = None, warm: bool = True) -> Ker
     t0 = time.perf_counter()
     directory = Path(directory) if directory is not None else cache_dir()
     name, path, written = write_kernel(source, directory)
-    d = str(directory.resolve())
-    if d not in sys.path:
-        sys.path.insert(0, d)
-    importlib.invalidate_caches()
+    _install_finder(path.parent)
+    _install_locator()
     if name in sys.modules:
         module = sys.modules[name]
     else:
-        with _locked(directory / f".{name}.lock"):
-            module = importlib.import_module(name)
+        with _locked(path.parent / f".{name}.lock"):
+            spec = importlib.util.spec_from_file_location(name, path)
+            module = importlib.util.module_from_spec(spec)
+            sys.modules[name] = module
+            try:
+                spec.loader.exec_module(module)
+            except BaseException:
+                sys.modules.pop(name, None)
+                raise
             if warm:
                 warm_up(module)
     if warm and not module._kernel.signatures:  # imported elsewhere without warming

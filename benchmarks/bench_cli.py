@@ -1,0 +1,90 @@
+"""Start-up of the command line (issue 12, item 7): whole processes on a warm cache.
+
+Each command is run as a fresh process (``python -m npgdsl.cli ...``, the same interpreter and
+import path as the ``npgc`` script), once to warm the caches (kernel, Numba, parser tables),
+then ``--repeat`` times, interleaved with the baseline ``python -c "import lark, pydantic"`` and
+with the other commands (round after round, so a drifting machine shifts every command alike).
+Printed: each command's median wall time, its ratio to the baseline's median, and the goal.
+
+    .venv/bin/python benchmarks/bench_cli.py [--repeat 7] [--only check,help]
+
+Goals (issue 12): ``check circuits/cat.circuit`` <= 0.35 s and <= 1.5x the baseline;
+``sim fictive --duration 0.1`` <= 0.8 s (and no dartpy import: tests/test_cli_startup.py);
+``sim`` (hindlegs, 12 s) <= 1.5 s; ``--help`` <= 0.3 s.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+
+# name -> (argv after the interpreter, goal in s, goal as a ratio to the baseline or None)
+BASELINE = ("baseline", ["-c", "import lark, pydantic"], None, None)
+
+
+def _commands(out: Path) -> list[tuple[str, list[str], float | None, float | None]]:
+    cli = ["-m", "npgdsl.cli"]
+    return [
+        ("help", cli + ["--help"], 0.3, None),
+        ("check", cli + ["check", str(ROOT / "circuits" / "cat.circuit")], 0.35, 1.5),
+        ("fictive", cli + ["sim", "fictive", "--duration", "0.1", "--out", str(out / "fictive")], 0.8, None),
+        ("hindlegs", cli + ["sim", "--out", str(out / "hindlegs")], 1.5, None),
+    ]
+
+
+def _run(argv: list[str], env: dict) -> float:
+    t0 = time.perf_counter()
+    p = subprocess.run([sys.executable, *argv], env=env, cwd=ROOT, stdout=subprocess.DEVNULL,
+                       stderr=subprocess.PIPE, text=True)
+    dt = time.perf_counter() - t0
+    if p.returncode != 0:
+        raise SystemExit(f"{' '.join(argv)} exited {p.returncode}:\n{p.stderr}")
+    return dt
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeat", type=int, default=7, help="timed rounds (after one warming round)")
+    ap.add_argument("--only", default=None, help="comma-separated subset of: help, check, fictive, hindlegs")
+    args = ap.parse_args(argv)
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep))
+    with tempfile.TemporaryDirectory(prefix="bench_cli_") as tmp:
+        cmds = _commands(Path(tmp))
+        if args.only:
+            keep = set(args.only.split(","))
+            cmds = [c for c in cmds if c[0] in keep]
+        cmds = [BASELINE, *cmds]
+        for _, a, _, _ in cmds:  # warm: kernel and Numba caches, parser tables, OS file cache
+            _run(a, env)
+        times: dict[str, list[float]] = {c[0]: [] for c in cmds}
+        for r in range(args.repeat):
+            order = cmds if r % 2 == 0 else cmds[::-1]  # interleaved, alternating order
+            for name, a, _, _ in order:
+                times[name].append(_run(a, env))
+    base = statistics.median(times["baseline"])
+    print(f"{'command':<10} {'median s':>9} {'min s':>7} {'x baseline':>11}  goal")
+    ok = True
+    for name, a, goal, ratio_goal in cmds:
+        med = statistics.median(times[name])
+        ratio = med / base
+        goals = []
+        if goal is not None:
+            goals.append(f"<= {goal:g} s " + ("ok" if med <= goal else "MISSED"))
+            ok &= med <= goal
+        if ratio_goal is not None:
+            goals.append(f"<= {ratio_goal:g}x " + ("ok" if ratio <= ratio_goal else "MISSED"))
+            ok &= ratio <= ratio_goal
+        print(f"{name:<10} {med:9.3f} {min(times[name]):7.3f} {ratio:10.2f}x  {'; '.join(goals)}")
+    print(f"({args.repeat} interleaved rounds; baseline: python -c 'import lark, pydantic')")
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
