@@ -343,7 +343,9 @@ def _compile_one(model, dest: Path, jit: bool) -> dict[str, Any]:
     src = generate(layout)
     name = kernel_name(src)
     model_json = model.model_dump_json(indent=2) + "\n"
-    dest.mkdir(parents=True, exist_ok=True)
+    from .atomic import ensure_dir
+
+    ensure_dir(dest, "compiled output")
     atomic_write_text(dest / "model.json", model_json)
     atomic_write_text(dest / f"{name}.py", src.text)
     manifest: dict[str, Any] = {
@@ -669,6 +671,13 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
     return trace, status, message
 
 
+def _trace_sha256(path: Path) -> str:
+    """The trace file's sha256, in its summary: a reader can tell that the two belong together."""
+    from .trace import file_sha256
+
+    return file_sha256(path)
+
+
 def _write_trace(trace, path: Path) -> Path:
     from .trace import write_npz
 
@@ -739,6 +748,9 @@ def sim(
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
     _check_set_file_entries(tgt, entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
+    from .atomic import check_writable  # issue 15: before the run, not after it
+
+    check_writable(trace_path, "trace"), check_writable(summary_path, "summary")
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar)
@@ -751,7 +763,7 @@ def sim(
     sim_time = float(trace.time[-1]) if len(trace.time) else 0.0
     record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind,
               "circuit": meta.get("circuit") or getattr(tgt.model, "name", None),
-              "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
+              "trace": str(trace_path), "trace_sha256": _trace_sha256(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
               "overrides": list(sets or ()), "status": run_status, "message": message,
               **({"scenario_set_files": list(tgt.scenario.set_files)}
                  if tgt.scenario is not None and tgt.scenario.set_files else {}),

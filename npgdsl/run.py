@@ -28,7 +28,7 @@ from .errors import UserError, missing_file
 from .lower import Layout, fill_params, lower
 from .model import CheckedModel
 from .symbols import Overrides, evaluate_symbols
-from .trace import Trace
+from .trace import Trace, check_trace_fits
 
 __all__ = ["Compiled", "compile_model", "ScriptedInputs", "read_inputs", "signal_table", "simulate"]
 
@@ -212,6 +212,7 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     k = comp.kernel
     k.init_outputs(X, P, I, D, np.ascontiguousarray(sigtab[0]))
     every = max(1, int(record_every))
+    check_trace_fits(n // every + 1, layout.n_neurons, "shorten --duration, or record less often")
     rec = np.empty((n // every + 1, layout.n_neurons))
     rec[0] = X[: layout.n_neurons]
     t0 = _time.perf_counter()

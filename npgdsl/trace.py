@@ -18,7 +18,7 @@ import numpy as np
 
 from .atomic import atomic_path
 
-from .errors import missing_file
+from .errors import UserError, missing_file
 
 __all__ = ["Trace", "write_npz", "read_npz", "META_KEY"]
 
@@ -82,7 +82,6 @@ def write_npz(path: str | os.PathLike, trace: Trace, meta: Mapping | None = None
     path = Path(path)
     if path.suffix != ".npz":
         path = path.with_name(path.name + ".npz")
-    path.parent.mkdir(parents=True, exist_ok=True)
     arrays = {"time": np.asarray(trace.time, dtype=np.float64)}
     for k, v in trace.outputs.items():
         if k in ("time", META_KEY):
@@ -93,6 +92,58 @@ def write_npz(path: str | os.PathLike, trace: Trace, meta: Mapping | None = None
         with open(tmp, "wb") as f:
             (np.savez_compressed if compress else np.savez)(f, **arrays)
     return path
+
+
+# A trace's record is held about three times over before it is on disk: the recording
+# array, the trace's own columns, the file being compressed (a safety factor, not in the paper).
+TRACE_MEMORY_FACTOR = 3
+
+
+def available_memory() -> int | None:
+    """Bytes of memory available now (``NPGDSL_MAX_TRACE_BYTES`` overrides; None if unknown)."""
+    env = os.environ.get("NPGDSL_MAX_TRACE_BYTES")
+    if env:
+        try:
+            return int(float(env))
+        except ValueError:
+            pass
+    try:
+        with open("/proc/meminfo") as f:
+            for line in f:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def check_trace_fits(rows: int, columns: int, hint: str) -> None:
+    """Refuse, before it starts, a run whose trace (rows x columns float64) would not fit in
+    memory (E095), instead of simulating until a MemoryError loses everything."""
+    need = int(rows) * int(columns) * 8 * TRACE_MEMORY_FACTOR
+    have = available_memory()
+    if have is not None and need > have:
+        raise UserError("E095", f"the trace would need about {_gb(need)} of memory ({int(rows):,} rows x "
+                                f"{int(columns):,} columns, held {TRACE_MEMORY_FACTOR} times), more than the "
+                                f"{_gb(have)} available", hint)
+
+
+def _gb(n: int) -> str:
+    return f"{n / 1e9:.1f} GB" if n >= 1e8 else f"{n / 1e6:.0f} MB"
+
+
+def file_sha256(path: str | os.PathLike) -> str:
+    """The sha256 of a file (a trace's, named in its summary: the two belong together)."""
+    import hashlib
+
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for block in iter(lambda: f.read(1 << 20), b""):
+            h.update(block)
+    return h.hexdigest()
 
 
 def read_npz(path: str | os.PathLike) -> Trace:

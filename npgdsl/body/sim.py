@@ -245,8 +245,12 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         sig = np.zeros(2 * max(binding.n_signals, 1))
     B, BI, BS = binding.B, binding.BI, binding.BS
     ncol = 1 + 2 * nd + 2 * nf + 4 * nm
-    R = np.full((n // stride + 1, ncol), np.nan)
     rx_keys = list(record_x or {})
+    from ..trace import check_trace_fits  # issue 15: refuse before the run, not at a MemoryError
+
+    check_trace_fits(n // stride + 1, ncol + len(rx_keys) + nf * 6,
+                     "shorten --duration, or record less often (--set record_dt=5ms)")
+    R = np.full((n // stride + 1, ncol), np.nan)
     rx_idx = np.array([record_x[k] for k in rx_keys], dtype=np.int64)
     RX = np.full((n // stride + 1, len(rx_keys)), np.nan)
     world, skel = bw.world, bw.skel

@@ -1,7 +1,7 @@
 """Sweep and tuning files: YAML, validated with pydantic, errors located ``file:line:col``.
 
 Codes: S001 not YAML; S010 unknown key; S011 bad value; S012 unknown parameter;
-S013 unknown metric; S014 bad bounds; S020 bad target. See docs/sweeps.md for
+S013 unknown metric; S014 bad bounds; S015 too many runs; S020 bad target. See docs/sweeps.md for
 the formats.
 """
 from __future__ import annotations
@@ -10,6 +10,8 @@ import hashlib
 import itertools
 import json
 import math
+import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Literal, Optional, Union
@@ -409,9 +411,37 @@ def _load(path, cls):
     return src, f
 
 
+# The most runs a sweep file may ask for (a safety limit, not in the paper; NPGDSL_MAX_SWEEP_RUNS
+# changes it): every run is planned in memory before the first one starts.
+MAX_SWEEP_RUNS = 100_000
+_NAME_RE = re.compile(r"[A-Za-z0-9][A-Za-z0-9_.+-]*")
+
+
+def max_sweep_runs() -> int:
+    env = os.environ.get("NPGDSL_MAX_SWEEP_RUNS")
+    try:
+        return int(env) if env else MAX_SWEEP_RUNS
+    except ValueError:
+        raise UserError("S011", f"NPGDSL_MAX_SWEEP_RUNS={env!r} is not a whole number") from None
+
+
+def _too_many(src: Located, kp: tuple, n: int, what: str) -> UserError:
+    lim = max_sweep_runs()
+    return src.error("S015", kp, f"{what}: {n:,} runs, more than the limit of {lim:,}",
+                     "sweep fewer points (or raise the limit with NPGDSL_MAX_SWEEP_RUNS)")
+
+
+def _check_name(src: Located, key: str, name: str) -> None:
+    """A sweep's or tuning's name names its folder runs/sweep-NAME: one plain file name."""
+    if not _NAME_RE.fullmatch(name) or ".." in name or len(name) > 100:
+        raise src.error("S011", (key,), f"{key}: {name!r} is not a plain name (its results go to runs/{key}-NAME/)",
+                        "use letters, digits, '_', '-', '.' (no '/' and no '..'), at most 100 characters")
+
+
 def load_sweep(path: str | Path) -> SweepPlan:
     path = Path(path)
     src, f = _load(path, SweepFile)
+    _check_name(src, "sweep", f.sweep)
     base = path.resolve().parent
     info, duration, settle, fixed = _common(src, f, base)
     if not f.parameters:
@@ -431,6 +461,8 @@ def load_sweep(path: str | Path) -> SweepPlan:
             r = ps.range
             a = _convert(src, info, name, r.start, kp + ("range", "start"))
             b = _convert(src, info, name, r.stop, kp + ("range", "stop"))
+            if r.num > max_sweep_runs():
+                raise _too_many(src, kp + ("range", "num"), r.num, "num")
             if r.num == 1 and a != b:
                 raise src.error("S014", kp + ("range", "num"), "num: 1 point between two different bounds",
                                 "use num >= 2, or a grid with one value")
@@ -444,6 +476,10 @@ def load_sweep(path: str | Path) -> SweepPlan:
             if r.log and lo <= 0:
                 raise src.error("S014", kp + ("random", "low"), "log: true needs positive bounds")
             randoms.append((name, lo, hi, r.log))
+    total = math.prod(len(v) for _, v in axes) * (f.samples or 1 if randoms else 1)
+    if total > max_sweep_runs():
+        raise _too_many(src, ("samples",) if randoms and "samples" in src.data and f.samples > max_sweep_runs()
+                        else ("parameters",), total, "the sweep")
     if randoms and f.samples is None:
         raise src.error("S011", ("samples",) if "samples" in src.data else ("parameters",),
                         "random parameters need `samples: N` (draws per grid point)")
@@ -500,6 +536,7 @@ def _expr_error(src: Located, kp: tuple, text: str, e: ExprError) -> UserError:
 def load_tune(path: str | Path) -> TunePlan:
     path = Path(path)
     src, f = _load(path, TuneFile)
+    _check_name(src, "tune", f.tune)
     base = path.resolve().parent
     info, duration, settle, fixed = _common(src, f, base)
     if not f.parameters:

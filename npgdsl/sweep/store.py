@@ -15,6 +15,7 @@ reading), so a finished sweep holds every run exactly once.
 """
 from __future__ import annotations
 
+import contextlib
 import json
 import math
 import os
@@ -23,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..atomic import atomic_write_bytes
+from ..atomic import atomic_write_bytes, ensure_dir, output_error
 
 __all__ = ["RunStore", "clean"]
 
@@ -60,10 +61,55 @@ def _column(col):
     return col
 
 
+def _owner(path: Path) -> int | None:
+    try:
+        text = path.read_text().strip()
+    except OSError:
+        return None
+    return int(text) if text.isdigit() else None
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+@contextlib.contextmanager
+def _flocked(fcntl, path: Path):
+    fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)
+
+
+_CHILD_CLOSE: set[int] = set()
+
+
+def _close_in_children(fd: int) -> None:
+    """Close ``fd`` in every process forked from this one (a forked worker must not hold the
+    sweep's lock: only closing its copy, never unlocking, which would unlock the parent's)."""
+    if not _CHILD_CLOSE:
+        os.register_at_fork(after_in_child=_close_inherited)
+    _CHILD_CLOSE.add(fd)
+
+
+def _close_inherited() -> None:
+    for fd in list(_CHILD_CLOSE):
+        with contextlib.suppress(OSError):
+            os.close(fd)
+    _CHILD_CLOSE.clear()
+
+
 class RunStore:
     def __init__(self, directory: str | Path, fingerprint: str, manifest: dict):
-        self.dir = Path(directory)
-        self.dir.mkdir(parents=True, exist_ok=True)
+        self.dir = ensure_dir(directory, "sweep folder")
         self._lock_fd = self._lock()
         man = self.dir / "manifest.json"
         if man.exists():
@@ -86,17 +132,50 @@ class RunStore:
         self._fh = open(self.rows_path, "ab")
 
     def _lock(self):
+        """An exclusive flock on DIR/.lock, which holds the owner's pid. Forked children do
+        not keep it (their copy is closed at fork), so it goes with its owner; a lock that is
+        still held while the pid in it is gone (workers of an older npgdsl that outlived a
+        kill -9) is taken over: a fresh lock file is renamed over it."""
         try:
             import fcntl
         except ImportError:  # pragma: no cover
             return None
-        fd = os.open(self.dir / ".lock", os.O_RDWR | os.O_CREAT, 0o644)
+        path = self.dir / ".lock"
+        fd = self._try_lock(fcntl, path)
+        if fd is None:
+            with _flocked(fcntl, self.dir / ".lock.takeover"):
+                fd = self._try_lock(fcntl, path)
+                if fd is None:
+                    owner = _owner(path)
+                    if owner is None or _pid_alive(owner):
+                        raise UserError("S030", f"another npgc sweep/tune is writing {self.dir}"
+                                        + (f" (process {owner})" if owner else ""),
+                                        "wait for it, or give another --out DIR") from None
+                    fd = self._take_over(fcntl, path)
+        os.ftruncate(fd, 0)
+        os.pwrite(fd, f"{os.getpid()}\n".encode(), 0)
+        _close_in_children(fd)
+        return fd
+
+    @staticmethod
+    def _try_lock(fcntl, path: Path):
+        try:
+            fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+        except OSError as e:
+            raise output_error(path, e, "sweep folder") from None
         try:
             fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except OSError:
             os.close(fd)
-            raise UserError("S030", f"another npgc sweep/tune is writing {self.dir}",
-                            "wait for it, or give another --out DIR") from None
+            return None
+        return fd
+
+    @staticmethod
+    def _take_over(fcntl, path: Path):
+        tmp = path.with_name(f".lock.{os.getpid()}.new")
+        fd = os.open(tmp, os.O_RDWR | os.O_CREAT | os.O_TRUNC | os.O_CLOEXEC, 0o644)
+        fcntl.flock(fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        os.replace(tmp, path)
         return fd
 
     def _read(self) -> None:
@@ -174,6 +253,7 @@ class RunStore:
         if fh is not None and not fh.closed:
             fh.close()
         if self._lock_fd is not None:
+            _CHILD_CLOSE.discard(self._lock_fd)  # the number may be reused by another file
             try:
                 os.close(self._lock_fd)
             except OSError:
