@@ -514,10 +514,9 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         if not man.is_file():
             raise _user_error("E092", f"{p} is not a compiled output (no manifest.json)",
                               "make one with `npgc compile FILE -o DIR`, or give a .circuit file or a scenario name")
-        from .model import CheckedModel
+        from .compiled import load_compiled
 
-        manifest = json.loads(man.read_text())
-        model = CheckedModel.model_validate_json((p / manifest.get("model", "model.json")).read_text())
+        model, manifest = load_compiled(p)
         return Target(name=model.name, kind="compiled", model=model, extra={"manifest": manifest})
     if p.suffix in (".yaml", ".yml") and p.is_file() and not named:
         from .body.scenario import load_scenario
@@ -928,6 +927,11 @@ def _load_trace(path: str) -> dict[str, Any]:
     import numpy as np
 
     _require_file(path, "trace")
+    from .compiled import is_npz
+
+    if not is_npz(path):
+        raise _user_error("E091", f"{path}: not a trace (an .npz file is a zip archive; this is not one)",
+                          "traces are written by `npgc sim`")
     try:
         with np.load(path, allow_pickle=False) as z:
             return {k: z[k] for k in z.files}

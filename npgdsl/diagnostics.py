@@ -123,7 +123,7 @@ def render(diag: Diagnostic, sources: Mapping[str, str] | None = None) -> str:
             try:
                 with open(diag.span.path, encoding="utf-8") as f:
                     src = f.read()
-            except OSError:
+            except (OSError, UnicodeDecodeError):  # not a text file: no line to quote
                 src = None
         out.extend(_caret_lines(diag.span, src))
     for note, span in diag.notes:

@@ -20,6 +20,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
@@ -140,6 +141,20 @@ def _read(path: str) -> str | None:
         return None
 
 
+def _unreadable(path: str) -> Diagnostic:
+    """E092 for a file that cannot be read: why, at the first byte that is not UTF-8."""
+    from .errors import UserError, read_text
+
+    try:
+        read_text(path, "E092", "circuit file")
+    except UserError as e:
+        m = re.match(r"(.*):(\d+):(\d+): (.*)", e.message)
+        if m and m.group(1) == path:
+            return Diagnostic("E092", m.group(4), M.Span(path=path, line=int(m.group(2)), col=int(m.group(3))), e.hint)
+        return Diagnostic("E092", e.message, None, e.hint)
+    return Diagnostic("E092", f"cannot read file '{path}'", None, None)
+
+
 def resolve_import(target: str, importer: str) -> str | None:
     """An import is looked up beside the importing file, then in the library (circuits/)."""
     cands = [Path(importer).parent / target, circuits_dir() / target]
@@ -167,8 +182,7 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
             text = _read(path)
         if text is None:
             if span is None:
-                diags.append(Diagnostic("E092", f"cannot read file '{path}'", None,
-                                        "check the path" if not os.path.exists(path) else None))
+                diags.append(_unreadable(path))
             return
         tree, d = S.parse(text, path)
         diags.extend(d)

@@ -24,7 +24,7 @@ import numpy as np
 from . import __version__
 from .cache import Kernel, load_kernel
 from .codegen import KernelSource, generate
-from .errors import UserError, missing_file
+from .errors import UserError, missing_file, read_text
 from .lower import Layout, fill_params, lower
 from .model import CheckedModel
 from .symbols import Overrides, evaluate_symbols
@@ -86,10 +86,7 @@ def read_inputs(path: str | Path, signals: Sequence[str]) -> ScriptedInputs:
     path = Path(path)
     if not path.exists():
         raise missing_file(path, "inputs file")
-    try:
-        text = path.read_text(encoding="utf-8-sig")
-    except UnicodeDecodeError:
-        raise _csv_error(path, 0, "not a text (UTF-8) file") from None
+    text = read_text(path, "E091", "inputs file (CSV)", encoding="utf-8-sig")
     rows = [(i + 1, r) for i, r in enumerate(csv.reader(text.splitlines()))]
     rows = [(n, [c.strip() for c in r]) for n, r in rows if r and any(c.strip() for c in r) and not r[0].lstrip().startswith("#")]
     if not rows:

@@ -60,7 +60,7 @@ def read_set_file(path: str | Path, code_file: str = "S001", code_value: str = "
     """The entries of an overrides file, in order. ``code_file`` for a file that is not YAML or
     has no ``set:`` mapping, ``code_value`` for an entry that is not a number or a quantity."""
     p = Path(path)
-    if not p.is_file():
+    if not p.exists():
         raise UserError("E092", f"overrides file not found: {path}", "check the path")
     src = load_located(p, code_file)
     d = src.data

@@ -12,7 +12,7 @@ from typing import Any, Iterable
 
 import yaml
 
-from ..errors import UserError
+from ..errors import UserError, read_text
 
 Path_ = tuple  # a key path: ("legs", "LH", "offset")
 
@@ -80,27 +80,6 @@ MAX_ALIAS_NODES = 100_000
 
 _LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)  # libyaml when PyYAML was built with it
 _MEMO: dict[tuple, tuple] = {}  # (resolved path, mtime, size, code) -> (data, marks, key_marks)
-
-
-def read_text(path: str | Path, code: str, what: str = "file") -> str:
-    """The text of a UTF-8 file, or a UserError with ``code`` that says why it cannot be read
-    (a folder, no permission, bytes that are not UTF-8 -- at their line and column)."""
-    p = Path(path)
-    try:
-        data = p.read_bytes()
-    except FileNotFoundError:
-        raise UserError("E092", f"{what} not found: {path}", "check the path") from None
-    except IsADirectoryError:
-        raise UserError(code, f"{path}: is a folder, not a {what}", "give a file") from None
-    except OSError as e:
-        raise UserError(code, f"{path}: cannot be read: {e.strerror or e}", "check the path and its permissions") from None
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as e:
-        line = data.count(b"\n", 0, e.start) + 1
-        col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
-        raise UserError(code, f"{path}:{line}:{col}: not UTF-8 text (byte 0x{data[e.start]:02x})",
-                        f"save the {what} as UTF-8") from None
 
 
 def load_located(path: str | Path, code_syntax: str = "B001") -> Located:
