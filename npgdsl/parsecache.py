@@ -64,12 +64,13 @@ def _write(path: Path, parser) -> None:
     from lark.lexer import TerminalDef
 
     from .atomic import atomic_write_bytes
+    from .errors import UserError
 
     data, memo = parser.memo_serialize([TerminalDef, Rule])
     payload = marshal.dumps({"data": data, "memo": memo})
     try:
         atomic_write_bytes(path, MAGIC + hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload)
-    except OSError:
+    except (OSError, UserError):
         pass  # a read-only or unusable cache: the next process builds the parser again
 
 
