@@ -6,7 +6,10 @@ then ``--repeat`` times, interleaved with the baseline ``python -c "import lark,
 with the other commands (round after round, so a drifting machine shifts every command alike).
 Printed: each command's median wall time, its ratio to the baseline's median, and the goal.
 
-    .venv/bin/python benchmarks/bench_cli.py [--repeat 7] [--only check,help]
+    .venv/bin/python benchmarks/bench_cli.py [--repeat 7] [--only check,help] [--compare DIR]
+
+``--compare DIR`` also runs every command from another source tree (e.g. an older commit
+exported with ``git archive``), interleaved with this one, and prints the ratio new / old.
 
 Goals (issue 12): ``check circuits/cat.circuit`` <= 0.35 s and <= 1.5x the baseline;
 ``sim fictive --duration 0.1`` <= 0.8 s (and no dartpy import: tests/test_cli_startup.py);
@@ -39,9 +42,9 @@ def _commands(out: Path) -> list[tuple[str, list[str], float | None, float | Non
     ]
 
 
-def _run(argv: list[str], env: dict) -> float:
+def _run(argv: list[str], env: dict, cwd: Path = ROOT) -> float:
     t0 = time.perf_counter()
-    p = subprocess.run([sys.executable, *argv], env=env, cwd=ROOT, stdout=subprocess.DEVNULL,
+    p = subprocess.run([sys.executable, *argv], env=env, cwd=cwd, stdout=subprocess.DEVNULL,
                        stderr=subprocess.PIPE, text=True)
     dt = time.perf_counter() - t0
     if p.returncode != 0:
@@ -49,30 +52,43 @@ def _run(argv: list[str], env: dict) -> float:
     return dt
 
 
+def _env(root: Path, cache: str | None) -> dict:
+    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(root), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep))
+    if cache:
+        env["NPGDSL_CACHE"] = cache
+    return env
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--repeat", type=int, default=7, help="timed rounds (after one warming round)")
     ap.add_argument("--only", default=None, help="comma-separated subset of: help, check, fictive, hindlegs")
+    ap.add_argument("--compare", type=Path, default=None, help="another source tree, timed interleaved with this one")
     args = ap.parse_args(argv)
-    env = dict(os.environ, PYTHONPATH=os.pathsep.join([str(ROOT), os.environ.get("PYTHONPATH", "")]).rstrip(os.pathsep))
     with tempfile.TemporaryDirectory(prefix="bench_cli_") as tmp:
+        trees = [("new", ROOT, _env(ROOT, None))]
+        if args.compare is not None:  # its own cache folder: kernels and tables of its own version
+            old = args.compare.resolve()
+            trees.append(("old", old, _env(old, str(Path(tmp) / "old-cache"))))
         cmds = _commands(Path(tmp))
         if args.only:
             keep = set(args.only.split(","))
             cmds = [c for c in cmds if c[0] in keep]
         cmds = [BASELINE, *cmds]
-        for _, a, _, _ in cmds:  # warm: kernel and Numba caches, parser tables, OS file cache
-            _run(a, env)
-        times: dict[str, list[float]] = {c[0]: [] for c in cmds}
+        jobs = [(tree, root, env, c) for c in cmds for tree, root, env in trees
+                if not (tree == "old" and c[0] == "baseline")]
+        for tree, root, env, (_, a, _, _) in jobs:  # warm: kernel and Numba caches, parser tables, OS file cache
+            _run([x.replace(str(ROOT), str(root)) for x in a], env, root)
+        times: dict[tuple, list[float]] = {(j[0], j[3][0]): [] for j in jobs}
         for r in range(args.repeat):
-            order = cmds if r % 2 == 0 else cmds[::-1]  # interleaved, alternating order
-            for name, a, _, _ in order:
-                times[name].append(_run(a, env))
-    base = statistics.median(times["baseline"])
-    print(f"{'command':<10} {'median s':>9} {'min s':>7} {'x baseline':>11}  goal")
+            order = jobs if r % 2 == 0 else jobs[::-1]  # interleaved, alternating order
+            for tree, root, env, (name, a, _, _) in order:
+                times[(tree, name)].append(_run([x.replace(str(ROOT), str(root)) for x in a], env, root))
+    base = statistics.median(times[("new", "baseline")])
+    print(f"{'command':<10} {'median s':>9} {'min s':>7} {'x baseline':>11}  goal" + ("   old s  new/old" if args.compare else ""))
     ok = True
     for name, a, goal, ratio_goal in cmds:
-        med = statistics.median(times[name])
+        med = statistics.median(times[("new", name)])
         ratio = med / base
         goals = []
         if goal is not None:
@@ -81,7 +97,11 @@ def main(argv: list[str] | None = None) -> int:
         if ratio_goal is not None:
             goals.append(f"<= {ratio_goal:g}x " + ("ok" if ratio <= ratio_goal else "MISSED"))
             ok &= ratio <= ratio_goal
-        print(f"{name:<10} {med:9.3f} {min(times[name]):7.3f} {ratio:10.2f}x  {'; '.join(goals)}")
+        line = f"{name:<10} {med:9.3f} {min(times[('new', name)]):7.3f} {ratio:10.2f}x  {'; '.join(goals)}"
+        if ("old", name) in times:
+            old_med = statistics.median(times[("old", name)])
+            line += f"   {old_med:.3f}  {med / old_med:.2f}"
+        print(line)
     print(f"({args.repeat} interleaved rounds; baseline: python -c 'import lark, pydantic')")
     return 0 if ok else 1
 

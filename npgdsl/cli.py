@@ -31,8 +31,6 @@ from pathlib import Path
 from typing import Any, Optional
 
 import typer
-from rich.console import Console
-from rich.table import Table
 
 from . import __version__
 from .atomic import atomic_write_bytes, atomic_write_text
@@ -52,8 +50,29 @@ DEFAULT_DURATION = 5.0  # s, bodyless runs (a scenario file gives its own)
 DEFAULT_DT = 0.5e-3  # s, bodyless runs
 DEFAULT_OUT = "runs"
 
-out = Console(highlight=False, soft_wrap=True)
-err = Console(stderr=True, highlight=False, soft_wrap=True)
+class _Console:
+    """A rich Console made on first use (rich is not imported by `npgc --help` or `check`)."""
+
+    def __init__(self, **kw):
+        self._kw = kw
+        self._console = None
+
+    def __getattr__(self, name):
+        if self._console is None:
+            from rich.console import Console
+
+            self._console = Console(**self._kw)
+        return getattr(self._console, name)
+
+
+def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
+    from rich.table import Table as _Table
+
+    return _Table(*args, **kw)
+
+
+out = _Console(highlight=False, soft_wrap=True)
+err = _Console(stderr=True, highlight=False, soft_wrap=True)
 
 app = typer.Typer(
     name="npgc",
@@ -61,6 +80,7 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain help: typer's rich help costs its start-up twice over (issue 12)
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 
@@ -960,7 +980,7 @@ def analyze(
     _print_summary({"trace": trace}, s, None)
 
 
-@app.command()
+@app.command(short_help="Draw the paper's Fig. 6 for a run (PNG, SVG, GIF).")
 def plot(
     trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Output folder (default: beside the trace)."),
