@@ -107,7 +107,10 @@ def test_a_failed_write_leaves_the_old_file(tmp_path, monkeypatch):
         raise OSError("disk full")
 
     monkeypatch.setattr(os, "replace", boom)
-    with pytest.raises(OSError):
+    from npgdsl.errors import UserError
+
+    with pytest.raises(UserError) as e:  # an output that cannot be written is E099 (issue 15)
         write_npz(out, Trace(time=np.zeros(2), outputs={"a": np.ones(2)}))
+    assert e.value.code == "E099" and "disk full" in e.value.message
     assert out.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["run.npz"]
