@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import contextlib
 import errno
+import glob
 import os
 import tempfile
 from pathlib import Path
@@ -65,12 +66,12 @@ def clean_stale_temporaries(path: str | os.PathLike, suffix: str = ".tmp") -> li
     prefix = _tmp_prefix(path)
     removed = []
     try:
-        entries = list(path.parent.glob(f"{glob_escape(prefix)}*{glob_escape(suffix)}"))
+        entries = list(path.parent.glob(f"{glob.escape(prefix)}*{glob.escape(suffix)}"))
     except OSError:
         return removed
     for q in entries:
         pid = q.name[len(prefix):].split(".", 1)[0]
-        if not pid.isdigit() or _alive(int(pid)):
+        if not pid.isdigit() or pid_alive(int(pid)):
             continue
         with contextlib.suppress(OSError):
             q.unlink()
@@ -78,13 +79,8 @@ def clean_stale_temporaries(path: str | os.PathLike, suffix: str = ".tmp") -> li
     return removed
 
 
-def glob_escape(s: str) -> str:
-    import glob
-
-    return glob.escape(s)
-
-
-def _alive(pid: int) -> bool:
+def pid_alive(pid: int) -> bool:
+    """A process of this id runs (ours included); one we may not signal counts as running."""
     if pid == os.getpid():
         return True
     try:
@@ -94,6 +90,28 @@ def _alive(pid: int) -> bool:
     except PermissionError:
         return True
     return True
+
+
+@contextlib.contextmanager
+def file_lock(path: str | os.PathLike) -> Iterator[None]:
+    """An exclusive advisory lock on the file ``path`` (POSIX flock), held for the block. A
+    no-op where there is no flock, and where the lock file cannot be made (a read-only folder:
+    nothing is written there to race over)."""
+    try:
+        import fcntl
+    except ImportError:  # pragma: no cover - not POSIX
+        yield
+        return
+    try:
+        fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
+    except OSError:
+        yield
+        return
+    try:
+        fcntl.flock(fd, fcntl.LOCK_EX)
+        yield
+    finally:
+        os.close(fd)  # closing the last descriptor releases the lock
 
 
 def ensure_dir(folder: str | os.PathLike, what: str = "output") -> Path:

@@ -41,6 +41,7 @@ from pathlib import Path
 from types import ModuleType
 
 from . import __version__
+from .atomic import file_lock
 from .errors import UserError
 
 __all__ = ["cache_dir", "kernel_hash", "kernel_name", "load_kernel", "Kernel", "warm_up", "body_source_hash"]
@@ -138,28 +139,6 @@ def _usable_dir(directory: Path) -> Path:
     return directory
 
 
-@contextlib.contextmanager
-def _locked(path: Path):
-    """An exclusive advisory lock on ``path`` (POSIX flock; a no-op elsewhere, and in a
-    folder nobody can write: nothing is written there to race over)."""
-    try:
-        import fcntl
-    except ImportError:  # pragma: no cover - not POSIX
-        yield
-        return
-    try:
-        fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o644)
-    except OSError:
-        yield
-        return
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
-        yield
-    finally:
-        fcntl.flock(fd, fcntl.LOCK_UN)
-        os.close(fd)
-
-
 @dataclass
 class Kernel:
     """A loaded kernel module and where it came from."""
@@ -205,7 +184,7 @@ def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool
     written = False
     if path.exists() and _verified(path, name):
         return name, path, False
-    with _locked(directory / f".{name}.lock"):
+    with file_lock(directory / f".{name}.lock"):
         if path.exists() and _verified(path, name):
             return name, path, False
         try:
@@ -337,7 +316,7 @@ def load_kernel(source, directory: Path | None = None, warm: bool = True) -> Ker
     if name in sys.modules:
         module = sys.modules[name]
     else:
-        with _locked(path.parent / f".{name}.lock"):
+        with file_lock(path.parent / f".{name}.lock"):
             spec = importlib.util.spec_from_file_location(name, path)
             module = importlib.util.module_from_spec(spec)
             sys.modules[name] = module

@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..atomic import atomic_write_bytes, ensure_dir, output_error
+from ..atomic import atomic_write_bytes, ensure_dir, file_lock, output_error, pid_alive
 
 __all__ = ["RunStore", "clean"]
 
@@ -67,26 +67,6 @@ def _owner(path: Path) -> int | None:
     except OSError:
         return None
     return int(text) if text.isdigit() else None
-
-
-def _pid_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
-@contextlib.contextmanager
-def _flocked(fcntl, path: Path):
-    fd = os.open(path, os.O_RDWR | os.O_CREAT | os.O_CLOEXEC, 0o644)
-    try:
-        fcntl.flock(fd, fcntl.LOCK_EX)
-        yield
-    finally:
-        os.close(fd)
 
 
 _CHILD_CLOSE: set[int] = set()
@@ -143,11 +123,11 @@ class RunStore:
         path = self.dir / ".lock"
         fd = self._try_lock(fcntl, path)
         if fd is None:
-            with _flocked(fcntl, self.dir / ".lock.takeover"):
+            with file_lock(self.dir / ".lock.takeover"):
                 fd = self._try_lock(fcntl, path)
                 if fd is None:
                     owner = _owner(path)
-                    if owner is None or _pid_alive(owner):
+                    if owner is None or pid_alive(owner):
                         raise UserError("S030", f"another npgc sweep/tune is writing {self.dir}"
                                         + (f" (process {owner})" if owner else ""),
                                         "wait for it, or give another --out DIR") from None
