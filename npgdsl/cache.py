@@ -27,6 +27,7 @@ Numba's cache key).
 from __future__ import annotations
 
 import contextlib
+import functools
 import hashlib
 import importlib
 import importlib.abc
@@ -84,6 +85,7 @@ def _versions() -> str:
             f"numpy={numpy.__version__};python={sys.version_info[0]}.{sys.version_info[1]}")
 
 
+@functools.lru_cache(maxsize=16)
 def content_key(text: str) -> str:
     """The kernel text as the cache keys it: its Python tokens without the comments. The
     comments name the circuit files and lines the code came from, which differ for the same
@@ -153,12 +155,15 @@ class Kernel:
         return getattr(self.module, item)
 
 
-def _verified(path: Path, name: str) -> bool:
-    """The file is a kernel whose text hashes to ``name`` (the first line is the header)."""
+def _verified(path: Path, name: str, expected: str | None = None) -> bool:
+    """The file is a kernel whose text hashes to ``name`` (the first line is the header);
+    ``expected``, the text this process would write, is accepted without hashing."""
     try:
         text = path.read_text(encoding="utf-8")
     except (OSError, UnicodeDecodeError):
         return False
+    if expected is not None and text == expected:
+        return True
     head, sep, body = text.partition("\n")
     return bool(sep) and head.startswith(f"# kernel {name} ") and kernel_name(body) == name
 
@@ -182,10 +187,11 @@ def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool
     name = kernel_name(text)
     path = directory / f"{name}.py"
     written = False
-    if path.exists() and _verified(path, name):
+    expected = HEADER.format(name=name) + text
+    if path.exists() and _verified(path, name, expected):
         return name, path, False
     with file_lock(directory / f".{name}.lock"):
-        if path.exists() and _verified(path, name):
+        if path.exists() and _verified(path, name, expected):
             return name, path, False
         try:
             fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
@@ -194,8 +200,7 @@ def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool
             raise _cache_error(directory, f"{what}kernel {name} and cannot be written ({e.strerror or e})") from None
         try:
             with os.fdopen(fd, "w", encoding="utf-8") as f:
-                f.write(HEADER.format(name=name))
-                f.write(text)
+                f.write(expected)
             _remove(_numba_files(directory, name))  # machine code of a file that was not this one
             os.replace(tmp, path)
             written = True
