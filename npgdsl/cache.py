@@ -21,8 +21,8 @@ loaded. A read-only cache that holds the kernel still serves it; a cache that ca
 
 The cache directory is ``$NPGDSL_CACHE`` if set, else ``$XDG_CACHE_HOME/npgdsl``
 (``~/.cache/npgdsl``). Writers take a lock file and rename a temporary file into place, so
-racing processes are safe; a valid kernel file is never rewritten (its mtime is part of
-Numba's cache key).
+racing processes are safe; a valid kernel file is never rewritten (Numba's index holds the
+source file's stamp).
 """
 from __future__ import annotations
 
