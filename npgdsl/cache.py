@@ -42,7 +42,7 @@ from pathlib import Path
 from types import ModuleType
 
 from . import __version__
-from .atomic import file_lock
+from .atomic import clean_stale_temporaries, file_lock
 from .errors import UserError
 
 __all__ = ["cache_dir", "kernel_hash", "kernel_name", "load_kernel", "Kernel", "warm_up", "body_source_hash"]
@@ -193,8 +193,9 @@ def write_kernel(source, directory: Path | None = None) -> tuple[str, Path, bool
     with file_lock(directory / f".{name}.lock"):
         if path.exists() and _verified(path, name, expected):
             return name, path, False
+        clean_stale_temporaries(path)  # of a writer killed while writing this kernel
         try:
-            fd, tmp = tempfile.mkstemp(prefix=f".{name}.", suffix=".tmp", dir=directory)
+            fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.{os.getpid()}.", suffix=".tmp", dir=directory)
         except OSError as e:
             what = "does not hold a valid " if path.exists() else "has no "
             raise _cache_error(directory, f"{what}kernel {name} and cannot be written ({e.strerror or e})") from None

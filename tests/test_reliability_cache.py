@@ -113,9 +113,13 @@ def test_a_kernel_file_that_does_not_match_its_hash_is_replaced(warm, tmp_path, 
         f.write_bytes(os.urandom(4000))
     else:  # tampered: runs at import if it is used
         f.write_bytes(good + f"\nopen({str(tmp_path / 'ran')!r}, 'w')\n".encode())
+    dead = int(subprocess.run([PY, "-c", "import os; print(os.getpid())"], capture_output=True, text=True).stdout)
+    left = c / f".{f.name}.{dead}.a1b2c3.tmp"  # what a writer killed with -9 leaves
+    left.write_bytes(good[:100])
     r = _ok(_child(warm[0], c))
     assert r["written"] and r["name"] == warm[2]
     assert f.read_bytes() == good and not (tmp_path / "ran").exists()
+    assert not left.exists()
 
 
 @pytest.mark.parametrize("which,damage", [("nbi", "garbage"), ("nbi", "truncated"), ("nbc", "garbage"),
