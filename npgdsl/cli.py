@@ -34,10 +34,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
-import numpy as np
 import typer
-from rich.console import Console
-from rich.table import Table
 
 from . import __version__
 from .io.atomic import atomic_write_bytes, atomic_write_text
@@ -57,8 +54,29 @@ DEFAULT_DURATION = 5.0  # s, bodyless runs (a scenario file gives its own)
 DEFAULT_DT = 0.5e-3  # s, bodyless runs
 DEFAULT_OUT = "runs"
 
-out = Console(highlight=False, soft_wrap=True)
-err = Console(stderr=True, highlight=False, soft_wrap=True)
+class _Console:
+    """A rich Console made on first use (rich is not imported by `npgc --help` or `check`)."""
+
+    def __init__(self, **kw):
+        self._kw = kw
+        self._console = None
+
+    def __getattr__(self, name):
+        if self._console is None:
+            from rich.console import Console
+
+            self._console = Console(**self._kw)
+        return getattr(self._console, name)
+
+
+def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
+    from rich.table import Table as _Table
+
+    return _Table(*args, **kw)
+
+
+out = _Console(highlight=False, soft_wrap=True)
+err = _Console(stderr=True, highlight=False, soft_wrap=True)
 
 app = typer.Typer(
     name="npgc",
@@ -66,6 +84,7 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain help: typer's rich help costs its start-up twice over (issue 12)
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 
@@ -137,7 +156,7 @@ def _body_checker_for(body: Optional[str]):
         return None
     from .body.bind import body_checker
 
-    scen = _body_scenarios()
+    scen = _body_scenario_names()
     if body in scen:
         from .body.scenario import load_scenario
 
@@ -364,7 +383,9 @@ def _compile_one(model, layout, src, dest: Path, jit: bool) -> dict[str, Any]:
     from .cache import kernel_hash, kernel_name, load_kernel
     name = kernel_name(src)
     model_json = model.model_dump_json(indent=2) + "\n"
-    dest.mkdir(parents=True, exist_ok=True)
+    from .io.atomic import ensure_dir
+
+    ensure_dir(dest, "compiled output")
     atomic_write_text(dest / "model.json", model_json)
     atomic_write_text(dest / f"{name}.py", src.text)
     manifest: dict[str, Any] = {
@@ -498,6 +519,13 @@ def _body_scenarios() -> dict[str, str]:
     return {name: doc for name, doc in sc.list_scenarios()}
 
 
+def _body_scenario_names() -> list[str]:
+    """The body scenarios' names, without loading them (nor importing the body)."""
+    from .body.catalog import scenario_names
+
+    return scenario_names()
+
+
 def scenarios() -> dict[str, str]:
     """Every named scenario and its one-line description."""
     names: dict[str, str] = {}
@@ -510,21 +538,20 @@ def scenarios() -> dict[str, str]:
 
 def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
-    if circuit is not None and target not in _body_scenarios() and p.suffix not in (".yaml", ".yml"):
+    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml"):
         raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
                           "e.g. npgc sim hindlegs --circuit my_legs.circuit")
     # a scenario's name wins over a folder of the same name that is not a compiled output
     # (e.g. the output folder of an earlier `npgc sim free --out free/`)
-    named = target in _body_scenarios() or target in BODYLESS_SCENARIOS
+    named = target in _body_scenario_names() or target in BODYLESS_SCENARIOS
     if p.is_dir() and not (named and not (p / "manifest.json").is_file()):
         man = p / "manifest.json"
         if not man.is_file():
             raise _user_error("E092", f"{p} is not a compiled output (no manifest.json)",
                               "make one with `npgc compile FILE -o DIR`, or give a .circuit file or a scenario name")
-        from .model import CheckedModel
+        from .compiled import load_compiled
 
-        manifest = json.loads(man.read_text())
-        model = CheckedModel.model_validate_json((p / manifest.get("model", "model.json")).read_text())
+        model, manifest = load_compiled(p)
         return Target(name=model.name, kind="compiled", model=model, extra={"manifest": manifest})
     if p.suffix in (".yaml", ".yml") and p.is_file() and not named:
         from .body.scenario import load_scenario
@@ -537,11 +564,11 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         if len(models) != 1:
             raise _user_error("E052", f"{target} defines {len(models)} circuits; sim runs one")
         return Target(name=p.stem, kind="circuit", model=models[0])
-    body = _body_scenarios()
-    if target in body:
+    if target in _body_scenario_names():
         from .body.scenario import load_scenario
 
-        return _scenario_target(target, load_scenario(target), circuit, body[target])
+        sc = load_scenario(target)
+        return _scenario_target(target, sc, circuit, sc.doc)
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
         path = _find_bodyless_circuit(fname)
@@ -625,6 +652,8 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
                                **{k: given.texts[k] for k in given.circuit}})
         res, _ = run_circuit(t.model, sc, overrides=overrides,
                              duration=duration, progress=progress, events=events)
+        import numpy as np
+
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
         meta = dict(res.meta)
@@ -653,6 +682,13 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
     if message:
         meta["message"] = message
     return trace, status, message
+
+
+def _trace_sha256(path: Path) -> str:
+    """The trace file's sha256, in its summary: a reader can tell that the two belong together."""
+    from .io.trace import file_sha256
+
+    return file_sha256(path)
 
 
 def _write_trace(trace, path: Path) -> Path:
@@ -728,6 +764,9 @@ def sim(
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
     _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
+    from .io.atomic import check_writable  # issue 15: before the run, not after it
+
+    check_writable(trace_path, "trace"), check_writable(summary_path, "summary")
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar,
@@ -741,7 +780,7 @@ def sim(
     sim_time = float(trace.time[-1]) if len(trace.time) else 0.0
     record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind,
               "circuit": meta.get("circuit") or getattr(tgt.model, "name", None),
-              "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
+              "trace": str(trace_path), "trace_sha256": _trace_sha256(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
               "overrides": list(sets or ()), "status": run_status, "message": message,
               **({"scenario_set_files": list(tgt.scenario.set_files)}
                  if tgt.scenario is not None and tgt.scenario.set_files else {}),
@@ -886,6 +925,11 @@ def _load_trace(path: str) -> dict[str, Any]:
     import numpy as np
 
     _require_file(path, "trace")
+    from .compiled import is_npz
+
+    if not is_npz(path):
+        raise _user_error("E091", f"{path}: not a trace (an .npz file is a zip archive; this is not one)",
+                          "traces are written by `npgc sim`")
     try:
         with np.load(path, allow_pickle=False) as z:
             return {k: z[k] for k in z.files}
@@ -943,7 +987,7 @@ def analyze(
     _print_summary({"trace": trace}, s, None)
 
 
-@app.command()
+@app.command(short_help="Draw the paper's Fig. 6 for a run (PNG, SVG, GIF).")
 def plot(
     trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Output folder (default: beside the trace)."),

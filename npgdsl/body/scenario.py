@@ -22,6 +22,7 @@ from ..params import LEG_PARAM_RE, PARAMS  # the run's parameter names (shared w
 from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, LENGTH, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
+from .catalog import scenario_dir
 from .schema import ANGULAR_SPEED, SI, BodySpec, load_body
 from ..io.yamlsrc import Located, load_located, raise_validation, suggest
 
@@ -215,10 +216,6 @@ def _circuit_file(name: str, p: Path, src) -> str:
             return str((base / name).resolve())
     raise src.error("B053", ("circuit",), f"circuit file not found: {name}",
                     f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
-
-
-def scenario_dir() -> Path:
-    return circuits_dir() / "scenarios"
 
 
 def list_scenarios() -> list[tuple[str, str]]:

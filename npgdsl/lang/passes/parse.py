@@ -22,20 +22,23 @@ class Parsed:
     set_files: dict = field(default_factory=dict)
 
 
-def _read(path: str) -> tuple[str | None, str | None]:
-    """(text, None), or (None, why it cannot be read)."""
+def _read(path: str) -> tuple[str | None, str | None, tuple[int, int] | None]:
+    """(text, None, None), or (None, why it cannot be read, (line, col) of a byte that is not UTF-8)."""
     try:
         with open(path, "rb") as f:
             data = f.read(MAX_SOURCE_BYTES + 1)
+    except IsADirectoryError:
+        return None, "is a folder, not a file", None
     except OSError as e:
-        return None, e.strerror or str(e)
+        return None, e.strerror or str(e), None
     if len(data) > MAX_SOURCE_BYTES:
-        return None, f"larger than {MAX_SOURCE_BYTES // 1_000_000} MB"
+        return None, f"larger than {MAX_SOURCE_BYTES // 1_000_000} MB", None
     try:
-        return data.decode("utf-8"), None
+        return data.decode("utf-8"), None, None
     except UnicodeDecodeError as e:
-        line = data[: e.start].count(b"\n") + 1
-        return None, f"not UTF-8 text (byte 0x{data[e.start]:02x} on line {line})"
+        line = data.count(b"\n", 0, e.start) + 1
+        col = e.start - (data.rfind(b"\n", 0, e.start) + 1) + 1
+        return None, f"not UTF-8 text (byte 0x{data[e.start]:02x})", (line, col)
 
 
 MAX_SOURCE_BYTES = 50_000_000
@@ -72,16 +75,17 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
         seen.add(key)
         text = sources.get(path, sources.get(os.path.normpath(path)))
         path = display_path(path) if text is None else path
-        why = None
+        why = at = None
         if text is None:
-            text, why = _read(path)
+            text, why, at = _read(path)
         if text is None:
             shown = path if len(path) <= 200 else path[:100] + "..." + path[-40:]
             if span is None:
                 exists = os.path.lexists(path) if len(path) < 4096 else False
-                diags.append(Diagnostic("E092" if not exists else "E091", f"cannot read file '{shown}': {why}",
-                                        None, "check the path" if not exists else
-                                        "a circuit file is UTF-8 text" if "UTF-8" in (why or "") else None))
+                where = M.Span(path=path, line=at[0], col=at[1]) if at else None
+                diags.append(Diagnostic("E092", f"cannot read file '{shown}': {why}", where,
+                                        "check the path" if not exists else
+                                        "save the circuit file as UTF-8" if at else None))
             else:
                 diags.append(Diagnostic("E091", f"cannot read imported file '{shown}': {why}", span,
                                         "an imported circuit file is UTF-8 text" if "UTF-8" in (why or "")
