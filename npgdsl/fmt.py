@@ -48,7 +48,7 @@ from lark import Lark, Token, Tree
 from .diagnostics import Diagnostic
 from .model import Span
 from .resources import grammar_path
-from .syntax import parse
+from .syntax import PARSER_OPTIONS, parse
 
 INDENT = 4
 COMMENT_GAP = 2  # spaces before a trailing comment, at least
@@ -80,15 +80,8 @@ _comments: list[Token] = []
 
 @lru_cache(maxsize=1)
 def _full_parser() -> Lark:
-    return Lark(
-        grammar_path().read_text(),
-        parser="lalr",
-        lexer="contextual",
-        propagate_positions=True,
-        maybe_placeholders=True,
-        keep_all_tokens=True,
-        lexer_callbacks={"COMMENT": _comments.append},
-    )
+    return Lark(grammar_path().read_text(), **PARSER_OPTIONS, keep_all_tokens=True,
+                lexer_callbacks={"COMMENT": _comments.append})
 
 
 def _parse_full(text: str) -> tuple[Tree, list[Token]]:

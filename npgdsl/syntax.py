@@ -354,17 +354,15 @@ class SourceFileTree:
 # ----------------------------------------------------------------------------
 
 
+# the options of the language's parser (npgc fmt adds keep_all_tokens and a comment callback)
+PARSER_OPTIONS = {"parser": "lalr", "lexer": "contextual", "propagate_positions": True, "maybe_placeholders": True}
+
+
 @lru_cache(maxsize=1)
 def _parser() -> Lark:
     from .parsecache import cached_parser  # the LALR tables are kept in the user cache
 
-    return cached_parser(
-        grammar_path().read_text(),
-        parser="lalr",
-        lexer="contextual",
-        propagate_positions=True,
-        maybe_placeholders=True,
-    )
+    return cached_parser(grammar_path().read_text(), **PARSER_OPTIONS)
 
 
 def _comment_after(text_lines: list[str], line: int) -> str:
