@@ -145,9 +145,10 @@ def _print_diagnostics(diagnostics) -> int:
     return n
 
 
-def _check(paths: list[str], body_checker=None):
-    """Check circuit files; print diagnostics; raise Exit(1) on any error. Returns the models."""
-    return list(_check_result(paths, body_checker).models)
+def _check(paths: list[str], body_checker=None, require_circuit: bool = True):
+    """Check circuit files; print diagnostics; raise Exit(1) on any error (a file without a
+    circuit is E052 unless ``require_circuit`` is False). Returns the models."""
+    return list(_check_result(paths, body_checker, require_circuit=require_circuit).models)
 
 
 def _body_checker_for(body: Optional[str]):
@@ -170,10 +171,10 @@ def _body_checker_for(body: Optional[str]):
     return body_checker(body)
 
 
-def _check_result(paths: list[str], body_checker=None, through: str = "assemble"):
+def _check_result(paths: list[str], body_checker=None, through: str = "assemble", require_circuit: bool = True):
     from .frontend import check_files
 
-    res = check_files(list(paths), body_checker=body_checker, through=through)
+    res = check_files(list(paths), body_checker=body_checker, through=through, require_circuit=require_circuit)
     n_err = _print_diagnostics(res.diagnostics)
     if n_err or not res.ok:
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
@@ -267,10 +268,19 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
                                              help="Also check the circuits' muscles, feet and legs against a body "
                                                   "file or a scenario's body (errors at the circuit's line).")) -> None:
     """Check circuits. Exit 0 when valid; otherwise every diagnostic on stderr and exit 1."""
-    models = _check(files, _body_checker_for(body))
-    for m in models:
+    res = _check_result(files, _body_checker_for(body), require_circuit=False)
+    for m in res.models:
         out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+    roots = {os.path.realpath(m.sources[0].path) for m in res.models if m.sources}
+    for f in files:  # a library (kinds and modules, no circuit): say what it holds, not nothing
+        if os.path.realpath(f) not in roots:
+            from .syntax import KindDecl, ModuleDecl, parse
+
+            tree, _ = parse(Path(f).read_text(encoding="utf-8"), f)
+            nk = sum(isinstance(i, KindDecl) for i in tree.items) if tree else 0
+            nm = sum(isinstance(i, ModuleDecl) for i in tree.items) if tree else 0
+            out.print(f"{f}: ok, a library ({nk} kinds, {nm} modules; no circuit to run)")
 
 
 @app.command("fmt")

@@ -21,10 +21,12 @@ diagnostic and each pass's value (``npgc compile --dump PASS``).
 from __future__ import annotations
 
 import math
+import os
 from dataclasses import dataclass, field
 from typing import Any, Iterable, Sequence
 
 from . import model as M
+from . import syntax as S
 from .diagnostics import Diagnostic, did_you_mean, display_path  # noqa: F401 - display_path is public here
 from .lang.dims import FOOT_QUANTITIES, SIGNAL_QUANTITIES  # noqa: F401 - public here
 from .lang.passes.assemble import assemble
@@ -129,9 +131,15 @@ def _check_one(path: str, sources, body_checker, circuit, require_circuit, throu
     if circuit is not None and not circuits and not d0:
         diags.append(Diagnostic("E052", f"no circuit named '{circuit}' in {path}", None,
                                 did_you_mean(circuit, prog.circuits)))
-    if require_circuit and not prog.circuits and not d0:
-        diags.append(Diagnostic("E052", f"no circuit in {path}", None,
-                                "a file to simulate needs `circuit NAME { ... }`"))
+    root = next((f for f in parsed.files if os.path.realpath(f.path) == parsed.roots[0]), None)
+    if root is not None and not root.items:
+        diags.append(Diagnostic("E052", f"{path} is empty: no circuit, kind or module",
+                                M.Span(path=root.path, line=1, col=1), "write `circuit NAME { ... }`"))
+    elif require_circuit and not prog.circuits and not d0:
+        n_kinds = sum(isinstance(i, S.KindDecl) for i in root.items) if root is not None else 0
+        n_mods = sum(isinstance(i, S.ModuleDecl) for i in root.items) if root is not None else 0
+        diags.append(Diagnostic("E052", f"no circuit in {path} (a library of {n_kinds} kinds and {n_mods} "
+                                        f"modules)", None, "a file to compile or run needs `circuit NAME { ... }`"))
     models = []
     units_diags = list(units(prog, None))
     for name in PASS_NAMES[2:]:

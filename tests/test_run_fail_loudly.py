@@ -77,3 +77,18 @@ def test_dump_of_a_pass_without_a_value_is_E089_and_writes_nothing(tmp_path, cap
     capsys.readouterr()
     assert (out / "Fictive" / "pass_signs.json").is_file() or (out / "Fictive" / "pass_signs.txt").is_file()
     assert (out / "Fictive" / "pass_codegen.py").is_file()
+
+
+def test_an_empty_file_or_a_library_is_not_passed_silently(tmp_path, capsys):
+    empty = tmp_path / "empty.circuit"
+    empty.write_text("# nothing here\n")
+    for cmd in (["check"], ["compile", "-o", str(tmp_path / "b")], ["graph"]):
+        assert main(cmd[:1] + [str(empty)] + cmd[1:]) == 1
+        assert "E052" in capsys.readouterr().err
+    lib = str(data_dir("circuits") / "std" / "neurons.circuit")
+    assert main(["check", lib]) == 0
+    assert "a library (7 kinds, 0 modules; no circuit to run)" in capsys.readouterr().out
+    for cmd in (["compile", "-o", str(tmp_path / "b")], ["graph"]):
+        assert main(cmd[:1] + [lib] + cmd[1:]) == 1
+        assert "no circuit in" in capsys.readouterr().err
+    assert not (tmp_path / "b").exists()
