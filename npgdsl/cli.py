@@ -671,6 +671,9 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
                      "realtime_factor": res.realtime_factor if res.wall > 0 else None})
         trace = Trace(time=time_, outputs=arrays, meta=meta)
         status, message = res.status, res.message
+        if meta.get("loop_fallback"):  # the same motion, several times slower: say so
+            err.print(f"warning: the body loop ran in Python, not compiled: {meta['loop_fallback']} "
+                      f"(the run's metadata records it as loop_fallback)")
     else:
         from .run import simulate
         from .lang.symbols import Overrides

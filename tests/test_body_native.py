@@ -198,3 +198,37 @@ def test_dofs_are_checked_before_anything_is_called_through_them():
     # data, never code: the module's own text segment is readable but not writable
     code = NT._addr(lib, NT.SYMBOLS["step"])
     assert NT._readable(code, NT._maps()) and not NT._readable(code, NT._maps(writable=True))
+
+
+def test_a_fallback_to_the_python_loop_says_why(monkeypatch, tmp_path, capsys):
+    """Run metadata and the CLI name the reason the compiled loop did not run."""
+    from npgdsl.cli import main
+
+    monkeypatch.setattr(NT, "DARTPY_VERSION", "0.0.0")
+    r = run_open_loop(HIND, {"*.VL": 0.3}, duration=0.01)
+    assert r.meta["loop"] == "python" and "dartpy 6.20.0, not 0.0.0" in r.meta["loop_fallback"]
+    assert main(["sim", "hindlegs", "-t", "0.02", "--out", str(tmp_path)]) == 0
+    assert "warning: the body loop ran in Python" in capsys.readouterr().err
+    monkeypatch.setattr(NT, "DARTPY_VERSION", "6.20.0")
+    r = run_open_loop(HIND, {"*.VL": 0.3}, duration=0.01)
+    assert r.meta["loop"] == "native" and "loop_fallback" not in r.meta
+
+
+def test_the_abi_facts_match_the_installed_dartpy():
+    """tools/dartpy_abi.py regenerates native.py's mangled names and vtable facts from the
+    module's symbol table; for the pinned dartpy they are the ones native.py holds."""
+    import importlib.util
+    import shutil
+
+    import dartpy
+
+    if shutil.which("nm") is None:
+        pytest.skip("binutils' nm is not installed")
+    spec = importlib.util.spec_from_file_location("dartpy_abi", Path(__file__).resolve().parents[1] / "tools" /
+                                                  "dartpy_abi.py")
+    abi = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(abi)
+    funcs, vtables, problems = abi.read_abi(dartpy.__file__)
+    assert not problems
+    assert funcs == NT.SYMBOLS
+    assert {k: v for k, v in vtables.items() if k in NT.VTABLES} == NT.VTABLES

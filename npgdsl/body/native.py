@@ -241,6 +241,11 @@ def why_not(world, skel, feet=()) -> str | None:
     return _bind(world, skel, feet)[1]
 
 
+def bind_or_why(world, skel, feet=()) -> tuple[NativeWorld | None, str | None]:
+    """(the bound world, None), or (None, the reason it cannot be bound)."""
+    return _bind(world, skel, feet)
+
+
 def bind_native(world, skel, feet=()) -> NativeWorld | None:
     """The compiled loop's addresses for ``world``, its skeleton ``skel`` and the feet's
     BodyNodes, each checked (module docstring), or None when any check fails."""

@@ -64,7 +64,8 @@ def _native_world(bw):
     worlds) and kept in ``bw.extra``; None when they cannot be bound. Scratch zeroed."""
     old = bw.extra.get("native", False)
     if old is False or (old is not None and (old.world is not bw.world or old.skel is not bw.skel)):
-        bw.extra["native"] = NT.bind_native(bw.world, bw.skel, [bn for _, bn in bw.feet])
+        feet = [bn for _, bn in bw.feet]
+        bw.extra["native"], bw.extra["native_why"] = NT.bind_or_why(bw.world, bw.skel, feet)
     nat = bw.extra["native"]
     if nat is not None:
         nat.NF[:] = 0.0
@@ -303,6 +304,11 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     # the loop without Python (native.py) when DART's functions can be bound for this world
     drive = _native_driver(step_fn) if (NATIVE_LOOP and geo_ok) else None
     nat = _native_world(bw) if drive is not None else None
+    # why the Python loop runs (None: the loop without Python runs, or was not asked for)
+    loop_why = (None if nat is not None or not NATIVE_LOOP else
+                "the feet's geometry is not the toe spheres the compiled loop knows" if not geo_ok else
+                "the step function has no compiled driver (a kernel generated before it, or plain Python)"
+                if drive is None else bw.extra.get("native_why") or "DART's functions could not be bound")
     n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
 
     # compile (or load from Numba's cache) before the clock starts: the wall time is the loop's
@@ -417,6 +423,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall,
             "loop": "native" if nat is not None else "python", "limit_rearms": rearms,
+            **({"loop_fallback": loop_why} if loop_why else {}),
             "leg_lengths": {leg.name: float(sum(sg.length for sg in leg.segments)) for leg in bw.legs}}
     if ev is not None:
         meta["events"] = ev.describe()
