@@ -746,6 +746,12 @@ def sim(
                                                          "--event 'impulse body=trunk t=5s J=0,0.5,0 N*s'."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
+    import math
+
+    for opt, v in (("--duration", duration), ("--dt", dt)):  # one guard for every kind of run
+        if v is not None and not (v > 0 and math.isfinite(v)):
+            raise _user_error("E095", f"{opt} must be a positive time in seconds, got {v!r}",
+                              "e.g. --duration 2 --dt 0.0005")
     if list_:
         sc = scenarios()
         if as_json:

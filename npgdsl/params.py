@@ -41,6 +41,34 @@ PARAMS: dict[str, tuple[Dim, str]] = {
     "activation_init": (DIMENSIONLESS, "initial activation of every muscle"),
     "solve_feet": (DIMENSIONLESS, "1: adjust each leg's 'solve' joint to put its foot at <leg>.foot_height; 0: angles as given"),
 }
+# the values a scenario parameter may take (op, bound in SI); a value outside is B052/B054
+DOMAINS: dict[str, tuple[tuple[str, float], ...]] = {
+    "dt": ((">", 0.0), ("<=", 0.01)),  # 10 ms: coarser steps leave the muscles and contacts unresolved
+    "duration": ((">", 0.0),),
+    "record_dt": ((">", 0.0),),
+    "support_height": ((">", 0.0),),
+    "support_damping": ((">=", 0.0),),
+    "trunk_mass": ((">", 0.0),),
+    "friction": ((">=", 0.0),),
+    "fmax_scale": ((">=", 0.0),),
+    "max_joint_speed": ((">", 0.0),),
+    "activation_init": ((">=", 0.0), ("<=", 1.0)),
+}
+_HOLDS = {"<": lambda v, b: v < b, "<=": lambda v, b: v <= b, ">": lambda v, b: v > b, ">=": lambda v, b: v >= b}
+
+
+def outside_domain(name: str, value: float) -> str | None:
+    """Why ``value`` is not a value scenario parameter ``name`` may take, or None."""
+    import math
+
+    if not math.isfinite(value):
+        return f"{value!r} is not a finite number"
+    for op, bound in DOMAINS.get(name, ()):
+        if not _HOLDS[op](value, bound):
+            return f"must be {op} {bound:g} (SI), got {value:g}"
+    return None
+
+
 LEG_PARAM_RE = re.compile(r"^(?P<leg>[A-Za-z0-9_]+)\.(?P<joint>[A-Za-z0-9_]+)(?:\.(?P<what>speed))?$")
 
 

@@ -169,8 +169,8 @@ def signal_table(signals: Sequence[str], inputs: ScriptedInputs | None, n: int, 
 def _steps(duration: float, dt: float) -> int:
     if not (dt > 0 and math.isfinite(dt)):
         raise UserError("E095", f"--dt must be a positive time, got {dt!r}")
-    if not (duration >= 0 and math.isfinite(duration)):
-        raise UserError("E095", f"--duration must be a non-negative time, got {duration!r}")
+    if not (duration > 0 and math.isfinite(duration)):
+        raise UserError("E095", f"--duration must be a positive time, got {duration!r}")
     n = int(round(duration / dt))
     return n
 

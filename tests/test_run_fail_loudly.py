@@ -92,3 +92,37 @@ def test_an_empty_file_or_a_library_is_not_passed_silently(tmp_path, capsys):
         assert main(cmd[:1] + [lib] + cmd[1:]) == 1
         assert "no circuit in" in capsys.readouterr().err
     assert not (tmp_path / "b").exists()
+
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("argv,code,words", [
+    (["sim", "fictive", "--duration", "0"], "E095", "--duration must be a positive time"),
+    (["sim", "hindlegs", "--duration", "0"], "E095", "--duration must be a positive time"),
+    (["sim", "fictive", "--dt", "0"], "E095", "--dt must be a positive time"),
+    (["sim", "fictive", "--duration", "1e300"], "E095", "would need about"),
+    (["sim", "hindlegs", "--set", "dt=0ms"], "B054", "dt: must be > 0"),
+    (["sim", "hindlegs", "--set", "dt=-1ms"], "B054", "dt: must be > 0"),
+    (["sim", "hindlegs", "--set", "duration=-1s"], "B054", "duration: must be > 0"),
+    (["sim", "hindlegs", "--set", "friction=-1"], "B054", "friction: must be >= 0"),
+    (["sim", "hindlegs", "--set", "record_dt=-1ms"], "B054", "record_dt: must be > 0"),
+    (["sim", "hindlegs", "--set", "trunk_mass=-1kg"], "B054", "trunk_mass: must be > 0"),
+])
+def test_values_a_run_cannot_take_are_refused_before_it_starts(tmp_path, capsys, argv, code, words):
+    assert main(argv + ["--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err
+    assert f"error[{code}]" in err and words in err and "internal error" not in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_scenario_file_with_a_bad_step_is_located(tmp_path, capsys):
+    from npgdsl.resources import circuits_dir
+
+    text = (circuits_dir() / "scenarios" / "hindlegs.yaml").read_text()
+    assert "\n  dt: 0.5 ms " in text
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace("\n  dt: 0.5 ms ", "\n  dt: 0 ms   ", 1))
+    assert main(["sim", str(bad), "--out", str(tmp_path / "o")]) == 1
+    err = capsys.readouterr().err
+    assert "bad.yaml:" in err and "B052" in err and "must be > 0" in err

@@ -18,7 +18,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from ..errors import UserError
 from ..model import Dim
-from ..params import LEG_PARAM_RE, PARAMS  # the run's parameter names (shared with the language)
+from ..params import LEG_PARAM_RE, PARAMS, outside_domain  # the run's parameter names (shared with the language)
 from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, LENGTH, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
@@ -128,7 +128,7 @@ class Scenario:
                 names = set(params) | set(PARAMS)
                 raise UserError("B054", f"{where} {k}".strip() + f": unknown scenario parameter of '{self.name}'",
                                 suggest(k, names))
-            params[k] = _convert(v, dim, f"{where} {k}".strip())
+            params[k] = _in_domain(k, _convert(v, dim, f"{where} {k}".strip()), f"{where} {k}".strip())
             dims[k] = dim
         body = self._body_with(body_sets, where) if body_sets else self.body
         return dataclasses.replace(self, body=body, params=params, param_dims=dims)
@@ -144,7 +144,7 @@ class Scenario:
             if is_body_name(k):
                 body[k] = SI(v)
             else:
-                params[k] = float(v)
+                params[k] = _in_domain(k, float(v), k)
         sc = dataclasses.replace(self, params=params)
         return dataclasses.replace(sc, body=sc._body_with(body)) if body else sc
 
@@ -191,6 +191,13 @@ class Scenario:
                 raise e.error_from(x, "B052", key=False) from None
             out[name] = v
         return out
+
+
+def _in_domain(name: str, value: float, where: str) -> float:
+    why = outside_domain(name, value)
+    if why is not None:
+        raise UserError("B054", f"{where}: {why}")
+    return value
 
 
 def _convert(v, dim: Dim, where: str) -> float:
@@ -275,7 +282,7 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
                 [f"{l}.foot_height" for l in sf.legs]
             raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
         try:
-            params[k] = _convert(v, dim, k)
+            params[k] = _in_domain(k, _convert(v, dim, k), k)
         except UserError as e:
             raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
         dims[k] = dim
@@ -362,7 +369,7 @@ def _load_extending(src: Located, p: Path, depth: int) -> Scenario:
             names = list(base.params) + list(PARAMS)
             raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
         try:
-            params[k] = _convert(v, dim, k)
+            params[k] = _in_domain(k, _convert(v, dim, k), k)
         except UserError as e:
             raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
         dims[k] = dim

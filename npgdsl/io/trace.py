@@ -143,13 +143,17 @@ def check_trace_fits(rows: int, columns: int, hint: str) -> None:
     need = int(rows) * int(columns) * 8 * TRACE_MEMORY_FACTOR
     have = available_memory()
     if have is not None and need > have:
-        raise UserError("E095", f"the trace would need about {_gb(need)} of memory ({int(rows):,} rows x "
+        raise UserError("E095", f"the trace would need about {_gb(need)} of memory ({_count(rows)} rows x "
                                 f"{int(columns):,} columns, held {TRACE_MEMORY_FACTOR} times), more than the "
                                 f"{_gb(have)} available", hint)
 
 
 def _gb(n: int) -> str:
-    return f"{n / 1e9:.1f} GB" if n >= 1e8 else f"{n / 1e6:.0f} MB"
+    return f"{n / 1e9:.3g} GB" if n >= 1e8 else f"{n / 1e6:.0f} MB"
+
+
+def _count(n: int) -> str:
+    return f"{int(n):,}" if n < 1e15 else f"{float(n):.3g}"
 
 
 def file_sha256(path: str | os.PathLike) -> str:
