@@ -171,10 +171,12 @@ def _body_checker_for(body: Optional[str]):
     return body_checker(body)
 
 
-def _check_result(paths: list[str], body_checker=None, through: str = "assemble", require_circuit: bool = True):
+def _check_result(paths: list[str], body_checker=None, through: str = "assemble", require_circuit: bool = True,
+                  circuit_name: Optional[str] = None):
     from .frontend import check_files
 
-    res = check_files(list(paths), body_checker=body_checker, through=through, require_circuit=require_circuit)
+    res = check_files(list(paths), body_checker=body_checker, through=through, require_circuit=require_circuit,
+                      circuit=circuit_name)
     n_err = _print_diagnostics(res.diagnostics)
     if n_err or not res.ok:
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
@@ -266,12 +268,31 @@ def info(as_json: bool = typer.Option(False, "--json", help="Print as JSON.")) -
 def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circuit files to check."),
           body: Optional[str] = typer.Option(None, "--body", metavar="BODY|SCENARIO",
                                              help="Also check the circuits' muscles, feet and legs against a body "
-                                                  "file or a scenario's body (errors at the circuit's line).")) -> None:
+                                                  "file or a scenario's body (errors at the circuit's line)."),
+          signals: bool = typer.Option(False, "--signals",
+                                       help="Also list each circuit's signals: name, unit, what it reads (the "
+                                            "columns of an --inputs CSV)."),
+          circuit: Optional[str] = typer.Option(None, "--circuit", metavar="NAME",
+                                                help="Check only this circuit of a file that holds several.")) -> None:
     """Check circuits. Exit 0 when valid; otherwise every diagnostic on stderr and exit 1."""
-    res = _check_result(files, _body_checker_for(body), require_circuit=False)
+    from .frontend import check_files
+
+    res = check_files(list(files), body_checker=_body_checker_for(body), circuit=circuit)
+    n_err = _print_diagnostics(res.diagnostics)
+    if n_err or not res.ok:
+        sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
+        raise typer.Exit(1)
     for m in res.models:
         out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+        if signals:
+            from .units import format_dim
+
+            for sg in m.signals:
+                out.print(f"  {sg.name:28s} {format_dim(sg.dim) or '1':6s} {sg.quantity} of {sg.subject} "
+                          f"({sg.leg or 'circuit'})")
+    if circuit is not None:
+        return
     roots = {os.path.realpath(m.sources[0].path) for m in res.models if m.sources}
     for f in files:  # a library (kinds and modules, no circuit): say what it holds, not nothing
         if os.path.realpath(f) not in roots:
@@ -548,9 +569,9 @@ def scenarios() -> dict[str, str]:
 
 def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
-    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml"):
-        raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
-                          "e.g. npgc sim hindlegs --circuit my_legs.circuit")
+    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml", ".circuit"):
+        raise _user_error("E092", f"--circuit needs a body scenario or a .circuit file as TARGET, not {target!r}",
+                          "e.g. npgc sim hindlegs --circuit my_legs.circuit, or npgc sim two.circuit --circuit B")
     # a scenario's name wins over a folder of the same name that is not a compiled output
     # (e.g. the output folder of an earlier `npgc sim free --out free/`)
     named = target in _body_scenario_names() or target in BODYLESS_SCENARIOS
@@ -570,10 +591,12 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         return _scenario_target(p.stem, sc, circuit, sc.doc)
     if p.suffix == ".circuit" or (p.exists() and not named):
         _require_file(target, "circuit file")
-        models = _check([target])
+        models = list(_check_result([target], circuit_name=circuit).models)
         if len(models) != 1:
-            raise _user_error("E052", f"{target} defines {len(models)} circuits; sim runs one")
-        return Target(name=p.stem, kind="circuit", model=models[0])
+            names = ", ".join(m.name for m in models)
+            raise _user_error("E052", f"{target} defines {len(models)} circuits ({names}); sim runs one",
+                              f"pick one with --circuit NAME, e.g. --circuit {models[0].name}")
+        return Target(name=p.stem if circuit is None else circuit, kind="circuit", model=models[0])
     if target in _body_scenario_names():
         from .body.scenario import load_scenario
 
@@ -738,9 +761,10 @@ def sim(
                                                "as 'body.*.IP.*', or a substring such as 'body.')."),
     plot: bool = typer.Option(False, "--plot", help="Also draw the figures (Fig. 6) beside the trace."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the gait analysis."),
-    circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE",
-                                          help="With a body scenario: run this circuit instead of the scenario's "
-                                               "own (checked against the scenario's body first)."),
+    circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE|NAME",
+                                          help="With a body scenario: run this circuit file instead of the "
+                                               "scenario's own (checked against the scenario's body first). With a "
+                                               ".circuit file that holds several circuits: the one to run."),
     event_texts: Optional[list[str]] = typer.Option(None, "--event", metavar="'KIND KEY=VALUE ...'",
                                                     help="A scenario event (repeatable; docs/scenarios.md), e.g. "
                                                          "--event 'impulse body=trunk t=5s J=0,0.5,0 N*s'."),

@@ -1,0 +1,33 @@
+"""Finding one's way (issue 13): `npgc check --signals` lists a circuit's signals with their
+units; `--circuit NAME` picks one circuit of a file that holds several (check and sim)."""
+from __future__ import annotations
+
+import json
+
+from npgdsl.cli import main
+from npgdsl.resources import circuits_dir
+
+TWO = 'import "std/neurons.circuit"\ncircuit A { t = Tonic(1) }\ncircuit B { t = Tonic(2)  u = Tonic(3) }\n'
+
+
+def test_check_lists_the_signals_with_units(capsys):
+    assert main(["check", str(circuits_dir() / "hindlegs.circuit"), "--signals"]) == 0
+    out = capsys.readouterr().out
+    lines = [ln.split() for ln in out.splitlines() if ln.startswith("  ")]
+    assert len(lines) == 16
+    by_name = {ln[0]: ln[1] for ln in lines}
+    assert by_name["LH.Sol.force"] == "N" and by_name["LH.foot.contact"] == "1"
+
+
+def test_circuit_picks_one_of_several(tmp_path, capsys):
+    p = tmp_path / "two.circuit"
+    p.write_text(TWO)
+    assert main(["check", str(p), "--circuit", "B"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("B: ok (2 neurons") and "A:" not in out
+    assert main(["check", str(p), "--circuit", "C"]) == 1
+    assert "no circuit named 'C'" in capsys.readouterr().err
+    assert main(["sim", str(p), "-t", "0.01", "--out", str(tmp_path / "o")]) == 1
+    assert "pick one with --circuit NAME" in capsys.readouterr().err
+    assert main(["sim", str(p), "--circuit", "B", "-t", "0.01", "--out", str(tmp_path / "o"), "--json"]) == 0
+    assert json.loads(capsys.readouterr().out)["circuit"] == "B"
