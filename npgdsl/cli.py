@@ -707,6 +707,8 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration, step, overrides,
                          inputs=inputs, events=events)
         status, message = trace.meta.get("status", "ok"), trace.meta.get("message")
+        for w in trace.meta.get("warnings", ()):
+            err.print(f"warning: {w}")
     wall = _time.perf_counter() - t0
     meta = trace.meta
     meta.setdefault("steps", meta.get("n_steps", max(0, len(trace.time) - 1)))

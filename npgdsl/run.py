@@ -208,6 +208,10 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
         inputs = read_inputs(inputs, layout.signals)
     values, P, X, I, D = comp.arrays(overrides, dt)
     sigtab = signal_table(layout.signals, inputs, n, dt)
+    warnings = []
+    if inputs is not None and len(inputs.time) and inputs.time[-1] < n * dt:
+        warnings.append(f"--inputs {getattr(inputs, 'path', '') or 'CSV'} ends at t = {inputs.time[-1]:g} s, before "
+                        f"the run's {n * dt:g} s: its last row is held from there on")
     k = comp.kernel
     k.init_outputs(X, P, I, D, np.ascontiguousarray(sigtab[0]))
     every = max(1, int(record_every))
@@ -233,6 +237,8 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     }
     if message:
         meta["message"] = message
+    if warnings:
+        meta["warnings"] = warnings
     if events:
         meta["events"] = applied
     return Trace(time=times, outputs=outputs, meta=meta)

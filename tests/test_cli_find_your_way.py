@@ -31,3 +31,14 @@ def test_circuit_picks_one_of_several(tmp_path, capsys):
     assert "pick one with --circuit NAME" in capsys.readouterr().err
     assert main(["sim", str(p), "--circuit", "B", "-t", "0.01", "--out", str(tmp_path / "o"), "--json"]) == 0
     assert json.loads(capsys.readouterr().out)["circuit"] == "B"
+
+
+def test_a_csv_shorter_than_the_run_is_a_warning(tmp_path, capsys):
+    p = tmp_path / "two.circuit"
+    p.write_text('import "std/neurons.circuit"\nmodule L {\n    muscles M\n    s = Relay(contact(f))\n'
+                 '    feet f\n}\ncircuit C { l = L() }\n')
+    csv = tmp_path / "in.csv"
+    csv.write_text("time,l.f.contact\n0,0\n0.05,1\n")
+    assert main(["sim", str(p), "--inputs", str(csv), "-t", "0.2", "--out", str(tmp_path / "o")]) == 0
+    err = capsys.readouterr().err
+    assert "warning: --inputs" in err and "ends at t = 0.05 s, before the run's 0.2 s" in err
