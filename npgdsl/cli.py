@@ -1017,11 +1017,17 @@ def analyze(
     trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
     as_json: bool = typer.Option(False, "--json", help="Print as JSON."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the analysis."),
+    signals: Optional[list[str]] = typer.Option(None, "--signals", metavar="GLOB",
+                                                help="Measure these signals' rhythm instead (period, duty, phase "
+                                                     "relative to the first): for circuits that are not NPGs."),
 ) -> None:
     """Gait summary of a trace: speed, fall, cycle period, duty factor, stance/swing, phase, joint ranges."""
     from .analysis import analyze as _analyze
 
     arrays = _load_trace(trace)
+    if signals:
+        _analyze_signals(arrays, trace, signals, settle, as_json)
+        return
     try:
         s = _analyze(arrays, settle=settle)
     except ValueError as e:
@@ -1030,6 +1036,31 @@ def analyze(
         sys.stdout.write(s.model_dump_json(indent=2) + "\n")
         return
     _print_summary({"trace": trace}, s, None)
+
+
+def _analyze_signals(arrays, trace: str, patterns: list[str], settle: float, as_json: bool) -> None:
+    from .analysis.signals import match_signals, signal_rhythms
+
+    try:
+        names = match_signals(arrays, [p for s in patterns for p in s.split(",") if p])
+    except KeyError as e:
+        from .diagnostics import did_you_mean
+
+        keys = [k for k in arrays if k != "time"]
+        raise _user_error("E091", f"{trace}: no signal matches {e.args[0]!r}",
+                          did_you_mean(e.args[0], keys) or f"the trace holds {len(keys)} series") from None
+    rows = signal_rhythms(arrays, names, settle=settle)
+    if as_json:
+        sys.stdout.write(_dumps(rows))
+        return
+    t = Table(show_header=True, box=None)
+    for c in ("signal", "cycles", "period s", "CV", "duty", f"phase (vs {names[0]})"):
+        t.add_column(c)
+    for name, r in rows.items():
+        t.add_row(name, str(r["cycles"]), *("-" if r[k] is None else format(r[k], spec) for k, spec in
+                                            (("period", ".4f"), ("period_cv", ".3f"), ("duty", ".3f"),
+                                             ("phase", ".3f"))))
+    out.print(t)
 
 
 @app.command(short_help="Draw the paper's Fig. 6 for a run (PNG, SVG, GIF).")

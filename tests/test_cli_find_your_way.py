@@ -42,3 +42,24 @@ def test_a_csv_shorter_than_the_run_is_a_warning(tmp_path, capsys):
     assert main(["sim", str(p), "--inputs", str(csv), "-t", "0.2", "--out", str(tmp_path / "o")]) == 0
     err = capsys.readouterr().err
     assert "warning: --inputs" in err and "ends at t = 0.05 s, before the run's 0.2 s" in err
+
+
+def test_analyze_measures_any_named_signals(tmp_path, capsys):
+    """A synthetic trace: two square waves of period 0.8 s, duty 0.25 and 0.5, the second a
+    quarter cycle later; and a constant."""
+    import numpy as np
+
+    from npgdsl.io.trace import Trace, write_npz
+
+    t = np.arange(0, 10, 0.001)
+    a = ((t % 0.8) < 0.2).astype(float)
+    b = (((t - 0.2) % 0.8) < 0.4).astype(float)
+    write_npz(tmp_path / "sq.npz", Trace(time=t, outputs={"x.a": a, "x.b": b, "c": np.ones_like(t)}, meta={}))
+    assert main(["analyze", str(tmp_path / "sq.npz"), "--signals", "x.*", "--signals", "c", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert list(rows) == ["x.a", "x.b", "c"]
+    assert abs(rows["x.a"]["period"] - 0.8) < 2e-3 and abs(rows["x.a"]["duty"] - 0.25) < 5e-3
+    assert abs(rows["x.b"]["duty"] - 0.5) < 5e-3 and abs(rows["x.b"]["phase"] - 0.25) < 5e-3
+    assert rows["c"]["cycles"] == 0 and rows["c"]["period"] is None
+    assert main(["analyze", str(tmp_path / "sq.npz"), "--signals", "y.*"]) == 1
+    assert "no signal matches 'y.*'" in capsys.readouterr().err
