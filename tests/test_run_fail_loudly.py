@@ -126,3 +126,21 @@ def test_a_scenario_file_with_a_bad_step_is_located(tmp_path, capsys):
     assert main(["sim", str(bad), "--out", str(tmp_path / "o")]) == 1
     err = capsys.readouterr().err
     assert "bad.yaml:" in err and "B052" in err and "must be > 0" in err
+
+
+def test_a_tuning_objective_is_never_nan():
+    """A NaN or inf term (or weight) is a failed run's score, not 'best nan'."""
+    from types import SimpleNamespace
+
+    from pydantic import ValidationError
+
+    from npgdsl.sweep.expr import parse_expr
+    from npgdsl.sweep.spec import Term, TunePlan
+
+    with pytest.raises(ValidationError):
+        Term(expr="x", weight=float("nan"))
+    plan = SimpleNamespace(terms=[(parse_expr("x"), 1e300), (parse_expr("x"), 1e300)], failed=1000.0,
+                           aggregate="mean")
+    f, vals = TunePlan.value(plan, [("ok", {"x": 10.0}), ("ok", {"x": float("nan")}), ("ok", {"x": 1e10})])
+    assert vals == [2e301, 1000.0, 1000.0]  # a NaN metric, an overflow to inf: the failed score
+    assert f == (2e301 + 2000.0) / 3

@@ -96,14 +96,14 @@ class TuneParam(_M):
 
 class Term(_M):
     expr: str
-    weight: float = 1.0
+    weight: float = Field(1.0, allow_inf_nan=False)
 
 
 class Objective(_M):
     terms: Optional[list[Term]] = None
     expr: Optional[str] = None
     aggregate: Literal["mean", "max", "sum"] = "mean"
-    failed: float = 1000.0
+    failed: float = Field(1000.0, allow_inf_nan=False)
 
     @model_validator(mode="after")
     def _one(self):
@@ -242,9 +242,10 @@ class TunePlan(_PlanBase):
                 vals.append(self.failed)
                 continue
             try:
-                vals.append(sum(w * e(m) for e, w in self.terms))
+                v = sum(w * e(m) for e, w in self.terms)
             except Missing:
-                vals.append(self.failed)
+                v = self.failed
+            vals.append(v if math.isfinite(v) else self.failed)  # never a NaN or inf objective
         if self.aggregate == "mean":
             agg = float(np.mean(vals))
         elif self.aggregate == "max":
