@@ -213,7 +213,8 @@ class Namespace:
         if p.origin == "circuit":
             return parse_value(self._symbols[name], value, where, p.default)
         if p.origin in ("scenario", "body"):
-            return self.scenario.with_overrides({name: value}, where=where).value(name)
+            # a value, or a battery's difference: its domain is judged where it is applied (with_values)
+            return self.scenario.with_overrides({name: value}, where=where, check_domains=False).value(name)
         from .units import describe_dim, parse_quantity
 
         if isinstance(value, bool) or not isinstance(value, (int, float, str)):

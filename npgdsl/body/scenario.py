@@ -102,7 +102,8 @@ class Scenario:
         """The SI value of a scenario parameter or a body value ``body.<key path>``."""
         return body_value(self.body, name) if is_body_name(name) else float(self.params[name])
 
-    def with_overrides(self, sets: dict[str, str] | list[str] | None, where: str = "--set") -> "Scenario":
+    def with_overrides(self, sets: dict[str, str] | list[str] | None, where: str = "--set",
+                       check_domains: bool = True) -> "Scenario":
         """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked): scenario
         parameters, and body values ``body.<key path>`` (a new BodySpec). Messages begin with
         ``where``."""
@@ -128,7 +129,8 @@ class Scenario:
                 names = set(params) | set(PARAMS)
                 raise UserError("B054", f"{where} {k}".strip() + f": unknown scenario parameter of '{self.name}'",
                                 suggest(k, names))
-            params[k] = _in_domain(k, _convert(v, dim, f"{where} {k}".strip()), f"{where} {k}".strip())
+            v = _convert(v, dim, f"{where} {k}".strip())
+            params[k] = _in_domain(k, v, f"{where} {k}".strip()) if check_domains else v
             dims[k] = dim
         body = self._body_with(body_sets, where) if body_sets else self.body
         return dataclasses.replace(self, body=body, params=params, param_dims=dims)
