@@ -195,6 +195,21 @@ class Scenario:
         return out
 
 
+def _file_params(given, params: dict, dims: dict, body, legs, src, names) -> tuple[dict, dict]:
+    """A scenario file's ``parameters:`` over ``params``: each known (B051), in its unit and
+    domain (B052), at its place in the file."""
+    for k, v in given.items():
+        dim = _param_dim(k, body, legs)
+        if dim is None:
+            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
+        try:
+            params[k] = _in_domain(k, _convert(v, dim, k), k)
+        except UserError as e:
+            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
+        dims[k] = dim
+    return params, dims
+
+
 def _in_domain(name: str, value: float, where: str) -> float:
     why = outside_domain(name, value)
     if why is not None:
@@ -276,18 +291,9 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
         if st.solve is not None and st.solve not in [j.short for j in body.legs[leg].joints]:
             raise src.error("B053", ("start", leg, "solve"), f"unknown joint '{st.solve}'",
                             suggest(st.solve, [j.short for j in body.legs[leg].joints]))
-    params, dims = {}, {}
-    for k, v in sf.parameters.items():
-        dim = _param_dim(k, body, sf.legs)
-        if dim is None:
-            names = list(PARAMS) + [f"{l}.{j.short}" for l in sf.legs for j in body.legs[l].joints] + \
-                [f"{l}.foot_height" for l in sf.legs]
-            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
-        try:
-            params[k] = _in_domain(k, _convert(v, dim, k), k)
-        except UserError as e:
-            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
-        dims[k] = dim
+    names = list(PARAMS) + [f"{l}.{j.short}" for l in sf.legs for j in body.legs[l].joints] + \
+        [f"{l}.foot_height" for l in sf.legs]
+    params, dims = _file_params(sf.parameters, {}, {}, body, sf.legs, src, names)
     for req in ("dt", "duration", "record_dt"):
         if req not in params:
             raise src.error("B052", ("parameters",), f"missing parameter '{req}'")
@@ -364,17 +370,8 @@ def _load_extending(src: Located, p: Path, depth: int) -> Scenario:
             raise src.error("B053", ("extends",), f"unknown scenario '{ref}'",
                             suggest(ref, [q.stem for q in scenario_dir().glob('*.yaml')]))
         base = load_scenario(ref, _depth=depth + 1)
-    params, dims = dict(base.params), dict(base.param_dims)
-    for k, v in ef.parameters.items():
-        dim = _param_dim(k, base.body, base.legs)
-        if dim is None:
-            names = list(base.params) + list(PARAMS)
-            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
-        try:
-            params[k] = _in_domain(k, _convert(v, dim, k), k)
-        except UserError as e:
-            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
-        dims[k] = dim
+    params, dims = _file_params(ef.parameters, dict(base.params), dict(base.param_dims), base.body, base.legs, src,
+                                list(base.params) + list(PARAMS))
     circuit = base.circuit
     if circuit is None and (circuits_dir() / f"{base.name}.circuit").is_file():
         circuit = str((circuits_dir() / f"{base.name}.circuit").resolve())  # the base's default circuit

@@ -19,47 +19,44 @@ def _file(path: str) -> Path:
     return p
 
 
-def sweep_command(file: str, workers: int | None, scheduler: str | None, out: str | None) -> int:
-    from .sweep import run_sweep
-
-    err = Console(stderr=True, highlight=False, soft_wrap=True)
-    res = run_sweep(_file(file), workers=workers, scheduler=scheduler, out=out, console=err)
+def _report(rows: list[tuple[str, str]]) -> int:
+    """The closing table of a sweep or a tuning run, on stdout."""
     t = Table(show_header=False, box=None, pad_edge=False)
     t.add_column(style="bold")
     t.add_column()
-    t.add_row("runs", f"{res.total} ({res.ran} run now, {res.skipped} finished before)")
-    t.add_row("failed", str(res.failed))
-    t.add_row("engine", res.engine)
-    if res.table is not None:
-        t.add_row("table", f"{res.table}  (and {res.csv.name})")
-    else:
-        t.add_row("table", f"incomplete: {res.out / 'rows.jsonl'} holds the finished rows; run again to finish")
-    t.add_row("wall time", f"{res.wall:.1f} s")
+    for k, v in rows:
+        t.add_row(k, v)
     Console(highlight=False, soft_wrap=True).print(t)
+    sys.stdout.flush()
     return 0
+
+
+def _err() -> Console:
+    return Console(stderr=True, highlight=False, soft_wrap=True)
+
+
+def sweep_command(file: str, workers: int | None, scheduler: str | None, out: str | None) -> int:
+    from .sweep import run_sweep
+
+    res = run_sweep(_file(file), workers=workers, scheduler=scheduler, out=out, console=_err())
+    table = (f"{res.table}  (and {res.csv.name})" if res.table is not None else
+             f"incomplete: {res.out / 'rows.jsonl'} holds the finished rows; run again to finish")
+    return _report([("runs", f"{res.total} ({res.ran} run now, {res.skipped} finished before)"),
+                    ("failed", str(res.failed)), ("engine", res.engine), ("table", table),
+                    ("wall time", f"{res.wall:.1f} s")])
 
 
 def tune_command(file: str, workers: int | None, scheduler: str | None, out: str | None) -> int:
     from .tune import run_tune
 
-    err = Console(stderr=True, highlight=False, soft_wrap=True)
-    res = run_tune(_file(file), workers=workers, scheduler=scheduler, out=out, console=err)
-    t = Table(show_header=False, box=None, pad_edge=False)
-    t.add_column(style="bold")
-    t.add_column()
-    t.add_row("generations", f"{res.generations} (stop: {', '.join(res.stop) or 'interrupted'})")
-    t.add_row("best objective", f"{res.best_value:.6g}")
-    for k, v in res.best.items():
-        t.add_row(f"  {k}", f"{v:.6g}")
-    t.add_row("best parameters", str(res.best_file))
-    if res.plot is not None:
-        t.add_row("plot", str(res.plot))
-    t.add_row("history", str(res.out / "history.csv"))
-    t.add_row("runs now", str(res.evaluations))
-    t.add_row("wall time", f"{res.wall:.1f} s")
-    Console(highlight=False, soft_wrap=True).print(t)
-    sys.stdout.flush()
-    return 0
+    res = run_tune(_file(file), workers=workers, scheduler=scheduler, out=out, console=_err())
+    return _report([("generations", f"{res.generations} (stop: {', '.join(res.stop) or 'interrupted'})"),
+                    ("best objective", f"{res.best_value:.6g}"),
+                    *[(f"  {k}", f"{v:.6g}") for k, v in res.best.items()],
+                    ("best parameters", str(res.best_file)),
+                    *([("plot", str(res.plot))] if res.plot is not None else []),
+                    ("history", str(res.out / "history.csv")), ("runs now", str(res.evaluations)),
+                    ("wall time", f"{res.wall:.1f} s")])
 
 
 def set_file_args(paths) -> list[str]:
