@@ -306,6 +306,7 @@ class MSynergy(Node):
     end: SynEnd
     feedforward: tuple[FFItem, ...]
     feedback: tuple[FBBlock, ...]
+    drive: EPath | None = None    # `drive PATH`: this synergy's tonic unit instead of the moss's
 
 
 MStmt = Union[MInstance, MFamily, MSlot, MSynapse, MParamDecl, MNames, MRole, MMoss, MInit, MSetFile, MSynergy]
@@ -635,11 +636,14 @@ class _Build(Transformer):
     # -- synergies
     @v_args(meta=True)
     def synergy(self, meta, ch):
-        name, module, start, end, *stmts = ch
+        name, module, start, end, drive, *stmts = ch
         flat = self._flat(stmts)
         ff = tuple(x for s in flat if isinstance(s, _FFList) for x in s.items)
         fb = tuple(s for s in flat if isinstance(s, FBBlock))
-        return MSynergy(self._tspan(name), str(name), module, start, end, ff, fb)
+        return MSynergy(self._tspan(name), str(name), module, start, end, ff, fb, drive)
+
+    def syn_drive(self, ch):
+        return ch[0]
 
     @v_args(meta=True)
     def start_time(self, meta, ch):

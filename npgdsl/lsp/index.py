@@ -430,6 +430,8 @@ class Index:
     def _synergy(self, st: S.MSynergy, scope, m, path):
         self._add(st.span, "def", scope.get(st.name))
         self._path(st.module, scope, path)
+        if st.drive is not None:
+            self._path(st.drive, scope, path)
         for edge in (st.start, st.end):
             if edge.offset is not None:
                 self._expr(edge.offset, scope, m, path)

@@ -907,7 +907,7 @@ class _Elaborator:
                      f"add `phase H` and `gate IP` (the neurons that mark the phase) to module {phase_inst.module.name}")
             return
         moss = inst.moss
-        drive = self._neuron_ref(inst, moss.drive, "pre")
+        drive = self._neuron_ref(inst, st.drive if st.drive is not None else moss.drive, "pre")
         motors = inst.children.get(moss.motors)
         if drive is None:
             return
