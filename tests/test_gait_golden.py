@@ -132,7 +132,8 @@ def test_golden_run_is_a_walk(name):
     """The stored run itself walks: alternating steps near 0.6 m/s (so the golden cannot be a
     trace of a fall)."""
     m = {k[7:]: float(v) for k, v in golden(name).items() if k.startswith("metric.")}
-    assert 0.5 <= m["speed_mean"] <= 0.7
+    lo, hi = REGEN.COMPARE[name].get("speed", (0.5, 0.7))  # a drive-step case walks faster
+    assert lo <= m["speed_mean"] <= hi
     assert 0.4 <= m["phase_left_right"] <= 0.6
     assert 0.6 <= m["cycle_period"] <= 1.2
 

@@ -23,6 +23,8 @@ ROOT = HERE.parents[1]
 CASES = {
     "hindlegs_walk": ("circuits/hindlegs.circuit", "hindlegs", 4.0, 1.5),
     "forelegs_walk": ("circuits/forelegs.circuit", "forelegs", 4.0, 1.5),
+    # issue 11: the PFCM drive steps 1 -> 2 at 2 s (a scenario event); metrics after the change
+    "hindlegs_drive_step": ("circuits/hindlegs.circuit", "examples/scenarios/hindlegs_drive_step.yaml", 4.4, 2.6),
 }
 # How each case is compared (tests/test_gait_golden.py): the window of the trace comparison (s),
 # the scale of the trace tolerances, and the relative tolerance of the gait metrics. The values
@@ -35,6 +37,12 @@ COMPARE = {
     # touchdown (~0.33 s), so the trace compares, tightly, only before it; the metrics over the
     # whole run, with tolerances above their measured spread under such perturbations
     "forelegs_walk": {"window": (0.0, 0.3), "scale": 1e-4, "metric_rtol": 0.10},
+    # the hind gait, before and after the drive step, the whole run: at drive 2 the gait contracts
+    # less (a 1e-9 rad start change grows to 0.02 rad of hip angle and moves a touchdown by 10 ms by
+    # 4.6-4.8 s), so the run stops at 4.4 s and the trace tolerances
+    # are 5x the hindlegs_walk ones (still catching a 2 % change of every Fmax); the metrics are
+    # those after the step (seconds 2.6-4.4, on the way to 0.74 m/s), hence its own speed band
+    "hindlegs_drive_step": {"window": (0.0, 4.4), "scale": 0.5, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
 }
 # the signals kept (prefix match on the trace keys)
 KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
@@ -51,6 +59,8 @@ def run(name: str) -> dict[str, np.ndarray]:
     res = check_files([str(ROOT / circuit)], body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
     if not res.ok:
         raise SystemExit(f"{circuit} does not check")
+    if scenario.endswith(".yaml"):
+        scenario = str(ROOT / scenario)
     r, _ = run_circuit(res.models[0], scenario, duration=duration, neurons=("LH.npg", "RH.npg", "LF.npg", "RF.npg"))
     if r.status != "ok":
         raise SystemExit(f"{name}: {r.message}")

@@ -1,0 +1,124 @@
+"""Tables and figures of docs/speed.md from the two `npgc sweep` results (issue 11).
+
+    npgc sweep examples/sweeps/speed_hindlegs.yaml -j 1 --out runs/speed-hindlegs
+    npgc sweep examples/sweeps/speed_forelegs.yaml -j 1 --out runs/speed-forelegs
+    .venv/bin/python tools/speed_maps.py [--hind DIR] [--fore DIR] [--img docs/img]
+
+A run walks steadily when it does not fall, has at least 4 cycles per leg, a period CV below 5 %
+and a left-right phase within 0.5 +- 0.1 (issue 11). For the forelegs the paper's rule sets the
+push at each speed to the hind legs' steady reaction force at that speed; the hind support is a
+viscous damper (support_damping, hindlegs.yaml), so that force is support_damping x speed. At each
+fore drive the push is where the sweep's push grid crosses push = support_damping x speed (linear
+interpolation between the two grid pushes that bracket it; every metric interpolated alike).
+"""
+from __future__ import annotations
+
+import argparse
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+ROOT = Path(__file__).resolve().parents[1]
+HIND_DAMPING = 1.8  # N*s/m, circuits/scenarios/hindlegs.yaml support_damping
+COLS = ["speed_mean", "cycle_period", "stance_duration", "swing_duration", "duty_factor",
+        "cycle_period_cv", "phase_left_right"]
+
+
+def steady(r) -> bool:
+    return (not bool(r["fell"]) and r["status"] == "ok" and r["cycles"] >= 4 and r["cycle_period_cv"] < 0.05
+            and abs(r["phase_left_right"] - 0.5) <= 0.1)
+
+
+def load(d: Path) -> pd.DataFrame:
+    df = pd.read_parquet(d / "results.parquet")
+    df["steady"] = [steady(r) for _, r in df.iterrows()]
+    return df
+
+
+def fore_by_rule(df: pd.DataFrame) -> pd.DataFrame:
+    """One row per fore drive: the metrics at the push where push = HIND_DAMPING x speed."""
+    rows = []
+    for drv, g in df.groupby("fore_drive"):
+        g = g.sort_values("push")
+        f = (HIND_DAMPING * g["speed_mean"] - g["push"]).to_numpy()
+        for i in range(len(g) - 1):
+            if f[i] >= 0 > f[i + 1] or f[i] > 0 >= f[i + 1]:
+                a, b = g.iloc[i], g.iloc[i + 1]
+                w = f[i] / (f[i] - f[i + 1])
+                row = {"fore_drive": drv, "push": (1 - w) * a["push"] + w * b["push"],
+                       "steady": bool(a["steady"] and b["steady"])}
+                for c in COLS:
+                    row[c] = (1 - w) * a[c] + w * b[c]
+                rows.append(row)
+                break
+        else:
+            rows.append({"fore_drive": drv, "push": np.nan, "steady": False, **{c: np.nan for c in COLS}})
+    return pd.DataFrame(rows)
+
+
+def table(df: pd.DataFrame, drive: str, extra=()) -> str:
+    head = [drive, *extra, "speed (m/s)", "period (s)", "stance (s)", "swing (s)", "duty", "period CV", "L-R phase",
+            "steady"]
+    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for _, r in df.iterrows():
+        cells = [f"{r[drive]:g}", *(f"{r[e]:.3f}" for e in extra)]
+        cells += [("-" if pd.isna(r[c]) else f"{r[c]:.3f}") for c in COLS]
+        cells.append("yes" if r["steady"] else "no")
+        out.append("| " + " | ".join(cells) + " |")
+    return "\n".join(out)
+
+
+def plot(df: pd.DataFrame, drive: str, title: str, path: Path):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    ok = df[df["steady"]]
+    fig, ax = plt.subplots(1, 3, figsize=(13, 3.8))
+    ax[0].plot(ok[drive], ok["speed_mean"], "o-k")
+    ax[0].set_xlabel(f"drive ({drive})")
+    ax[0].set_ylabel("speed (m/s)")
+    for x, xl, a in ((drive, f"drive ({drive})", ax[1]), ("speed_mean", "speed (m/s)", ax[2])):
+        for c, lab, st in (("cycle_period", "period", "o-k"), ("stance_duration", "stance", "s-C0"),
+                           ("swing_duration", "swing", "^-C3")):
+            a.plot(ok[x], ok[c], st, label=lab)
+        a.set_xlabel(xl)
+        a.set_ylabel("s")
+        a2 = a.twinx()
+        a2.plot(ok[x], ok["duty_factor"], "d--C2", label="duty")
+        a2.set_ylabel("duty")
+        a2.set_ylim(0.4, 0.8)
+        if a is ax[2]:
+            h1, l1 = a.get_legend_handles_labels()
+            h2, l2 = a2.get_legend_handles_labels()
+            a.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper right")
+    fig.suptitle(title)
+    fig.tight_layout()
+    fig.savefig(path, dpi=90)
+    plt.close(fig)
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--hind", default=str(ROOT / "runs/speed-hindlegs"))
+    ap.add_argument("--fore", default=str(ROOT / "runs/speed-forelegs"))
+    ap.add_argument("--img", default=str(ROOT / "docs/img"))
+    a = ap.parse_args()
+    img = Path(a.img)
+    h = load(Path(a.hind)).sort_values("hind_drive")
+    print("## hindlegs\n")
+    print(table(h, "hind_drive"))
+    plot(h, "hind_drive", "hindlegs: speed and timing against the PFCM drive (steady walks)", img / "speed_hindlegs.png")
+    fd = load(Path(a.fore))
+    f = fore_by_rule(fd).sort_values("fore_drive")
+    print("\n## forelegs, push = hind reaction force at the speed\n")
+    print(table(f, "fore_drive", extra=("push",)))
+    plot(f, "fore_drive", "forelegs (push = 1.8 N*s/m x speed): speed and timing against the PFCM drive",
+         img / "speed_forelegs.png")
+    print("\n## forelegs, whole grid\n")
+    print(table(fd.sort_values(["fore_drive", "push"]), "fore_drive", extra=("push",)))
+
+
+if __name__ == "__main__":
+    main()
