@@ -402,7 +402,7 @@ def test_document_symbols(lsp):
     uri, _ = lsp.open(path)
     syms = lsp.symbols(uri)
     top = {s.name: s for s in syms}
-    assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "HindLeg", "HindLegs"]
+    assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "hind_drive", "HindLeg", "HindLegs"]
     assert top["fb_tau"].kind == T.SymbolKind.Constant
     leg = top["HindLeg"]
     assert leg.kind == T.SymbolKind.Module and top["HindLegs"].kind == T.SymbolKind.Namespace
