@@ -57,6 +57,46 @@ def fore_by_rule(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def rerun_by_rule(est: pd.DataFrame, iterations: int = 3) -> pd.DataFrame:
+    """The forelegs run again at each drive, starting from the interpolated push, with the push set
+    to HIND_DAMPING x the speed of the previous run (``iterations`` runs; the last one reported)."""
+    from npgdsl.analysis import analyze
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.sim import run_circuit
+    from npgdsl.frontend import check_files
+    from npgdsl.run import compile_model
+
+    res = check_files([str(ROOT / "circuits/forelegs.circuit")],
+                      body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+    if not res.ok:
+        raise SystemExit("circuits/forelegs.circuit does not check")
+    comp = compile_model(res.models[0])
+    rows = []
+    for _, e in est.iterrows():
+        push = e["push"] if not pd.isna(e["push"]) else 1.0
+        for _i in range(iterations):
+            r, _ = run_circuit(res.models[0], "forelegs", sets=[f"push={push}N"], overrides={"fore_drive": e["fore_drive"]},
+                               compiled=comp, neurons=("LF.npg", "RF.npg"))
+            s = analyze(r.trace, settle=2.0)
+            used, push = push, HIND_DAMPING * (s.speed_mean or 0.0)
+        legs = [g for g in s.legs.values() if g.cycles > 0]
+        m = (lambda f: float(np.mean([getattr(g, f) for g in legs])) if legs else np.nan)  # noqa: E731
+        row = {"fore_drive": e["fore_drive"], "push": used, "speed_mean": s.speed_mean,
+               "cycle_period": m("cycle_period"), "stance_duration": m("stance_duration"),
+               "swing_duration": m("swing_duration"), "duty_factor": m("duty_factor"),
+               "cycle_period_cv": float(max(g.cycle_period_cv for g in legs)) if legs else np.nan,
+               "phase_left_right": s.phase_left_right, "fell": s.fell, "status": r.status,
+               "cycles": min((g.cycles for g in s.legs.values()), default=0)}
+        npg = s.npg.get("LF.npg") if isinstance(s.npg, dict) else None
+        row["npg_extensor"] = getattr(npg, "extensor_duration", np.nan) if npg is not None else np.nan
+        row["npg_flexor"] = getattr(npg, "flexor_duration", np.nan) if npg is not None else np.nan
+        # the run is at the rule when its push is within 5 % of HIND_DAMPING x its own speed
+        row["rule"] = used / (HIND_DAMPING * s.speed_mean) if s.speed_mean else np.nan
+        row["steady"] = steady(row) and abs(row["rule"] - 1) < 0.05
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
 def table(df: pd.DataFrame, drive: str, extra=()) -> str:
     head = [drive, *extra, "speed (m/s)", "period (s)", "stance (s)", "swing (s)", "duty", "period CV", "L-R phase",
             "steady"]
@@ -112,9 +152,16 @@ def main():
     plot(h, "hind_drive", "hindlegs: speed and timing against the PFCM drive (steady walks)", img / "speed_hindlegs.png")
     fd = load(Path(a.fore))
     f = fore_by_rule(fd).sort_values("fore_drive")
-    print("\n## forelegs, push = hind reaction force at the speed\n")
+    print("\n## forelegs, push = hind reaction force at the speed (interpolated on the grid)\n")
     print(table(f, "fore_drive", extra=("push",)))
-    plot(f, "fore_drive", "forelegs (push = 1.8 N*s/m x speed): speed and timing against the PFCM drive",
+    fr = rerun_by_rule(f)
+    print("\n## forelegs, rerun at push = 1.8 N*s/m x the speed of the run before (rule: push / (1.8 N*s/m x "
+          "speed); steady needs it within 5 % of 1)\n")
+    print(table(fr, "fore_drive", extra=("push", "rule")))
+    print("\n| fore_drive | NPG extensor (s) | NPG flexor (s) |\n|---|---|---|")
+    for _, r in fr.iterrows():
+        print(f"| {r['fore_drive']:g} | {r['npg_extensor']:.3f} | {r['npg_flexor']:.3f} |")
+    plot(fr, "fore_drive", "forelegs (push = 1.8 N*s/m x speed): speed and timing against the PFCM drive",
          img / "speed_forelegs.png")
     print("\n## forelegs, whole grid\n")
     print(table(fd.sort_values(["fore_drive", "push"]), "fore_drive", extra=("push",)))
