@@ -32,15 +32,12 @@ import time as _time
 import traceback
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any, Optional, Sequence
 
-import numpy as np
 import typer
-from rich.console import Console
-from rich.table import Table
 
 from . import __version__
-from .atomic import atomic_write_bytes, atomic_write_text
+from .io.atomic import atomic_write_bytes, atomic_write_text
 
 # The target of `npgc sim` without TARGET (and so of `make sim`): the paper's
 # hind-leg experiment (issue 4). The one place to change it.
@@ -57,8 +54,29 @@ DEFAULT_DURATION = 5.0  # s, bodyless runs (a scenario file gives its own)
 DEFAULT_DT = 0.5e-3  # s, bodyless runs
 DEFAULT_OUT = "runs"
 
-out = Console(highlight=False, soft_wrap=True)
-err = Console(stderr=True, highlight=False, soft_wrap=True)
+class _Console:
+    """A rich Console made on first use (rich is not imported by `npgc --help` or `check`)."""
+
+    def __init__(self, **kw):
+        self._kw = kw
+        self._console = None
+
+    def __getattr__(self, name):
+        if self._console is None:
+            from rich.console import Console
+
+            self._console = Console(**self._kw)
+        return getattr(self._console, name)
+
+
+def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
+    from rich.table import Table as _Table
+
+    return _Table(*args, **kw)
+
+
+out = _Console(highlight=False, soft_wrap=True)
+err = _Console(stderr=True, highlight=False, soft_wrap=True)
 
 app = typer.Typer(
     name="npgc",
@@ -66,6 +84,7 @@ app = typer.Typer(
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
+    rich_markup_mode=None,  # plain help: typer's rich help costs its start-up twice over (issue 12)
     context_settings={"help_option_names": ["-h", "--help"]},
 )
 
@@ -137,7 +156,7 @@ def _body_checker_for(body: Optional[str]):
         return None
     from .body.bind import body_checker
 
-    scen = _body_scenarios()
+    scen = _body_scenario_names()
     if body in scen:
         from .body.scenario import load_scenario
 
@@ -332,7 +351,7 @@ def graph(
 
 
 def _weights(model) -> dict[str, float]:
-    from .symbols import evaluate_symbols
+    from .lang.symbols import evaluate_symbols
 
     try:
         return evaluate_symbols(model)
@@ -364,7 +383,9 @@ def _compile_one(model, layout, src, dest: Path, jit: bool) -> dict[str, Any]:
     from .cache import kernel_hash, kernel_name, load_kernel
     name = kernel_name(src)
     model_json = model.model_dump_json(indent=2) + "\n"
-    dest.mkdir(parents=True, exist_ok=True)
+    from .io.atomic import ensure_dir
+
+    ensure_dir(dest, "compiled output")
     atomic_write_text(dest / "model.json", model_json)
     atomic_write_text(dest / f"{name}.py", src.text)
     manifest: dict[str, Any] = {
@@ -498,6 +519,13 @@ def _body_scenarios() -> dict[str, str]:
     return {name: doc for name, doc in sc.list_scenarios()}
 
 
+def _body_scenario_names() -> list[str]:
+    """The body scenarios' names, without loading them (nor importing the body)."""
+    from .body.catalog import scenario_names
+
+    return scenario_names()
+
+
 def scenarios() -> dict[str, str]:
     """Every named scenario and its one-line description."""
     names: dict[str, str] = {}
@@ -510,21 +538,20 @@ def scenarios() -> dict[str, str]:
 
 def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
-    if circuit is not None and target not in _body_scenarios() and p.suffix not in (".yaml", ".yml"):
+    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml"):
         raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
                           "e.g. npgc sim hindlegs --circuit my_legs.circuit")
     # a scenario's name wins over a folder of the same name that is not a compiled output
     # (e.g. the output folder of an earlier `npgc sim free --out free/`)
-    named = target in _body_scenarios() or target in BODYLESS_SCENARIOS
+    named = target in _body_scenario_names() or target in BODYLESS_SCENARIOS
     if p.is_dir() and not (named and not (p / "manifest.json").is_file()):
         man = p / "manifest.json"
         if not man.is_file():
             raise _user_error("E092", f"{p} is not a compiled output (no manifest.json)",
                               "make one with `npgc compile FILE -o DIR`, or give a .circuit file or a scenario name")
-        from .model import CheckedModel
+        from .compiled import load_compiled
 
-        manifest = json.loads(man.read_text())
-        model = CheckedModel.model_validate_json((p / manifest.get("model", "model.json")).read_text())
+        model, manifest = load_compiled(p)
         return Target(name=model.name, kind="compiled", model=model, extra={"manifest": manifest})
     if p.suffix in (".yaml", ".yml") and p.is_file() and not named:
         from .body.scenario import load_scenario
@@ -537,11 +564,11 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         if len(models) != 1:
             raise _user_error("E052", f"{target} defines {len(models)} circuits; sim runs one")
         return Target(name=p.stem, kind="circuit", model=models[0])
-    body = _body_scenarios()
-    if target in body:
+    if target in _body_scenario_names():
         from .body.scenario import load_scenario
 
-        return _scenario_target(target, load_scenario(target), circuit, body[target])
+        sc = load_scenario(target)
+        return _scenario_target(target, sc, circuit, sc.doc)
     if target in BODYLESS_SCENARIOS:
         fname, desc = BODYLESS_SCENARIOS[target]
         path = _find_bodyless_circuit(fname)
@@ -578,49 +605,22 @@ def _out_paths(out_arg: Optional[str], name: str) -> tuple[Path, Path]:
     return o / f"{name}.npz", o / f"{name}.summary.json"
 
 
-def _split_sets(t: Target, sets: list[str]) -> tuple[list[str], list[str]]:
-    """--set items for the scenario (body values, support, start state, dt) and for the circuit."""
-    from .body.overrides import is_body_name
-    from .body.scenario import LEG_PARAM_RE, PARAMS
+def _namespace(t: Target):
+    """The target's one parameter namespace (circuit symbols, scenario parameters, body values,
+    the run's dt without a body: npgdsl.params)."""
+    from .params import Namespace
 
-    from .symbols import symbol_table
-
-    symbols = symbol_table(t.model) if t.model is not None else {}
-    scen, circ = [], []
-    for item in sets:
-        name = item.split("=", 1)[0].strip()
-        if name in symbols:
-            circ.append(item)
-        elif name in t.scenario.params or name in PARAMS or LEG_PARAM_RE.match(name) or is_body_name(name):
-            scen.append(item)
-        else:
-            from .diagnostics import did_you_mean
-
-            hint = did_you_mean(name, list(symbols) + list(t.scenario.params) + list(PARAMS))
-            raise _user_error("E090", f"--set {name}: neither a parameter of circuit "
-                                      f"{t.model.name if t.model else '?'} nor of scenario {t.scenario.name}",
-                              hint or f"`npgc sim {t.name} --list-params` lists them")
-    return scen, circ
+    return Namespace(t.model, t.scenario, run_dt=DEFAULT_DT if t.scenario is None else None)
 
 
-def _check_set_file_entries(t: Target, entries) -> None:
+def _check_set_file_entries(ns, entries) -> None:
     """Each entry of the --set-file files, checked on its own so that a mistake is reported at
-    its ``file:line:col`` (the run then takes them as --set strings)."""
+    its ``file:line:col``."""
     from .errors import UserError
-    from .symbols import parse_override, symbol_table
 
-    table = symbol_table(t.model) if t.model is not None else {}
     for e in entries:
-        item = f"{e.name}={e.text()}"
         try:
-            if t.scenario is not None:
-                scen, circ = _split_sets(t, [item])
-                if scen:
-                    t.scenario.with_overrides(scen)
-                else:
-                    parse_override(table, item)
-            else:
-                parse_override(table, item)
+            ns.assign([(e.name, e.text())])
         except UserError as x:
             raise e.error_from(x) from None
 
@@ -629,7 +629,7 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
               progress=None, event_texts=()):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
     from .events import parse_event_text
-    from .trace import Trace
+    from .io.trace import Trace
 
     events = [parse_event_text(e, t.scenario.body_names() if t.scenario is not None else None)
               for e in event_texts or ()]
@@ -641,18 +641,19 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
             raise _user_error("E091", "--inputs scripts the signals of a bodyless run; a body scenario "
                                       "computes its signals", "drop --inputs, or give a .circuit file")
         from .body.sim import run_circuit
-        from .symbols import Overrides
+        from .lang.symbols import Overrides
 
-        scen_sets, circ_sets = _split_sets(t, sets)
-        if dt is not None:
-            scen_sets.append(f"dt={dt!r} s")
+        ns = _namespace(t)
+        given = ns.assign(sets)
+        sc = t.scenario.with_values({**given.scenario, **({"dt": dt} if dt is not None else {})})
         # circuit symbols: the scenario's set_files first, then --set-file and --set
-        given = Overrides.parse(t.model, circ_sets)
-        base = t.scenario.circuit_overrides(t.model)
-        overrides = Overrides({**base, **given},
-                              {**{k: e.text() for k, e in t.scenario.circuit_sets.items()}, **given.texts})
-        res, _ = run_circuit(t.model, t.scenario, sets=scen_sets, overrides=overrides,
+        overrides = Overrides({**ns.base_circuit, **given.circuit},
+                              {**{k: e.text() for k, e in t.scenario.circuit_sets.items()},
+                               **{k: given.texts[k] for k in given.circuit}})
+        res, _ = run_circuit(t.model, sc, overrides=overrides,
                              duration=duration, progress=progress, events=events)
+        import numpy as np
+
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
         meta = dict(res.meta)
@@ -662,11 +663,13 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         status, message = res.status, res.message
     else:
         from .run import simulate
-        from .symbols import Overrides
+        from .lang.symbols import Overrides
 
-        overrides = Overrides.parse(t.model, sets)
-        trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration,
-                         DEFAULT_DT if dt is None else dt, overrides, inputs=inputs, events=events)
+        given = _namespace(t).assign(sets)
+        overrides = Overrides(given.circuit, {k: given.texts[k] for k in given.circuit})
+        step = dt if dt is not None else given.run.get("dt", DEFAULT_DT)
+        trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration, step, overrides,
+                         inputs=inputs, events=events)
         status, message = trace.meta.get("status", "ok"), trace.meta.get("message")
     wall = _time.perf_counter() - t0
     meta = trace.meta
@@ -681,8 +684,15 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
     return trace, status, message
 
 
+def _trace_sha256(path: Path) -> str:
+    """The trace file's sha256, in its summary: a reader can tell that the two belong together."""
+    from .io.trace import file_sha256
+
+    return file_sha256(path)
+
+
 def _write_trace(trace, path: Path) -> Path:
-    from .trace import write_npz
+    from .io.trace import write_npz
 
     return write_npz(path, trace)
 
@@ -737,7 +747,7 @@ def sim(
         return
     entries = []
     if set_files:  # issue 5: the overrides file of `npgc tune` (npgdsl/sweep)
-        from .setfile import read_set_file
+        from .io.setfile import read_set_file
 
         for f in set_files:
             _require_file(f, "--set-file")
@@ -747,13 +757,16 @@ def sim(
         if "=" not in s:
             raise _user_error("E090", f"bad --set {s!r}: expected NAME=VALUE", "e.g. --set fb_tau=10ms")
     if list_params:
-        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json, filter_)
+        _list_params(_resolve_target(target or DEFAULT_TARGET, circuit), as_json, filter_, list(sets or ()))
         return
     if inputs is not None:
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
-    _check_set_file_entries(tgt, entries)
+    _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
+    from .io.atomic import check_writable  # issue 15: before the run, not after it
+
+    check_writable(trace_path, "trace"), check_writable(summary_path, "summary")
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar,
@@ -767,7 +780,7 @@ def sim(
     sim_time = float(trace.time[-1]) if len(trace.time) else 0.0
     record = {"target": target or DEFAULT_TARGET, "kind": tgt.kind,
               "circuit": meta.get("circuit") or getattr(tgt.model, "name", None),
-              "trace": str(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
+              "trace": str(trace_path), "trace_sha256": _trace_sha256(trace_path), "duration": sim_time, "dt": meta.get("dt", dt),
               "overrides": list(sets or ()), "status": run_status, "message": message,
               **({"scenario_set_files": list(tgt.scenario.set_files)}
                  if tgt.scenario is not None and tgt.scenario.set_files else {}),
@@ -790,32 +803,12 @@ def sim(
                           f"the trace up to that point is in {trace_path}")
 
 
-def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None) -> None:
-    """The overridable parameters of a target: its circuit's symbols (and its scenario's
-    parameters and body values), those matching ``pattern`` (a glob, or a substring)."""
-    import fnmatch
-
-    from .symbols import evaluate_symbols
-    from .units import format_dim
-
-    rows: list[dict[str, Any]] = []
-    sc = tgt.scenario
-    if sc is not None:
-        for k, v in sc.params.items():
-            d = sc.param_dims.get(k)
-            rows.append({"name": k, "value": v, "unit": format_dim(d) if d is not None else "",
-                         "origin": "scenario", "doc": ""})
-        for bp in sc.body_parameters():
-            rows.append({"name": bp.name, "value": bp.value, "unit": bp.unit, "origin": "body",
-                         "doc": bp.what + ("" if bp.stated else ", default")})
-    if tgt.model is not None:
-        values = evaluate_symbols(tgt.model, sc.circuit_overrides(tgt.model) if sc is not None else None)
-        for sym in tgt.model.symbols:
-            rows.append({"name": sym.name, "value": values.get(sym.name), "unit": format_dim(sym.dim),
-                         "origin": sym.origin, "doc": (sym.doc.strip().splitlines() or [""])[0]})
-    if pattern:
-        glob = any(c in pattern for c in "*?[")
-        rows = [r for r in rows if (fnmatch.fnmatchcase(r["name"], pattern) if glob else pattern in r["name"])]
+def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None, sets: Sequence[str] = ()) -> None:
+    """The overridable parameters of a target (npgdsl.params.Namespace): its circuit's symbols,
+    its scenario's parameters and body values, those matching ``pattern`` (a glob, or a
+    substring), each with its value after ``sets`` (the command line's --set)."""
+    ns = _namespace(tgt)
+    rows = ns.rows(ns.assign(sets), pattern)
     if as_json:  # JSON has no infinity: a window that never closes (t_end = inf) is "inf"
         import math
 
@@ -826,7 +819,7 @@ def _list_params(tgt: Target, as_json: bool, pattern: Optional[str] = None) -> N
         return
     t = Table(show_header=True, box=None)
     cells = [(r["name"], f"{r['value']:g}" if isinstance(r["value"], (int, float)) else str(r["value"]),
-              r["unit"], r["origin"], r["doc"]) for r in rows]
+              r["unit"], r["origin"] + (" (--set)" if r["set"] else ""), r["doc"]) for r in rows]
     for i, c in enumerate(("name", "value (SI)", "unit", "origin")):  # never cut a name or a value
         t.add_column(c, no_wrap=True, min_width=max([len(c)] + [len(x[i]) for x in cells]))
     t.add_column("doc")
@@ -932,6 +925,11 @@ def _load_trace(path: str) -> dict[str, Any]:
     import numpy as np
 
     _require_file(path, "trace")
+    from .compiled import is_npz
+
+    if not is_npz(path):
+        raise _user_error("E091", f"{path}: not a trace (an .npz file is a zip archive; this is not one)",
+                          "traces are written by `npgc sim`")
     try:
         with np.load(path, allow_pickle=False) as z:
             return {k: z[k] for k in z.files}
@@ -989,7 +987,7 @@ def analyze(
     _print_summary({"trace": trace}, s, None)
 
 
-@app.command()
+@app.command(short_help="Draw the paper's Fig. 6 for a run (PNG, SVG, GIF).")
 def plot(
     trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
     output: Optional[Path] = typer.Option(None, "-o", "--output", help="Output folder (default: beside the trace)."),

@@ -70,11 +70,12 @@ def test_proc_self_mem_and_long_paths_and_non_circuits(tmp_path):
     assert "root:" not in render(res.diagnostics[0], res.sources)  # nothing of the file itself
 
 
-def test_a_non_utf8_file_is_E091(tmp_path, capsys):
+def test_a_non_utf8_file_is_E092_at_the_byte(tmp_path, capsys):
     p = tmp_path / "x.circuit"
-    p.write_bytes(b"circuit C { }\n\xff\n")
+    p.write_bytes(b"circuit C { }\n# caf\xff\n")
     assert main(["check", str(p)]) == 1
-    assert "E091" in capsys.readouterr().err
+    err = capsys.readouterr().err
+    assert "x.circuit:2:6: error[E092]" in err and "not UTF-8 text (byte 0xff)" in err
 
 
 def test_the_caret_is_under_the_token_with_tabs_and_form_feeds(tmp_path):
@@ -106,7 +107,7 @@ def test_cycles_among_params_and_kind_defaults(tmp_path):
     assert [c for c, *_ in _codes(res)] == ["E048"]
     _, res = _check(tmp_path, "kind K(a = 2 * b, b = 1) { output a }\ncircuit C { k = K() }\n")
     assert res.ok  # a default may refer to a later parameter
-    from npgdsl.symbols import evaluate_symbols
+    from npgdsl.lang.symbols import evaluate_symbols
 
     assert evaluate_symbols(res.models[0])["k.a"] == 2.0
 

@@ -10,7 +10,7 @@ sys.path.insert(0, str(Path(__file__).resolve().parent))
 import kernel_models as km  # noqa: E402
 from npgdsl.errors import UserError  # noqa: E402
 from npgdsl.run import ScriptedInputs, read_inputs, signal_table, simulate  # noqa: E402
-from npgdsl.trace import Trace, read_npz, write_npz  # noqa: E402
+from npgdsl.io.trace import Trace, read_npz, write_npz  # noqa: E402
 
 SIGNALS = ["L.x.length", "L.y.force"]
 
@@ -107,7 +107,10 @@ def test_a_failed_write_leaves_the_old_file(tmp_path, monkeypatch):
         raise OSError("disk full")
 
     monkeypatch.setattr(os, "replace", boom)
-    with pytest.raises(OSError):
+    from npgdsl.errors import UserError
+
+    with pytest.raises(UserError) as e:  # an output that cannot be written is E099 (issue 15)
         write_npz(out, Trace(time=np.zeros(2), outputs={"a": np.ones(2)}))
+    assert e.value.code == "E099" and "disk full" in e.value.message
     assert out.read_bytes() == before
     assert [p.name for p in tmp_path.iterdir()] == ["run.npz"]

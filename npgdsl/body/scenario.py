@@ -22,8 +22,9 @@ from ..params import LEG_PARAM_RE, PARAMS  # the run's parameter names (shared w
 from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, LENGTH, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
+from .catalog import scenario_dir
 from .schema import ANGULAR_SPEED, SI, BodySpec, load_body
-from .yamlsrc import Located, load_located, raise_validation, suggest
+from ..io.yamlsrc import Located, load_located, raise_validation, suggest
 
 ANGLE = DIMENSIONLESS
 
@@ -93,9 +94,18 @@ class Scenario:
 
         return body_names(self.body, self.legs)
 
-    def with_overrides(self, sets: dict[str, str] | list[str] | None) -> "Scenario":
+    def param_dim(self, name: str):
+        """The dimension of scenario parameter ``name`` (per-leg names included), or None."""
+        return self.param_dims.get(name) or _param_dim(name, self.body, self.legs)
+
+    def value(self, name: str) -> float:
+        """The SI value of a scenario parameter or a body value ``body.<key path>``."""
+        return body_value(self.body, name) if is_body_name(name) else float(self.params[name])
+
+    def with_overrides(self, sets: dict[str, str] | list[str] | None, where: str = "--set") -> "Scenario":
         """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked): scenario
-        parameters, and body values ``body.<key path>`` (a new BodySpec)."""
+        parameters, and body values ``body.<key path>`` (a new BodySpec). Messages begin with
+        ``where``."""
         if not sets:
             return self
         if isinstance(sets, (list, tuple)):
@@ -116,10 +126,11 @@ class Scenario:
             dim = dims.get(k) or _param_dim(k, self.body, self.legs)
             if dim is None:
                 names = set(params) | set(PARAMS)
-                raise UserError("B054", f"--set {k}: unknown scenario parameter of '{self.name}'", suggest(k, names))
-            params[k] = _convert(v, dim, f"--set {k}")
+                raise UserError("B054", f"{where} {k}".strip() + f": unknown scenario parameter of '{self.name}'",
+                                suggest(k, names))
+            params[k] = _convert(v, dim, f"{where} {k}".strip())
             dims[k] = dim
-        body = self._body_with(body_sets) if body_sets else self.body
+        body = self._body_with(body_sets, where) if body_sets else self.body
         return dataclasses.replace(self, body=body, params=params, param_dims=dims)
 
     def with_values(self, values) -> "Scenario":
@@ -137,7 +148,7 @@ class Scenario:
         sc = dataclasses.replace(self, params=params)
         return dataclasses.replace(sc, body=sc._body_with(body)) if body else sc
 
-    def _body_with(self, values) -> BodySpec:
+    def _body_with(self, values, where: str = "--set") -> BodySpec:
         base = self.body.base or self.body
         table = body_params(base)
         for k in values:
@@ -146,8 +157,9 @@ class Scenario:
                 continue  # apply_overrides names it, with a did-you-mean
             why = relevance(p, base, self.legs, self.root, self.support, self.params)
             if why is not None:
-                raise UserError("B054", f"--set {k}: no effect in scenario '{self.name}': {why[0]}", why[1])
-        return apply_overrides(self.body, values)
+                raise UserError("B054", f"{where} {k}".strip() + f": no effect in scenario '{self.name}': {why[0]}",
+                                why[1])
+        return apply_overrides(self.body, values, where)
 
     def body_parameters(self) -> list[BodyParam]:
         """The body values that matter to this scenario, with their current values (SI)."""
@@ -163,7 +175,7 @@ class Scenario:
         CheckedModel), checked: an unknown name or a bad unit is an error at its entry."""
         if not self.circuit_sets:
             return {}
-        from ..symbols import parse_override, symbol_table
+        from ..lang.symbols import parse_override, symbol_table
 
         table = symbol_table(model)
         out = {}
@@ -197,8 +209,13 @@ def _convert(v, dim: Dim, where: str) -> float:
     return value
 
 
-def scenario_dir() -> Path:
-    return circuits_dir() / "scenarios"
+def _circuit_file(name: str, p: Path, src) -> str:
+    """A scenario file's ``circuit:``: beside the scenario file, then in circuits/ (B053)."""
+    for base in (p.parent, circuits_dir()):
+        if (base / name).is_file():
+            return str((base / name).resolve())
+    raise src.error("B053", ("circuit",), f"circuit file not found: {name}",
+                    f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
 
 
 def list_scenarios() -> list[tuple[str, str]]:
@@ -265,15 +282,7 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
     for req in ("dt", "duration", "record_dt"):
         if req not in params:
             raise src.error("B052", ("parameters",), f"missing parameter '{req}'")
-    circuit = None
-    if sf.circuit is not None:
-        for base in (p.parent, circuits_dir()):
-            if (base / sf.circuit).is_file():
-                circuit = str((base / sf.circuit).resolve())
-                break
-        else:
-            raise src.error("B053", ("circuit",), f"circuit file not found: {sf.circuit}",
-                            f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
+    circuit = _circuit_file(sf.circuit, p, src) if sf.circuit is not None else None
     sc = Scenario(sf.scenario, sf.doc, str(p), body, tuple(sf.legs), sf.root, sf.support, dict(sf.start),
                   params, dims, src, circuit)
     if sf.events:
@@ -288,7 +297,7 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
 def _apply_set_files(sc: Scenario, src: Located, p: Path, files: list[str]) -> Scenario:
     """Apply the overrides files of a scenario file, in order (a later file wins): scenario
     parameters and body values now, circuit symbols kept for the circuit (checked then)."""
-    from ..setfile import read_set_file
+    from ..io.setfile import read_set_file
 
     paths, circ = [], {}
     for i, f in enumerate(files):
@@ -361,13 +370,7 @@ def _load_extending(src: Located, p: Path, depth: int) -> Scenario:
     if circuit is None and (circuits_dir() / f"{base.name}.circuit").is_file():
         circuit = str((circuits_dir() / f"{base.name}.circuit").resolve())  # the base's default circuit
     if ef.circuit is not None:
-        for b in (p.parent, circuits_dir()):
-            if (b / ef.circuit).is_file():
-                circuit = str((b / ef.circuit).resolve())
-                break
-        else:
-            raise src.error("B053", ("circuit",), f"circuit file not found: {ef.circuit}",
-                            f"paths are taken from the scenario file's folder ({p.parent}), then from circuits/")
+        circuit = _circuit_file(ef.circuit, p, src)
     sc = dataclasses.replace(base, name=ef.scenario, doc=ef.doc or base.doc, path=str(p), params=params,
                              param_dims=dims, source=src, circuit=circuit)
     if ef.set_files:

@@ -247,8 +247,12 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         sig = np.zeros(2 * max(binding.n_signals, 1))
     B, BI, BS = binding.B, binding.BI, binding.BS
     ncol = 1 + 2 * nd + 2 * nf + 4 * nm
-    R = np.full((n // stride + 1, ncol), np.nan)
     rx_keys = list(record_x or {})
+    from ..io.trace import check_trace_fits  # issue 15: refuse before the run, not at a MemoryError
+
+    check_trace_fits(n // stride + 1, ncol + len(rx_keys) + nf * 6,
+                     "shorten --duration, or record less often (--set record_dt=5ms)")
+    R = np.full((n // stride + 1, ncol), np.nan)
     rx_idx = np.array([record_x[k] for k in rx_keys], dtype=np.int64)
     RX = np.full((n // stride + 1, len(rx_keys)), np.nan)
     world, skel = bw.world, bw.skel
@@ -523,7 +527,7 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
 
 def write_trace(path: str | Path, result: SimResult) -> Path:
     """Write the trace (and the run's metadata) as NPZ, whole or not at all."""
-    from ..trace import write_npz
+    from ..io.trace import write_npz
 
     return write_npz(Path(path), result.trace, result.meta)
 
@@ -563,12 +567,24 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     given prefixes. ``events``: scenario events (npgdsl.events.Event) in addition to the
     scenario's own ``events:``."""
     from ..run import compile_model
-    from .events import body_events
 
     sc = load_scenario(scenario, sets) if isinstance(scenario, str) else scenario.with_overrides(sets)
     c = compiled or compile_model(model)
     bw = build_world(sc)
-    values, P, X, I, D = c.arrays(overrides, dt=bw.dt)
+    res = run_bound(bw, sc, model, c, overrides, duration=duration, neurons=neurons, progress=progress,
+                    events=events)
+    return res, c
+
+
+def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None = None, *, arrays=None,
+              neurons=None, progress=None, events=(), timing: bool = False) -> SimResult:
+    """The one body-run path, on a built world ``bw`` of scenario ``sc`` (npgc sim, sweeps,
+    tuning, the benchmarks): the controller's arrays (``arrays`` from a caller's memo, else
+    ``c.arrays(overrides)``), bound to the body; the signals at time 0 and u(0) from them
+    (docs/internals.md); the scenario's events and ``events``; then the loop."""
+    from .events import body_events
+
+    values, P, X, I, D = arrays if arrays is not None else c.arrays(overrides, dt=bw.dt)
     lay = c.layout
     b = bind(bw, model, lay.output_index, lay.signal_index, n_signals=lay.n_signals)
     sig = np.zeros(2 * max(lay.n_signals, 1))
@@ -580,6 +596,5 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
     rec = {p: lay.output_index(p) for p in paths}
     evs = body_events(tuple(getattr(sc, "events", ())) + tuple(events or ()), bw, b, c, overrides)
-    res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
-                   progress=progress, events=evs)
-    return res, c
+    return simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
+                    progress=progress, events=evs, timing=timing)

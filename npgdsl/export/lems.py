@@ -62,14 +62,14 @@ from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from ..atomic import atomic_write_text
+from ..io.atomic import atomic_write_text
 from ..diagnostics import Diagnostic, render
 from ..errors import UserError
 from ..lang.builtins import BUILTINS
 from ..lang.expr import refs
 from ..lower import fill_params, lower
 from ..model import Binary, Call, CheckedModel, Dim, Expr, KindDef, Num, Ref, Span, Unary
-from ..symbols import Overrides, evaluate_symbols
+from ..lang.symbols import Overrides, evaluate_symbols
 from ..units import DIMENSIONS, UNITS, ddiv, dmul, dpow, is_dimensionless
 
 __all__ = ["LemsExport", "LemsExportError", "export_lems", "write_lems"]
