@@ -60,7 +60,9 @@ def test_hindleg_encodes_tables_row_by_row():
     assert sym["LH.npg.extensor.NF.K_p"].dim == M.Dim(m=-1, kg=-1, s=2)
     # Table 4: swing drives IP and TA at 0.5; Table 5: stance x_IP -> VL at 0.6
     assert math.isclose(val("LH.ti->LH.swing.IM_IP.drive"), 0.5)
-    stance_rows = [n for n in m.neurons if n.path.startswith("LH.stance.fb") and n.path.endswith(".SN")]
+    # (the stance rows are in two synergies with one window: the hip extensor's on the PFCM, docs/speed.md)
+    stance_rows = [n for n in m.neurons if n.path.startswith(("LH.stance.fb", "LH.propulsion.fb"))
+                   and n.path.endswith(".SN")]
     assert len(stance_rows) == 8
     # Fig. 5: liftoff closes 50 ms after flexor onset; swing opens 10 ms after
     assert math.isclose(val("LH.liftoff.window.t_end"), 0.050)

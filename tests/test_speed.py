@@ -68,3 +68,17 @@ def test_speed_rises_with_the_drive(circuit, scenario, param, drives, fixed):
         sets = [*fixed] + ([f"push={pushes[d]}"] if pushes else [])
         v.append(_speed(circuit, scenario, sets, {param: d}))
     assert v[0] + 0.03 < v[1] < v[2] - 0.03, f"{scenario}: speeds {v} at drives {drives}"
+
+
+def test_a_synergy_drive_that_is_not_a_neuron_is_a_diagnostic(tmp_path):
+    """`synergy ... drive PATH`: PATH is resolved like any neuron reference, with its place."""
+    src = (ROOT / "circuits/hindlegs.circuit").read_text()
+    assert "end drive pfcm.P {" in src
+    bad = tmp_path / "hind.circuit"
+    bad.write_text(src.replace("end drive pfcm.P {", "end drive pfcm.Q {", 1))
+    r = check_files([str(bad)])
+    assert not r.ok
+    d = r.diagnostics[0]
+    assert d.code == "E012" and "no member 'Q'" in d.message
+    line = src.splitlines().index(next(x for x in src.splitlines() if "end drive pfcm.P {" in x)) + 1
+    assert d.span.line == line
