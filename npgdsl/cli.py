@@ -658,8 +658,20 @@ def _check_set_file_entries(ns, entries) -> None:
             raise e.error_from(x) from None
 
 
+def _record_every(record_dt: Optional[float], dt: float) -> int:
+    """Steps between recorded rows for --record-dt (a multiple of the step, E095 otherwise)."""
+    if record_dt is None:
+        return 1
+    k = round(record_dt / dt)
+    if k < 1 or abs(k * dt - record_dt) > 1e-9 * max(record_dt, dt):
+        raise _user_error("E095", f"--record-dt {record_dt:g} s is not a positive multiple of the step {dt:g} s",
+                          f"e.g. --record-dt {max(1, k) * dt:g}")
+    return k
+
+
 def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],
-              progress=None, event_texts=()):
+              progress=None, event_texts=(), record=None, record_dt: Optional[float] = None,
+              record_inputs: bool = False):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
     from .events import parse_event_text
     from .io.trace import Trace
@@ -683,8 +695,13 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         overrides = Overrides({**ns.base_circuit, **given.circuit},
                               {**{k: e.text() for k, e in t.scenario.circuit_sets.items()},
                                **{k: given.texts[k] for k in given.circuit}})
+        if record_dt is not None:
+            raise _user_error("E090", "--record-dt is for runs without a body; a body scenario records every "
+                                      "record_dt", f"--set record_dt={record_dt:g}s")
+        if record_inputs:
+            raise _user_error("E091", "--record-inputs records an --inputs CSV; a body scenario computes its signals")
         res, _ = run_circuit(t.model, sc, overrides=overrides,
-                             duration=duration, progress=progress, events=events)
+                             duration=duration, progress=progress, events=events, record=record)
         import numpy as np
 
         arrays = dict(res.trace)
@@ -705,7 +722,8 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         overrides = Overrides(given.circuit, {k: given.texts[k] for k in given.circuit})
         step = dt if dt is not None else given.run.get("dt", DEFAULT_DT)
         trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration, step, overrides,
-                         inputs=inputs, events=events)
+                         inputs=inputs, events=events, record=record, record_inputs=record_inputs,
+                         record_every=_record_every(record_dt, step))
         status, message = trace.meta.get("status", "ok"), trace.meta.get("message")
         for w in trace.meta.get("warnings", ()):
             err.print(f"warning: {w}")
@@ -770,6 +788,13 @@ def sim(
     event_texts: Optional[list[str]] = typer.Option(None, "--event", metavar="'KIND KEY=VALUE ...'",
                                                     help="A scenario event (repeatable; docs/scenarios.md), e.g. "
                                                          "--event 'impulse body=trunk t=5s J=0,0.5,0 N*s'."),
+    record: Optional[list[str]] = typer.Option(None, "--record", metavar="GLOB",
+                                               help="Record these neuron outputs and states (repeatable globs, e.g. "
+                                                    "'*.extensor.*' or 'LH.npg.extensor.H.xp'; default every output)."),
+    record_dt: Optional[float] = typer.Option(None, "--record-dt", metavar="SECONDS",
+                                              help="Without a body: record every SECONDS (a multiple of --dt)."),
+    record_inputs: bool = typer.Option(False, "--record-inputs",
+                                       help="Without a body: also record the --inputs signals (keys: their names)."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
     import math
@@ -815,7 +840,8 @@ def sim(
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar,
-                                               event_texts=event_texts)
+                                               event_texts=event_texts, record=record, record_dt=record_dt,
+                                               record_inputs=record_inputs)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
 

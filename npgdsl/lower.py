@@ -145,6 +145,32 @@ class Layout:
         except KeyError:
             raise KeyError(f"no neuron {path!r} in circuit {self.model_name}") from None
 
+    def record_index(self, patterns) -> dict[str, int]:
+        """What ``--record`` selects: trace key -> index into X, for every neuron output
+        (``path``) and state (``path.state``) that one of the globs matches (a pattern
+        without a wildcard also selects a whole module's subtree: ``LH.npg``). Unknown patterns
+        raise KeyError naming the first."""
+        import fnmatch
+
+        keys: dict[str, int] = {}
+        for b in self.blocks:
+            for i, p in enumerate(b.paths):
+                keys[p] = b.first + i
+        for b in self.blocks:
+            for i, p in enumerate(b.paths):
+                for st, off in b.state_base.items():
+                    keys[f"{p}.{st}"] = off + i
+        out: dict[str, int] = {}
+        for pat in patterns:
+            wild = any(c in pat for c in "*?[")
+            hits = [k for k in keys if fnmatch.fnmatchcase(k, pat) or
+                    (not wild and k in self._neuron_index and (k == pat or k.startswith(pat + ".")))]
+            if not hits:
+                raise KeyError(pat)
+            for k in hits:
+                out[k] = keys[k]
+        return out
+
     def signal_index(self, name: str) -> int:
         """Index k of signal ``name``: its value is ``sig[2k]``, its rate ``sig[2k+1]``."""
         try:

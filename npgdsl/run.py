@@ -192,12 +192,14 @@ def _overrides(model: CheckedModel, overrides) -> Mapping[str, float]:
 def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None = DEFAULT_DT,
              overrides: Mapping[str, float] | Sequence[str] | None = None,
              inputs: str | Path | ScriptedInputs | None = None, record_every: int = 1,
-             events=()) -> Trace:
+             events=(), record: Sequence[str] | None = None, record_inputs: bool = False) -> Trace:
     """Run the model without a body for ``duration`` seconds; returns the trace of every output.
 
     ``overrides``: name -> SI value, or ``--set`` strings (``"NAME=VALUE"``).
     ``dt`` None means the default step, 0.5 ms. ``events``: parameter steps and ramps and
     signal cuts (:mod:`npgdsl.events`); the kernel runs in segments that end at their steps.
+    ``record``: globs of neuron outputs and states (``Layout.record_index``; default every
+    output); ``record_inputs``: the scripted signals too (keys: the signal names).
     """
     comp = model if isinstance(model, Compiled) else compile_model(model)
     layout = comp.layout
@@ -219,14 +221,35 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     rec = np.empty((n // every + 1, layout.n_neurons))
     rec[0] = X[: layout.n_neurons]
     t0 = _time.perf_counter()
+    chosen = _chosen(layout, record)
+    states = {key: i for key, i in chosen.items() if i >= layout.n_neurons}
+    if states and events:
+        raise UserError("E090", "--record of states goes with runs without events", "record outputs only, or drop --event")
+    srec = np.empty((n // every + 1, len(states)))
+    srec[0] = X[list(states.values())] if states else 0.0
     if events:
         rows, sigtab, applied = _run_with_events(comp, events, overrides, n, dt, every, X, P, I, D, sigtab, rec)
+    elif states:  # the kernel records outputs: states are read between calls of `every` steps
+        rows, sidx = 0, np.array(list(states.values()), dtype=np.int64)
+        for r in range(n // every):
+            tab = sigtab if sigtab.shape[0] == 1 else sigtab[r * every:(r + 1) * every]
+            rows += k.run(every, X, P, I, D, tab, every, rec[r + 1:r + 2])
+            srec[r + 1] = X[sidx]
+        if n % every:  # the last steps, after the last recorded row
+            tab = sigtab if sigtab.shape[0] == 1 else sigtab[n - n % every:n]
+            k.run(n % every, X, P, I, D, tab, every, rec[:0])
     else:
         rows = k.run(n, X, P, I, D, sigtab, every, rec[1:])
     wall = _time.perf_counter() - t0
     status, message, rows = _first_non_finite(rec, rows, layout.neurons, every * dt)
     times = np.arange(rows + 1, dtype=np.float64) * (every * dt)
-    outputs = {p: rec[: rows + 1, j].copy() for j, p in enumerate(layout.neurons)}
+    outputs = {p: rec[: rows + 1, i].copy() for p, i in chosen.items() if i < layout.n_neurons}
+    outputs.update({key: srec[: rows + 1, j].copy() for j, key in enumerate(states)})
+    if record_inputs and inputs is not None:
+        steps = np.minimum(np.arange(rows + 1) * every, sigtab.shape[0] - 1) if sigtab.shape[0] > 1 else None
+        for j, name in enumerate(layout.signals):
+            if name in inputs.columns:
+                outputs[name] = (sigtab[steps, 2 * j] if steps is not None else np.full(rows + 1, sigtab[0, 2 * j]))
     meta = {
         "circuit": layout.model_name, "dt": dt, "duration": n * dt, "n_steps": n, "record_every": every,
         "kernel": comp.kernel.name, "overrides": {k_: float(v) for k_, v in (overrides or {}).items()},
@@ -242,6 +265,19 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     if events:
         meta["events"] = applied
     return Trace(time=times, outputs=outputs, meta=meta)
+
+
+def _chosen(layout, record: Sequence[str] | None) -> dict[str, int]:
+    """Trace key -> index into X of what a run records (every output when ``record`` is None)."""
+    if not record:
+        return {p: j for j, p in enumerate(layout.neurons)}
+    try:
+        return layout.record_index(record)
+    except KeyError as e:
+        from .diagnostics import did_you_mean
+
+        raise UserError("E090", f"--record {e.args[0]}: no neuron output or state matches it",
+                        did_you_mean(e.args[0], layout.neurons) or "`npgc sim ... --list-params` names the neurons") from None
 
 
 def _first_non_finite(rec: np.ndarray, rows: int, names, row_dt: float) -> tuple[str, str | None, int]:

@@ -566,7 +566,8 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
 
 
 def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
-                duration: float | None = None, neurons=None, progress=None, events=()) -> tuple[SimResult, object]:
+                duration: float | None = None, neurons=None, progress=None, events=(),
+                record=None) -> tuple[SimResult, object]:
     """The product path: compile ``model`` (a CheckedModel), bind it to the scenario's body and
     run the generated kernel's ``coupled_step`` in the loop. Returns (result, compiled); the
     result's trace also holds the neuron outputs at the sampled steps under their paths:
@@ -579,12 +580,12 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     c = compiled or compile_model(model)
     bw = build_world(sc)
     res = run_bound(bw, sc, model, c, overrides, duration=duration, neurons=neurons, progress=progress,
-                    events=events)
+                    events=events, record=record)
     return res, c
 
 
 def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None = None, *, arrays=None,
-              neurons=None, progress=None, events=(), timing: bool = False) -> SimResult:
+              neurons=None, progress=None, events=(), timing: bool = False, record=None) -> SimResult:
     """The one body-run path, on a built world ``bw`` of scenario ``sc`` (npgc sim, sweeps,
     tuning, the benchmarks): the controller's arrays (``arrays`` from a caller's memo, else
     ``c.arrays(overrides)``), bound to the body; the signals at time 0 and u(0) from them
@@ -600,8 +601,13 @@ def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None
                b.B, b.BI, b.BS, sig)
     body_init_fibres(b.B, b.BI, b.BS)
     c.kernel.init_outputs(X, P, I, D, sig)
-    paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
-    rec = {p: lay.output_index(p) for p in paths}
+    if record:  # globs of outputs and states (Layout.record_index), as a run without a body takes them
+        from ..run import _chosen
+
+        rec = _chosen(lay, record)
+    else:
+        paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
+        rec = {p: lay.output_index(p) for p in paths}
     evs = body_events(tuple(getattr(sc, "events", ())) + tuple(events or ()), bw, b, c, overrides)
     return simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
                     progress=progress, events=evs, timing=timing)
