@@ -25,6 +25,7 @@ the traceback).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import sys
@@ -795,6 +796,9 @@ def sim(
                                               help="Without a body: record every SECONDS (a multiple of --dt)."),
     record_inputs: bool = typer.Option(False, "--record-inputs",
                                        help="Without a body: also record the --inputs signals (keys: their names)."),
+    integrator: Optional[str] = typer.Option(None, "--integrator", metavar="exp_euler|rk4",
+                                             help="How the ODEs are stepped: exponential Euler (the default) or "
+                                                  "fourth-order Runge-Kutta (docs/language.md, Integration)."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
     import math
@@ -832,6 +836,10 @@ def sim(
     if inputs is not None:
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
+    if integrator is not None:
+        if integrator not in ("exp_euler", "rk4"):
+            raise _user_error("E090", f"--integrator {integrator!r}: the integrators are exp_euler and rk4")
+        tgt = dataclasses.replace(tgt, model=tgt.model.model_copy(update={"integrator": integrator}))
     _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     from .io.atomic import check_writable  # issue 15: before the run, not after it

@@ -180,7 +180,34 @@ def _prepare_block(b: KindBlock) -> list[str]:
     return out
 
 
-def _step_block(b: KindBlock) -> list[str]:
+def _rk4_lines(b: KindBlock, nm: "_Names", ind: str) -> list[str]:
+    """Classical RK4 of the neuron's ODEs (channels and signals held at their values at t):
+    four evaluations of every right-hand side, on stage states of their own."""
+    kd = b.kind
+    st = nm.map
+    xs = {o.state: st[("state", o.state)] for o in kd.odes}
+    out = [f"{ind}# 3. ODEs by fourth-order Runge-Kutta (inputs and signals held over the step)"]
+    stage_names = dict(st)
+    ks: dict[str, list[str]] = {o.state: [] for o in kd.odes}
+    for stage, (c, frac) in enumerate(((None, 0.0), ("0.5", 1), ("0.5", 2), ("1.0", 3)), start=1):
+        if stage > 1:
+            for o in kd.odes:
+                v = nm._new(f"{xs[o.state]}_s{stage}", internal=True)
+                out.append(f"{ind}{v} = {xs[o.state]} + {c} * dt * {ks[o.state][frac - 1]}")
+                stage_names[("state", o.state)] = v
+        for o in kd.odes:
+            k = nm._new(f"{xs[o.state]}_k{stage}", internal=True)
+            if stage == 1:
+                out.append(f"{ind}# d({o.state})/dt = {expr_source(o.rhs)}  {_where(o.span)}")
+            out.append(f"{ind}{k} = {_py(o.rhs, stage_names)}")
+            ks[o.state].append(k)
+    for o in kd.odes:
+        k1, k2, k3, k4 = ks[o.state]
+        out.append(f"{ind}{nm.next[o.state]} = {xs[o.state]} + dt / 6.0 * ({k1} + 2.0 * {k2} + 2.0 * {k3} + {k4})")
+    return out
+
+
+def _step_block(b: KindBlock, integrator: str = "exp_euler") -> list[str]:
     kd = b.kind
     nm = _Names(kd)
     used = _uses(kd, _kind_exprs(kd, True))
@@ -191,9 +218,11 @@ def _step_block(b: KindBlock) -> list[str]:
     st = nm.map
     dyn = bool(kd.odes or kd.clamps or kd.resets)
     head = len(out)
-    if kd.odes:
+    if kd.odes and integrator == "rk4":
+        out += _rk4_lines(b, nm, ind)
+    elif kd.odes:
         out.append(f"{ind}# 3. ODEs, all right-hand sides on the states at time t")
-    for o in kd.odes:
+    for o in (kd.odes if integrator != "rk4" else ()):
         x = st[("state", o.state)]
         xn = nm.next[o.state]
         src = f"d({o.state})/dt = {expr_source(o.rhs)}"
@@ -291,7 +320,7 @@ def generate(layout: Layout) -> KernelSource:
     prep, stp = [], []
     for b in layout.blocks:
         prep += ["    " + line for line in _prepare_block(b)]
-        stp += ["    " + line for line in _step_block(b)]
+        stp += ["    " + line for line in _step_block(b, layout.integrator)]
     text = _template().substitute(
         model_name=layout.model_name,
         npgdsl_version=__version__,

@@ -121,7 +121,9 @@ class Interpreter:
             env = unit.env(sig)  # 2. signals at time t
             # 3. ODEs, every right-hand side on the states at time t
             new = {}
-            for ode in kd.odes:
+            if self.model.integrator == "rk4" and kd.odes:
+                new = _rk4(kd, unit.states, env, dt)
+            for ode in (kd.odes if self.model.integrator != "rk4" else ()):
                 x = unit.states[ode.state]
                 aff = ode.affine
                 if aff is None:
@@ -156,6 +158,22 @@ class Interpreter:
                         env[("state", s)] = v
             # 6. the output from the new states and this step's channels and signals
             unit.u = evaluate(kd.output, env)
+
+
+def _rk4(kd: KindDef, states: Mapping[str, float], env: dict, dt: float) -> dict[str, float]:
+    """Classical fourth-order Runge-Kutta of one neuron's ODEs, inputs and signals held."""
+    def f(xs: Mapping[str, float]) -> dict[str, float]:
+        e = dict(env)
+        e.update({("state", k): v for k, v in xs.items()})
+        return {o.state: evaluate(o.rhs, e) for o in kd.odes}
+
+    x0 = {o.state: states[o.state] for o in kd.odes}
+    full = dict(states)
+    k1 = f({**full, **x0})
+    k2 = f({**full, **{s: x0[s] + 0.5 * dt * k1[s] for s in x0}})
+    k3 = f({**full, **{s: x0[s] + 0.5 * dt * k2[s] for s in x0}})
+    k4 = f({**full, **{s: x0[s] + 1.0 * dt * k3[s] for s in x0}})
+    return {s: x0[s] + dt / 6.0 * (k1[s] + 2.0 * k2[s] + 2.0 * k3[s] + k4[s]) for s in x0}
 
 
 SignalSource = Callable[[int], Mapping[str, tuple[float, float]]]

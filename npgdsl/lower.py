@@ -117,6 +117,7 @@ class Layout:
     channel_base: int  # X offset of the first channel
     channel_count: int
     sources: tuple[tuple[str, str], ...] = field(default=())  # (path, sha256)
+    integrator: str = "exp_euler"  # CheckedModel.integrator
 
     @property
     def n_neurons(self) -> int:
@@ -349,7 +350,7 @@ def lower(model: CheckedModel) -> Layout:
         signals=signal_names, synapses=tuple(syn), n_x=x_off, n_p=n_p, n_i=i_sig_off, n_d=d_off,
         p_symbols=tuple(p_symbols), x0_symbols=tuple(x0), signal_slots=tuple(signal_slots), w_base=w_base,
         i_pre=0, i_slot=len(syn), n_abs=n_abs, dw_base=dw_base, channel_base=channel_base, channel_count=channel_count,
-        sources=tuple((sf.path, sf.sha256) for sf in model.sources))
+        sources=tuple((sf.path, sf.sha256) for sf in model.sources), integrator=model.integrator)
 
 
 def fill_params(layout: Layout, symbol_values) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

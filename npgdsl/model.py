@@ -258,6 +258,10 @@ class CheckedModel(Frozen):
     legs: tuple[Leg, ...]
     actuators: tuple[Actuator, ...]
     span: Span
+    # how the kind's ODEs are stepped (docs/language.md, Integration): exponential Euler where the
+    # right-hand side is affine in the state (else forward Euler), or classical fourth-order
+    # Runge-Kutta of each neuron's ODEs (inputs and signals held over the step)
+    integrator: Literal["exp_euler", "rk4"] = "exp_euler"
 
 
 for _m in (Unary, Binary, Call, Affine, ParamDecl, StateDecl, ODE, Clamp, Reset, KindDef, Symbol):
