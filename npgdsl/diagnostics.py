@@ -24,6 +24,7 @@ CODES: dict[str, str] = {
     "E002": "syntax error: unexpected character",
     "E003": "nested too deeply",
     "E004": "a number a 64-bit float cannot hold",
+    "E005": "a name too long",
     "E010": "unknown name",
     "E011": "unknown kind or module",
     "E012": "unknown member of an instance",

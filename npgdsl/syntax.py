@@ -880,6 +880,7 @@ def parse(text: str, path: str) -> tuple[SourceFileTree | None, tuple[Diagnostic
 
 
 MAX_SYNTAX_DEPTH = 200  # levels of the parse tree (an expression of ~100 nested operations)
+MAX_NAME = 255  # characters of one name (a trace key, a file member, must stay short)
 
 
 def _too_deep(tree, path: str) -> Diagnostic | None:
@@ -898,6 +899,10 @@ def _too_deep(tree, path: str) -> Diagnostic | None:
         for ch in node.children:
             if isinstance(ch, lark.Tree):
                 stack.append((ch, depth + 1))
+            elif isinstance(ch, Token) and ch.type == "NAME" and len(ch) > MAX_NAME:
+                return Diagnostic("E005", f"a name of {len(ch):,} characters; the longest is {MAX_NAME}",
+                                  Span(path=path, line=ch.line, col=ch.column, end_line=ch.line,
+                                       end_col=ch.column + 20), "choose a shorter name")
     return None
 
 
