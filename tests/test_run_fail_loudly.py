@@ -144,3 +144,13 @@ def test_a_tuning_objective_is_never_nan():
     f, vals = TunePlan.value(plan, [("ok", {"x": 10.0}), ("ok", {"x": float("nan")}), ("ok", {"x": 1e10})])
     assert vals == [2e301, 1000.0, 1000.0]  # a NaN metric, an overflow to inf: the failed score
     assert f == (2e301 + 2000.0) / 3
+
+
+@pytest.mark.parametrize("item,words", [
+    ("body.leg_types.hind.muscles.IP.fmax=-5N", "greater than or equal to 0"),
+    ("body.leg_types.hind.segments.thigh.mass=-0.1kg", "greater than 0"),
+])
+def test_body_values_a_body_cannot_have_are_refused(tmp_path, capsys, item, words):
+    assert main(["sim", "hindlegs", "-t", "0.02", "--set", item, "--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err
+    assert "error[B054]" in err and words in err

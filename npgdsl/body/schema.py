@@ -85,7 +85,7 @@ def _example(dim, what):
 
 
 Length = Annotated[float, _quantity(LENGTH, "a length", True)]
-Mass = Annotated[float, _quantity(MASS, "a mass", True)]
+Mass = Annotated[float, _quantity(MASS, "a mass", True), Field(gt=0)]  # a mass is positive
 Force = Annotated[float, _quantity(FORCE, "a force", True)]
 Time = Annotated[float, _quantity(TIME, "a time", True)]
 Angle = Annotated[float, _quantity(DIMENSIONLESS, "an angle", True)]
@@ -200,7 +200,7 @@ class NaturalLength(M):
 
 
 class Muscle(M):
-    fmax: Force
+    fmax: Annotated[Force, Field(ge=0)]
     l0: Optional[Length] = None  # natural (optimal) fibre length
     natural_length: Optional[NaturalLength] = None
     x_ref: Optional[Number] = None  # normalised fibre length at the reference posture
