@@ -48,8 +48,11 @@ SIGNAL_QUANTITIES: dict[str, M.Dim] = {
     "force": FORCE,
     "contact": DIMENSIONLESS,  # 0 or 1
     "grf": FORCE,  # the foot's vertical ground reaction force
+    "trunk": DIMENSIONLESS,  # a body-level signal of the trunk (npgdsl/trunksig.py); dim per subject
 }
 FOOT_QUANTITIES = ("contact", "grf")
+
+from .trunksig import trunk_signal  # noqa: E402  (body-level signals; needs SIGNAL_QUANTITIES)
 
 BUILTIN_FUNCS = {"exp": 1, "log": 1, "sqrt": 1, "abs": 1, "tanh": 1, "min": -2, "max": -2,
                  "clip": 3, "select": 3}
@@ -1069,6 +1072,8 @@ class _Elaborator:
 
     def _signal(self, inst: _Inst, e: S.ECall) -> SigV | None:
         q = e.fn
+        if q == "trunk":  # body-level: trunk(roll), ... (npgdsl/trunksig.py)
+            return trunk_signal(self, e)
         if len(e.args) != 1 or e.args[0].name is not None or not isinstance(e.args[0].value, S.EPath) \
                 or len(e.args[0].value.parts) != 1:
             what = "a foot" if q in FOOT_QUANTITIES else "a muscle"

@@ -254,7 +254,7 @@ class Synapse(Frozen):
     span: Span
 
 
-Quantity = Literal["length", "velocity", "force", "contact", "grf"]
+Quantity = Literal["length", "velocity", "force", "contact", "grf", "trunk"]
 
 
 class Signal(Frozen):

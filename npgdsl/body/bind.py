@@ -23,7 +23,15 @@ from . import muscles as MK
 from .schema import BodySpec, LegSpec
 
 QTY = {"length": MK.Q_LENGTH, "velocity": MK.Q_VELOCITY, "force": MK.Q_FORCE, "contact": MK.Q_CONTACT,
-       "grf": MK.Q_GRF}
+       "grf": MK.Q_GRF, "trunk": MK.Q_TRUNK}
+
+
+def trunk_subject(subject: str, root: str) -> int:
+    """The signal table's subject of a trunk signal: the subject's code (npgdsl.trunksig) plus
+    4 for a free root (the rotation vector) rather than the support's pitch joint."""
+    from ..trunksig import TRUNK_CODES
+
+    return TRUNK_CODES[subject] + (4 if root == "free" else 0)
 
 
 def body_leg_name(path: str, body: BodySpec) -> Optional[str]:
@@ -73,6 +81,8 @@ def check_binding(model, body: BodySpec, legs_present=None) -> tuple[Diagnostic,
                                         did_you_mean(ft, fnames) or f"its feet are {', '.join(fnames)}"))
     reported = {(d.span.line, d.span.col, d.message) for d in diags if d.span}
     for s in model.signals:
+        if s.quantity == "trunk":
+            continue  # every body has a trunk; its subject was checked by the front end
         bl = legmap.get(s.leg) or body_leg_name(s.leg, body)
         if bl is None or (legs_present is not None and bl not in legs_present):
             continue  # the leg's own diagnostic covers it
@@ -154,6 +164,9 @@ def bind(bw, model=None, output_index: Callable[[str], int] | None = None,
         for k, s in enumerate(model.signals):
             bl = body_leg_name(s.leg, body)
             slot = int(signal_index(s.name)) if signal_index is not None else k
+            if s.quantity == "trunk":
+                sigs.append((s.name, slot, MK.Q_TRUNK, trunk_subject(s.subject, bw.root)))
+                continue
             if s.quantity in ("contact", "grf"):
                 fk = next(i for i, f in enumerate(feet) if f.leg == bl and (f.short == s.subject or s.subject in f.aliases))
                 sigs.append((s.name, slot, QTY[s.quantity], fk))

@@ -114,10 +114,13 @@ SF = 6
 
 # signal table, stride KI
 KI_SLOT = 0  # signal index k (sig[2k], sig[2k+1])
-KI_QTY = 1  # 0 length, 1 velocity, 2 force, 3 contact, 4 grf
+KI_QTY = 1  # 0 length, 1 velocity, 2 force, 3 contact, 4 grf, 5 trunk
 KI_SUBJ = 2  # muscle index or foot index
 KI = 3
-Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF = 0, 1, 2, 3, 4
+Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF, Q_TRUNK = 0, 1, 2, 3, 4, 5
+# Q_TRUNK subjects (npgdsl.trunksig.TRUNK_CODES): 0 roll, 1 pitch, 2 roll rate, 3 pitch rate;
+# + 4 on a free root (q[0:3] the rotation vector, dq[0:3] the body-frame angular velocity),
+# else the support root (q[1] the pitch joint, roll locked at 0)
 
 # soft-limit table: LI (dof), LF (lower onset, upper onset, k, w, max torque)
 LI = 1
@@ -324,9 +327,50 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
         elif qty == Q_CONTACT:
             sig[2 * k] = 1.0 if contact[j] != 0 else 0.0
             sig[2 * k + 1] = 0.0
-        else:  # Q_GRF
+        elif qty == Q_GRF:
             sig[2 * k] = grf[j]
             sig[2 * k + 1] = 0.0
+        else:  # Q_TRUNK
+            v, r = trunk_angles(q, dq, j)
+            if j % 4 >= 2:
+                sig[2 * k] = r
+                sig[2 * k + 1] = 0.0
+            else:
+                sig[2 * k] = v
+                sig[2 * k + 1] = r
+
+
+@njit(cache=True, inline="always")
+def trunk_angles(q, dq, j):
+    """The trunk's roll (j % 2 == 0) or pitch (j % 2 == 1) and its time derivative, from the
+    root's positions and velocities: j >= 4 a FreeJoint (rotation vector, body-frame angular
+    velocity), else the support's pitch joint q[1] (roll locked). roll = atan2(R21, R22) and
+    pitch = atan2(-R20, R00), as the trace's trunk.roll and trunk.pitch (sim._trace);
+    dR/dt = R [w]x."""
+    if j < 4:
+        if j % 2 == 1:
+            return q[1], dq[1]
+        return 0.0, 0.0
+    wx, wy, wz = q[0], q[1], q[2]
+    th = math.sqrt(wx * wx + wy * wy + wz * wz)
+    if th < 1e-12:
+        r00, r01, r02, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 0.0, 1.0
+    else:
+        kx, ky, kz = wx / th, wy / th, wz / th
+        c, s = math.cos(th), math.sin(th)
+        v = 1.0 - c
+        r00, r01, r02 = c + kx * kx * v, kx * ky * v - kz * s, kx * kz * v + ky * s
+        r20, r21, r22 = kz * kx * v - ky * s, kz * ky * v + kx * s, c + kz * kz * v
+    ox, oy, oz = dq[0], dq[1], dq[2]
+    if j % 2 == 0:
+        d21 = -r20 * oz + r22 * ox
+        d22 = r20 * oy - r21 * ox
+        n = r21 * r21 + r22 * r22
+        return math.atan2(r21, r22), ((r22 * d21 - r21 * d22) / n if n > 0.0 else 0.0)
+    d20 = r21 * oz - r22 * oy
+    d00 = r01 * oz - r02 * oy
+    n = r00 * r00 + r20 * r20
+    return math.atan2(-r20, r00), ((-r00 * d20 + r20 * d00) / n if n > 0.0 else 0.0)
 
 
 @njit(cache=True, _nrt=False)

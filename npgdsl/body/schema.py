@@ -28,7 +28,7 @@ from pydantic import BaseModel, BeforeValidator, ConfigDict, Field, ValidationEr
 from ..model import Dim
 from ..units import DIMENSIONLESS, FORCE, LENGTH, MASS, TIME, TORQUE, describe_dim, parse_quantity
 from . import muscles as MK
-from .yamlsrc import Located, load_located, raise_validation, suggest
+from .yamlsrc import Located, load_located, merge_located, raise_validation, suggest
 
 # --------------------------------------------------------------------------
 # Quantities: "0.10 m", "3.5 kg", "-30 deg", "85 percent".
@@ -126,6 +126,7 @@ class Trunk(M):
 class Girdle(M):
     x: Length  # forward position of the joint line in the trunk frame (box centre)
     z: Length = 0.0  # height of the joint centres below (-) or above (+) the trunk axis
+    pitch: Angle = 0.0  # the girdle joints' frame pitched about y (+ = front lower) against the trunk
 
 
 class Segment(M):
@@ -134,6 +135,9 @@ class Segment(M):
     radius: Length  # capsule radius
     inertia: Optional[tuple[InertiaQ, InertiaQ, InertiaQ]] = None  # about the COM; default: uniform rod
     collide: bool = False  # only feet collide
+    # a foot's paw across (y): two toe spheres whose outer edges are paw_width apart (default:
+    # one sphere). At most a cat's paw, 4 cm (issue 10).
+    paw_width: Optional[Annotated[Length, Field(gt=0.0, le=0.04)]] = None
 
 
 class SoftLimit(M):
@@ -154,6 +158,9 @@ class Joint(M):
     rest: Angle = 0.0
     damping: RotDamping = 0.0  # implicit DART joint damping
     soft: Optional[SoftLimit] = None
+    # mirror: a right leg's axis is mirrored through the sagittal plane (x and z negated), so
+    # that + means the same anatomically on both sides (abduction about x)
+    mirror: bool = False
 
     @model_validator(mode="after")
     def _order(self):
@@ -278,6 +285,7 @@ class SegmentSpec:
     radius: float
     inertia: tuple[float, float, float]
     collide: bool
+    paw_width: Optional[float] = None
 
 
 @dataclass(frozen=True)
@@ -295,6 +303,7 @@ class JointSpec:
     rest: float
     damping: float
     soft: Optional[tuple[float, float, float, float, float]]  # lower, upper, k, w, tmax
+    pitch: float = 0.0  # the joint frame's pitch about y in the parent (a girdle's `pitch`)
 
 
 @dataclass(frozen=True)
@@ -369,11 +378,29 @@ class BodySpec:
 
 def load_body(path: str | Path) -> BodySpec:
     src = load_located(path, "B001")
+    src = _with_base(src, ())
     try:
         bf = BodyFile.model_validate(src.data)
     except ValidationError as e:
         raise_validation(src, e, BodyFile, "B002", "B003")
     return resolve(bf, src)
+
+
+def _with_base(src: Located, seen: tuple) -> Located:
+    """A body file with ``base: OTHER.yaml`` (beside it) is that file with this one's values
+    merged over it (mappings key by key; yamlsrc.merge_located)."""
+    if not isinstance(src.data, dict) or "base" not in src.data:
+        return src
+    b = src.data["base"]
+    if not isinstance(b, str):
+        raise src.error("B003", ("base",), "base: expects a body file name, e.g. 'cat.yaml'")
+    bp = Path(src.path).parent / b
+    if not bp.is_file():
+        raise src.error("B004", ("base",), f"base body file not found: {bp}", "give a path relative to this file")
+    if str(bp.resolve()) in seen:
+        raise src.error("B005", ("base",), "the base files form a cycle")
+    base = _with_base(load_located(bp, "B001"), seen + (str(Path(src.path).resolve()),))
+    return merge_located(base, src, drop=("base",))
 
 
 def _rod_inertia(seg: Segment) -> tuple[float, float, float]:
@@ -439,17 +466,22 @@ def _resolve_leg(lname, leg: Leg, lt: LegType, bf: BodyFile, src: Located, tkp) 
         if j.parent == "girdle":
             parent = "trunk"
             off = (g.x, side * leg.offset, g.z)
+            pitch = g.pitch
         else:
             parent = f"{lname}.{j.parent}"
             off = (0.0, 0.0, -lt.segments[j.parent].length)
+            pitch = 0.0
         soft = None
         if j.soft is not None:
             s = j.soft
             soft = (s.lower, s.upper, s.stiffness, s.width, s.max_torque)
+        ax = tuple(a / math.sqrt(sum(b * b for b in j.axis)) for a in j.axis)
+        if j.mirror and side < 0:
+            ax = (-ax[0], ax[1], -ax[2])
         joints.append(JointSpec(f"{lname}.{jname}", jname, parent, f"{lname}.{j.child}", off,
-                                tuple(a / math.sqrt(sum(b * b for b in j.axis)) for a in j.axis), j.positive,
-                                j.range[0], j.range[1], j.stiffness, j.rest, j.damping, soft))
-    segs = tuple(SegmentSpec(f"{lname}.{n}", s.length, s.mass, s.radius, _rod_inertia(s), s.collide)
+                                ax, j.positive,
+                                j.range[0], j.range[1], j.stiffness, j.rest, j.damping, soft, pitch))
+    segs = tuple(SegmentSpec(f"{lname}.{n}", s.length, s.mass, s.radius, _rod_inertia(s), s.collide, s.paw_width)
                  for n, s in lt.segments.items())
     # reference posture
     for jn in lt.reference_posture:

@@ -124,7 +124,9 @@ class _Feet:
 
     def __init__(self, feet_bn):
         self.bn = list(feet_bn)
-        self.shape_to_foot = {_toe(bn): k for k, bn in enumerate(self.bn)}
+        # every shape node of a foot's body (only its toe spheres collide)
+        self.shape_to_foot = {bn.getShapeNode(i): k for k, bn in enumerate(self.bn)
+                              for i in range(bn.getNumShapeNodes())}
         self.obj = {}
         self.zero = [0.0] * len(self.bn)
         if len(self.bn) == 2:
@@ -194,8 +196,10 @@ def _foot_tables(bw: BodyWorld):
             return None
         for j in chain:
             ax = np.asarray(j.axis, float)
-            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0:
+            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0 or j.pitch != 0.0:
                 return None
+        if bn.getNumShapeNodes() != 2:  # the capsule and one toe sphere (no paw_width)
+            return None
         bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
         toe = _toe(bn)
         kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)

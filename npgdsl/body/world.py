@@ -174,6 +174,8 @@ def build_world(sc: Scenario) -> BodyWorld:
             p.mName = j.name
             p.mAxis = np.array(j.axis)
             p.mT_ParentBodyToJoint = _iso(j.offset)
+            if j.pitch:
+                p.mT_ParentBodyToJoint.set_rotation(_rot_y(j.pitch))  # a girdle's `pitch`
             joint, bn = skel.createRevoluteJointAndBodyNodePair(parent, p)
             bn.setName(seg.name)
             bn.setInertia(D.Inertia(seg.mass, np.array([0.0, 0.0, -seg.length / 2.0]), np.diag(seg.inertia)))
@@ -183,12 +185,15 @@ def build_world(sc: Scenario) -> BodyWorld:
             if seg.collide:
                 # digitigrade paw: the foot touches the ground only at its distal end, a
                 # sphere of the capsule's radius at the toe (one contact per foot)
-                toe = bn.createShapeNode(D.SphereShape(seg.radius))
-                toe.setRelativeTranslation(np.array([0.0, 0.0, -seg.length]))
-                toe.createCollisionAspect()
-                dyn = toe.createDynamicsAspect()
-                dyn.setFrictionCoeff(P.get("friction", body.ground.friction))
-                dyn.setRestitutionCoeff(body.ground.restitution)
+                # (paw_width: two spheres across the toe, outer edges paw_width apart)
+                half = max(0.0, seg.paw_width / 2.0 - seg.radius) if seg.paw_width else None
+                for y in ((0.0,) if half is None else (-half, half)):
+                    toe = bn.createShapeNode(D.SphereShape(seg.radius))
+                    toe.setRelativeTranslation(np.array([0.0, y, -seg.length]))
+                    toe.createCollisionAspect()
+                    dyn = toe.createDynamicsAspect()
+                    dyn.setFrictionCoeff(P.get("friction", body.ground.friction))
+                    dyn.setRestitutionCoeff(body.ground.restitution)
             joint.setPositionLowerLimit(0, j.lower)
             joint.setPositionUpperLimit(0, j.upper)
             joint.setLimitEnforcement(True)

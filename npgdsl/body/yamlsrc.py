@@ -19,11 +19,13 @@ Path_ = tuple  # a key path: ("legs", "LH", "offset")
 class Located:
     """Data loaded from YAML plus the place of every key path."""
 
-    def __init__(self, path: str, data: Any, marks: dict[tuple, tuple[int, int]], key_marks: dict[tuple, tuple[int, int]]):
+    def __init__(self, path: str, data: Any, marks: dict[tuple, tuple[int, int]], key_marks: dict[tuple, tuple[int, int]],
+                 files: dict[tuple, str] | None = None):
         self.path = path
         self.data = data
         self.marks = marks  # value places
         self.key_marks = key_marks  # key places (mapping keys)
+        self.files = files or {}  # key path -> the file it came from, when not `path` (a body's `base:`)
 
     def where(self, keypath: Iterable, key: bool = False) -> str:
         kp = tuple(keypath)
@@ -31,10 +33,10 @@ class Located:
         while kp:
             if kp in table:
                 line, col = table[kp]
-                return f"{self.path}:{line}:{col}"
+                return f"{self.files.get(kp, self.path)}:{line}:{col}"
             if not key and kp in self.key_marks:
                 line, col = self.key_marks[kp]
-                return f"{self.path}:{line}:{col}"
+                return f"{self.files.get(kp, self.path)}:{line}:{col}"
             kp = kp[:-1]
         line, col = table.get((), (1, 1))
         return f"{self.path}:{line}:{col}"
@@ -108,6 +110,52 @@ def load_located(path: str | Path, code_syntax: str = "B001") -> Located:
 
     data = conv(root, ()) if root is not None else {}
     return Located(path, data, marks, key_marks)
+
+
+def merge_located(base: Located, child: Located, drop: tuple = ()) -> Located:
+    """``child`` over ``base``: mappings merge key by key (recursively), any other value of the
+    child replaces the base's. The places of the merged data say which file each value came
+    from. Top-level keys in ``drop`` (e.g. ``base``) are left out."""
+
+    def merge(b, c):
+        if isinstance(b, dict) and isinstance(c, dict):
+            out = dict(b)
+            for k, v in c.items():
+                out[k] = merge(b[k], v) if k in b else v
+            return out
+        return c
+
+    cdata = {k: v for k, v in child.data.items() if k not in drop}
+    data = merge(base.data, cdata)
+    files = {kp: base.files.get(kp, base.path) for kp in list(base.marks) + list(base.key_marks)}
+    marks, key_marks = dict(base.marks), dict(base.key_marks)
+
+    def replaced(kp):  # a child value that is not a mapping hides everything of the base below it
+        for k in [k for k in list(marks) + list(key_marks) if len(k) > len(kp) and k[:len(kp)] == kp]:
+            marks.pop(k, None)
+            key_marks.pop(k, None)
+            files.pop(k, None)
+
+    for kp, m in child.marks.items():
+        if kp and kp[0] in drop:
+            continue
+        if kp and not isinstance(_at(cdata, kp), dict):
+            replaced(kp)
+        marks[kp] = m
+        files[kp] = child.path
+    for kp, m in child.key_marks.items():
+        if kp and kp[0] in drop:
+            continue
+        key_marks[kp] = m
+        files[kp] = child.path
+    files = {k: v for k, v in files.items() if v != child.path}
+    return Located(child.path, data, marks, key_marks, files)
+
+
+def _at(data, kp):
+    for k in kp:
+        data = data[k]
+    return data
 
 
 def suggest(name: str, candidates: Iterable[str]) -> str | None:
