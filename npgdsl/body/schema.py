@@ -129,6 +129,9 @@ class Girdle(M):
     pitch: Angle = 0.0  # the girdle joints' frame pitched about y (+ = front lower) against the trunk
 
 
+PAW_MAX = 0.04  # issue 10: no paw wider than a cat's (biomech.md: 2.5-3 cm)
+
+
 class Segment(M):
     length: Length
     mass: Mass
@@ -137,7 +140,16 @@ class Segment(M):
     collide: bool = False  # only feet collide
     # a foot's paw across (y): two toe spheres whose outer edges are paw_width apart (default:
     # one sphere). At most a cat's paw, 4 cm (issue 10).
-    paw_width: Optional[Annotated[Length, Field(gt=0.0, le=0.04)]] = None
+    paw_width: Optional[Length] = None
+
+    @model_validator(mode="after")
+    def _paw(self):
+        if self.paw_width is not None and not 0.0 < self.paw_width <= PAW_MAX:
+            raise ValueError(f"paw_width {self.paw_width * 100:.3g} cm: a paw is at most a cat's, "
+                             f"{PAW_MAX * 100:.0f} cm across (and more than 0)")
+        if self.paw_width is not None and not self.collide:
+            raise ValueError("paw_width is for a foot segment (collide: true)")
+        return self
 
 
 class SoftLimit(M):

@@ -26,6 +26,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 from numba import njit
@@ -102,6 +103,7 @@ class SimResult:
     steps: int
     wall: float  # s of wall time in the loop
     meta: dict = field(default_factory=dict)
+    final_x: Optional[np.ndarray] = None  # run_circuit: the controller's X (outputs and states) after the last step
 
     @property
     def realtime_factor(self) -> float:
@@ -554,4 +556,5 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     rec = {p: lay.output_index(p) for p in paths}
     res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
                    progress=progress)
+    res.final_x = X
     return res, c
