@@ -1,0 +1,164 @@
+#!/usr/bin/env python
+"""A scripted CMA-ES search of the whole cat's coordination and roll parameters (issue 10).
+
+    nice -n 10 env PYTHONPATH=. .venv/bin/python tools/cat_search.py --out runs/cat-search1 --gens 15
+
+Why not ``npgc tune``: its gait summary's ``fell`` misses a cat that has rolled onto its back
+(the trunk box's centre stays above the fall band; the analysis engineer's issue-10 work fixes
+that), and the early stages need a graded score. This script scores each candidate by the time
+to the first fall over ``--duration`` s, by the same criterion as ``fall_time`` below: a hip or
+shoulder joint line below 12 cm, or |roll| or |pitch| above 35 deg, and by the speed error
+once it stands. Every candidate is one run of the product path (``run_circuit`` on the ``cat``
+scenario, its ``set_files`` included); ``history.jsonl`` records them all and ``best.yaml`` is an
+overrides file (``set:``) usable as ``--set-file`` or a scenario's ``set_files``.
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from npgdsl.body.bind import body_checker  # noqa: E402
+from npgdsl.body.scenario import load_scenario  # noqa: E402
+from npgdsl.body.sim import run_circuit  # noqa: E402
+from npgdsl.frontend import check_files  # noqa: E402
+
+# name: (low, high, unit of the bounds as written in best.yaml, scale from that unit to SI)
+SPACE = {
+    "roll_tone": (0.0, 0.5, "", 1.0),
+    "roll_k_stance": (0.0, 1.0, "", 1.0),
+    "roll_k_swing": (0.0, 3.0, "", 1.0),
+    "roll_kp": (1.0, 30.0, "", 1.0),
+    "roll_kv": (0.0, 1.0, "s", 1.0),
+    "roll_k_len": (2.0, 60.0, "", 1.0),
+    "roll_kv_len": (0.0, 0.5, "s", 1.0),
+    "coord_contra": (0.0, 1.0, "", 1.0),
+    "coord_touch": (0.05, 3.0, "", 1.0),
+    "coord_ipsi": (0.0, 2.0, "", 1.0),
+    "coord_fore_hold": (0.0, 1.0, "", 1.0),
+    "coord_fore_gate": (0.0, 1.0, "", 1.0),
+    "coord_swing_delay": (40.0, 200.0, "ms", 1e-3),
+    "trunk_com": (0.0, 3.0, "cm", 1e-2),
+    "body.girdles.hip.pitch": (0.0, 8.0, "deg", math.pi / 180),
+    "body.girdles.shoulder.pitch": (-4.0, 4.0, "deg", math.pi / 180),
+}
+
+
+def fall_time(tr, limit_z=0.12, limit_angle=math.radians(35)) -> float | None:
+    t = tr["time"]
+    bad = (tr["hip.z"] < limit_z) | (tr["shoulder.z"] < limit_z) | (np.abs(tr["trunk.roll"]) > limit_angle) \
+        | (np.abs(tr["trunk.pitch"]) > limit_angle)
+    k = np.flatnonzero(bad)
+    return float(t[k[0]]) if len(k) else None
+
+
+class Runner:
+    def __init__(self, scenario="cat", circuit=None):
+        sc = load_scenario(scenario)
+        circ = circuit or sc.circuit or str(ROOT / "circuits" / f"{scenario}.circuit")
+        r = check_files([circ], body_checker=body_checker(sc.body, sc.legs))
+        if not r.ok:
+            raise SystemExit("\n".join(d.headline() for d in r.diagnostics))
+        self.model = r.models[0]
+        self.scenario = scenario
+        self.base = sc
+        self.compiled = None
+
+    def run(self, values: dict, duration: float):
+        scen = [f"{k}={v * SPACE[k][3]!r}{_si_unit(SPACE[k][2])}" for k, v in values.items()
+                if k in self.base.params or k.startswith("body.")]
+        circ = {k: v * SPACE[k][3] for k, v in values.items() if not (k in self.base.params or k.startswith("body."))}
+        sc = load_scenario(self.scenario, scen)
+        circ = {**sc.circuit_overrides(self.model), **circ}
+        out, self.compiled = run_circuit(self.model, sc, overrides=circ, compiled=self.compiled, duration=duration,
+                                         neurons=())
+        return out
+
+
+def _si_unit(u: str) -> str:
+    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad"}[u]
+
+
+def score(out, duration: float) -> tuple[float, dict]:
+    tr = out.trace
+    tf = fall_time(tr)
+    t_end = tf if tf is not None else float(tr["time"][-1])
+    x = tr["trunk.x"]
+    t = tr["time"]
+    k = np.searchsorted(t, t_end)
+    sel = (t >= 1.0) & (t <= t_end)
+    speed = float((x[sel][-1] - x[sel][0]) / (t[sel][-1] - t[sel][0])) if sel.sum() > 10 else 0.0
+    s = 3.0 * (duration - t_end) + (0 if tf is None else 5.0) + abs(speed - 0.6) / 0.1
+    return s, {"fall": tf, "t_end": t_end, "speed": speed, "x": float(x[min(k, len(x) - 1)])}
+
+
+def main(argv=None) -> int:
+    import cma
+
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--out", default=str(ROOT / "runs/cat-search"))
+    ap.add_argument("--duration", type=float, default=6.0)
+    ap.add_argument("--gens", type=int, default=15)
+    ap.add_argument("--pop", type=int, default=10)
+    ap.add_argument("--seed", type=int, default=1)
+    ap.add_argument("--sigma", type=float, default=0.3)
+    ap.add_argument("--start", help="a best.yaml or history line's values (JSON) to start from")
+    a = ap.parse_args(argv)
+    out = Path(a.out)
+    out.mkdir(parents=True, exist_ok=True)
+    R = Runner()
+    names = list(SPACE)
+    x0 = [0.5] * len(names)
+    if a.start:
+        st = json.loads(Path(a.start).read_text()) if Path(a.start).exists() else json.loads(a.start)
+        for i, n in enumerate(names):
+            if n in st:
+                lo, hi = SPACE[n][:2]
+                x0[i] = min(1.0, max(0.0, (st[n] - lo) / (hi - lo)))
+    es = cma.CMAEvolutionStrategy(x0, a.sigma, {"bounds": [0, 1], "popsize": a.pop, "seed": a.seed, "verbose": -9})
+    best = None
+    hist = open(out / "history.jsonl", "a")
+    for g in range(a.gens):
+        X = es.ask()
+        F = []
+        for x in X:
+            vals = {n: float(SPACE[n][0] + xi * (SPACE[n][1] - SPACE[n][0])) for n, xi in zip(names, x)}
+            try:
+                # a short run first: most candidates fall in it, and the long run is not needed
+                o = R.run(vals, min(2.0, a.duration))
+                if fall_time(o.trace) is None and a.duration > 2.0:
+                    o = R.run(vals, a.duration)
+                s, info = score(o, a.duration)
+            except Exception as e:  # a candidate the body or the kernel refuses
+                s, info = 100.0, {"error": str(e)[:200]}
+            F.append(s)
+            rec = {"gen": g, "score": s, **info, "values": vals}
+            hist.write(json.dumps(rec) + "\n")
+            hist.flush()
+            if best is None or s < best["score"]:
+                best = rec
+                _write_best(out / "best.yaml", best)
+        es.tell(X, F)
+        print(f"gen {g}: best {min(F):.3f} median {float(np.median(F)):.3f}; so far {best['score']:.3f} "
+              f"(fall {best.get('fall')}, speed {best.get('speed', 0):.3f})", flush=True)
+    return 0
+
+
+def _write_best(path: Path, rec: dict) -> None:
+    lines = [f"# tools/cat_search.py best: score {rec['score']:.4f}, fall {rec.get('fall')}, "
+             f"speed {rec.get('speed', 0):.3f} m/s (generation {rec['gen']})", "set:"]
+    for k, v in rec["values"].items():
+        u = SPACE[k][2]
+        lines.append(f'  "{k}": "{v:.6g} {u}"' if u else f'  "{k}": {v:.6g}')
+    path.write_text("\n".join(lines) + "\n")
+
+
+if __name__ == "__main__":
+    sys.exit(main())
