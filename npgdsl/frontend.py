@@ -28,6 +28,7 @@ from . import model as M
 from . import syntax as S
 from .diagnostics import Diagnostic, did_you_mean
 from .resources import circuits_dir
+from .trunksig import trunk_signal
 from .units import DIMENSIONS, DIMENSIONLESS, FORCE, FREQUENCY, UNITS, describe_dim, format_dim
 
 PASSES: tuple[tuple[str, str], ...] = (
@@ -51,8 +52,6 @@ SIGNAL_QUANTITIES: dict[str, M.Dim] = {
     "trunk": DIMENSIONLESS,  # a body-level signal of the trunk (npgdsl/trunksig.py); dim per subject
 }
 FOOT_QUANTITIES = ("contact", "grf")
-
-from .trunksig import trunk_signal  # noqa: E402  (body-level signals; needs SIGNAL_QUANTITIES)
 
 BUILTIN_FUNCS = {"exp": 1, "log": 1, "sqrt": 1, "abs": 1, "tanh": 1, "min": -2, "max": -2,
                  "clip": 3, "select": 3}
