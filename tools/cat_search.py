@@ -40,11 +40,16 @@ SPACE = {
     "roll_k_len": (2.0, 60.0, "", 1.0),
     "roll_kv_len": (0.0, 0.5, "s", 1.0),
     "coord_contra": (0.0, 1.0, "", 1.0),
+    "coord_contra_fore": (0.0, 1.0, "", 1.0),
     "coord_touch": (0.05, 3.0, "", 1.0),
     "coord_ipsi": (0.0, 2.0, "", 1.0),
     "coord_fore_hold": (0.0, 1.0, "", 1.0),
     "coord_fore_gate": (0.0, 1.0, "", 1.0),
     "coord_swing_delay": (40.0, 200.0, "ms", 1e-3),
+    "pitch_k_fore": (0.0, 2.0, "", 1.0),
+    "pitch_k_hind": (0.0, 2.0, "", 1.0),
+    "pitch_kp": (1.0, 30.0, "", 1.0),
+    "pitch_kv": (0.0, 1.0, "s", 1.0),
     "trunk_com": (0.0, 3.0, "cm", 1e-2),
     "body.girdles.hip.pitch": (0.0, 8.0, "deg", math.pi / 180),
     "body.girdles.shoulder.pitch": (-4.0, 4.0, "deg", math.pi / 180),
@@ -71,14 +76,14 @@ class Runner:
         self.base = sc
         self.compiled = None
 
-    def run(self, values: dict, duration: float):
+    def run(self, values: dict, duration: float, neurons=()):
         scen = [f"{k}={v * SPACE[k][3]!r}{_si_unit(SPACE[k][2])}" for k, v in values.items()
                 if k in self.base.params or k.startswith("body.")]
         circ = {k: v * SPACE[k][3] for k, v in values.items() if not (k in self.base.params or k.startswith("body."))}
         sc = load_scenario(self.scenario, scen)
         circ = {**sc.circuit_overrides(self.model), **circ}
         out, self.compiled = run_circuit(self.model, sc, overrides=circ, compiled=self.compiled, duration=duration,
-                                         neurons=())
+                                         neurons=neurons)
         return out
 
 
