@@ -46,6 +46,8 @@ SPACE = {
     "coord_fore_hold": (0.0, 1.0, "", 1.0),
     "coord_fore_gate": (0.0, 1.0, "", 1.0),
     "coord_swing_delay": (40.0, 200.0, "ms", 1e-3),
+    "coord_land_delay": (20.0, 200.0, "ms", 1e-3),
+    "coord_land_force": (0.5, 10.0, "N", 1.0),
     "pitch_k_fore": (0.0, 2.0, "", 1.0),
     "pitch_k_hind": (0.0, 2.0, "", 1.0),
     "pitch_kp": (1.0, 30.0, "", 1.0),
@@ -88,7 +90,7 @@ class Runner:
 
 
 def _si_unit(u: str) -> str:
-    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad"}[u]
+    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad", "N": "N"}[u]
 
 
 def score(out, duration: float) -> tuple[float, dict]:
