@@ -163,7 +163,7 @@ def _write_best(path: Path, rec: dict) -> None:
              f"speed {rec.get('speed', 0):.3f} m/s (generation {rec['gen']})", "set:"]
     for k, v in rec["values"].items():
         u = SPACE[k][2]
-        lines.append(f'  "{k}": "{v:.6g} {u}"' if u else f'  "{k}": {v:.6g}')
+        lines.append(f'  "{k}": "{v!r} {u}"' if u else f'  "{k}": {v!r}')
     path.write_text("\n".join(lines) + "\n")
 
 

@@ -5,7 +5,9 @@ scenario: cat
 doc: the whole cat, free 3D, four coordinated leg controllers with roll control
 body: bodies/cat_roll.yaml
 circuit: ../cat_walk.circuit
-set_files: [../tuning/cat_start.yaml]   # the start state: tools/cat_start.py (the walking half bodies stopped at a chosen phase)
+set_files:
+  - ../tuning/cat_start.yaml   # the start state: tools/cat_start.py (the walking half bodies stopped at a chosen phase)
+  - ../tuning/cat_best.yaml    # the coordination, roll and pitch values (and girdle pitch, trunk COM) found by tools/cat_search.py
 legs: [LH, RH, LF, RF]
 root: free
 start:

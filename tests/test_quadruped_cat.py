@@ -1,0 +1,83 @@
+"""Issue 10: the whole cat (scenario `cat`, circuits/cat_walk.circuit): it does not fall in its
+first seconds, and the per-leg state neurons other legs read do what they say."""
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from npgdsl.body.bind import body_checker
+from npgdsl.body.scenario import load_scenario
+from npgdsl.body.sim import run_circuit
+from npgdsl.frontend import check_files
+
+ROOT = Path(__file__).resolve().parents[1]
+LEGS = ("LH", "RH", "LF", "RF")
+T = 2.5  # s: issue 10's short-run check (2-3 s)
+
+
+@pytest.fixture(scope="module")
+def cat_run():
+    sc = load_scenario("cat")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    assert res.ok, [d.headline() for d in res.diagnostics]
+    (m,) = res.models
+    keep = tuple(f"{p}{l}." for l in LEGS for p in ("s", "")) + ("lat.",)
+    out, comp = run_circuit(m, sc, duration=T, overrides=sc.circuit_overrides(m), neurons=keep)
+    assert out.status == "ok", out.message
+    return out, comp, sc
+
+
+def test_the_cat_does_not_fall_in_its_first_seconds(cat_run):
+    out, _, _ = cat_run
+    tr = out.trace
+    assert out.meta["scenario"] == "cat"
+    # no fall: both girdles' joint lines above 15 cm, roll and pitch within 25 deg
+    assert tr["hip.z"].min() > 0.15 and tr["shoulder.z"].min() > 0.15
+    assert np.abs(tr["trunk.roll"]).max() < math.radians(25)
+    assert np.abs(tr["trunk.pitch"]).max() < math.radians(25)
+    # it walks forward, every leg steps
+    t = tr["time"]
+    late = t > 1.0
+    speed = (tr["trunk.x"][late][-1] - tr["trunk.x"][late][0]) / (t[late][-1] - t[late][0])
+    assert 0.3 < speed < 0.9
+    for leg in LEGS:
+        h = tr[f"{leg}.npg.flexor.H"]
+        onsets = np.flatnonzero((h[1:] >= 0.5) & (h[:-1] < 0.5))
+        assert len(onsets) >= 2, leg
+
+
+def test_leg_state_neurons(cat_run):
+    out, comp, sc = cat_run
+    tr = out.trace
+    vals = comp.arrays(sc.circuit_overrides(comp.model))[0]
+    delay = vals["coord_swing_delay"]
+    dt = tr["time"][1] - tr["time"][0]
+    for leg in LEGS:
+        e = tr[f"{leg}.npg.extensor.H"] >= 0.5
+        f = tr[f"{leg}.npg.flexor.H"] >= 0.5
+        loaded = tr[f"s{leg}.loaded"]
+        uns = tr[f"s{leg}.unsupported"]
+        # the latch: only in the extensor phase (one step of the synchronous update allowed)
+        assert np.all(loaded[1:][~e[:-1] & ~e[1:]] == 0.0), leg
+        assert loaded.max() == 1.0, leg
+        # unsupported = flexor phase, or extensor phase before the latch (one step late)
+        want = (f[:-1] | (e[:-1] & (loaded[:-1] < 0.5))).astype(float)
+        assert np.mean(uns[1:] == want) > 0.99, leg
+        # swing_long: on once the flexor phase has lasted the delay
+        sl = tr[f"s{leg}.swing_long"]
+        on = np.flatnonzero((f[1:]) & (~f[:-1])) + 1
+        for k in on:
+            if k + int(delay / dt) + 5 < len(sl) and f[k:k + int(delay / dt) + 5].all():
+                assert sl[k + int(0.8 * delay / dt)] == 0.0, leg
+                assert sl[k + int(delay / dt) + 4] == 1.0, leg
+
+
+def test_the_free_scenario_still_runs():
+    sc = load_scenario("free")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    assert res.ok
+    out, _ = run_circuit(res.models[0], sc, duration=0.2, neurons=())
+    assert out.status == "ok" and "trunk.roll" in out.trace
