@@ -78,8 +78,8 @@ class Runner:
         self.base = sc
         self.compiled = None
 
-    def run(self, values: dict, duration: float, neurons=()):
-        scen = [f"{k}={v * SPACE[k][3]!r}{_si_unit(SPACE[k][2])}" for k, v in values.items()
+    def run(self, values: dict, duration: float, neurons=(), extra=()):
+        scen = list(extra) + [f"{k}={v * SPACE[k][3]!r}{_si_unit(SPACE[k][2])}" for k, v in values.items()
                 if k in self.base.params or k.startswith("body.")]
         circ = {k: v * SPACE[k][3] for k, v in values.items() if not (k in self.base.params or k.startswith("body."))}
         sc = load_scenario(self.scenario, scen)
@@ -117,6 +117,9 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--sigma", type=float, default=0.3)
     ap.add_argument("--start", help="a best.yaml or history line's values (JSON) to start from")
+    ap.add_argument("--battery", nargs="*", default=[],
+                    help="extra runs per candidate, each a comma-separated list of scenario --set values "
+                         "(e.g. start_speed=0.55m/s); the score is the mean over the nominal run and these")
     a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
@@ -138,11 +141,20 @@ def main(argv=None) -> int:
         for x in X:
             vals = {n: float(SPACE[n][0] + xi * (SPACE[n][1] - SPACE[n][0])) for n, xi in zip(names, x)}
             try:
-                # a short run first: most candidates fall in it, and the long run is not needed
-                o = R.run(vals, min(2.0, a.duration))
-                if fall_time(o.trace) is None and a.duration > 2.0:
-                    o = R.run(vals, a.duration)
-                s, info = score(o, a.duration)
+                ss, infos = [], []
+                for extra in [""] + list(a.battery):
+                    ex = [e for e in extra.split(",") if e]
+                    # a short run first: most candidates fall in it, and the long run is not needed
+                    o = R.run(vals, min(2.0, a.duration), extra=ex)
+                    if fall_time(o.trace) is None and a.duration > 2.0:
+                        o = R.run(vals, a.duration, extra=ex)
+                    s1, i1 = score(o, a.duration)
+                    ss.append(s1)
+                    infos.append(i1)
+                s = float(np.mean(ss))
+                info = dict(infos[0])
+                if a.battery:
+                    info["battery_falls"] = [i.get("fall") for i in infos]
             except Exception as e:  # a candidate the body or the kernel refuses
                 s, info = 100.0, {"error": str(e)[:200]}
             F.append(s)
