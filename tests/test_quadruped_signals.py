@@ -36,10 +36,10 @@ circuit P {{
 """
 
 
-def _probe(tmp_path, legs_file, body, scenario, duration):
+def _probe(tmp_path, legs_file, body, scenario, duration, sets=()):
     p = tmp_path / "probe.circuit"
     p.write_text(PROBE.format(root=ROOT, legs=legs_file, body=body))
-    sc = load_scenario(scenario)
+    sc = load_scenario(scenario, list(sets))
     res = check_files([str(p)], body_checker=body_checker(sc.body, sc.legs))
     assert res.ok, [d.headline() for d in res.diagnostics]
     (m,) = res.models
@@ -51,10 +51,11 @@ def _probe(tmp_path, legs_file, body, scenario, duration):
 
 
 def test_trunk_signals_follow_the_free_trunk(tmp_path):
-    # the uncoupled whole cat topples within a second: roll, pitch and their rates all move
+    # the uncoupled whole cat, started lopsided (one hind leg forward, one foreleg back), topples
+    # within a second: roll, pitch and their rates all move
     body = "\n".join(f"    {l} = {k}()" for l, k in (("LH", "HindLeg"), ("RH", "HindLeg"), ("LF", "ForeLeg"),
                                                     ("RF", "ForeLeg")))
-    tr = _probe(tmp_path, "cat.circuit", body, "free", 1.0)
+    tr = _probe(tmp_path, "cat.circuit", body, "free", 1.0, ["LH.hip=-20deg", "RF.shoulder=25deg"])
     t = tr["time"]
     for q in ("roll", "pitch"):
         want = tr[f"trunk.{q}"]
