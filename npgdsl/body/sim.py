@@ -26,6 +26,7 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Optional
 
 import numpy as np
 from numba import njit
@@ -103,6 +104,7 @@ class SimResult:
     steps: int
     wall: float  # s of wall time in the loop
     meta: dict = field(default_factory=dict)
+    final_x: Optional[np.ndarray] = None  # run_circuit: the controller's X (outputs and states) after the last step
 
     @property
     def realtime_factor(self) -> float:
@@ -125,7 +127,9 @@ class _Feet:
 
     def __init__(self, feet_bn):
         self.bn = list(feet_bn)
-        self.shape_to_foot = {_toe(bn): k for k, bn in enumerate(self.bn)}
+        # every shape node of a foot's body (only its toe spheres collide)
+        self.shape_to_foot = {bn.getShapeNode(i): k for k, bn in enumerate(self.bn)
+                              for i in range(bn.getNumShapeNodes())}
         self.obj = {}
         self.zero = [0.0] * len(self.bn)
         if len(self.bn) == 2:
@@ -195,8 +199,10 @@ def _foot_tables(bw: BodyWorld):
             return None
         for j in chain:
             ax = np.asarray(j.axis, float)
-            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0:
+            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0 or j.pitch != 0.0:
                 return None
+        if bn.getNumShapeNodes() != 2:  # the capsule and one toe sphere (no paw_width)
+            return None
         bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
         toe = _toe(bn)
         kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)
@@ -609,5 +615,7 @@ def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None
         paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
         rec = {p: lay.output_index(p) for p in paths}
     evs = body_events(tuple(getattr(sc, "events", ())) + tuple(events or ()), bw, b, c, overrides)
-    return simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
-                    progress=progress, events=evs, timing=timing)
+    res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
+                   progress=progress, events=evs, timing=timing)
+    res.final_x = X  # the controller's state at the end (tools/cat_start.py starts from it)
+    return res

@@ -14,6 +14,7 @@ SIGNAL_QUANTITIES: dict[str, M.Dim] = {
     "force": FORCE,
     "contact": DIMENSIONLESS,  # 0 or 1
     "grf": FORCE,  # the foot's vertical ground reaction force
+    "trunk": DIMENSIONLESS,  # a body-level signal of the trunk (lang/trunksig.py); dim per subject
 }
 FOOT_QUANTITIES = ("contact", "grf")
 

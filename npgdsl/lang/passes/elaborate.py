@@ -13,6 +13,7 @@ from ...diagnostics import Diagnostic, did_you_mean
 from ...units import DIMENSIONLESS, describe_dim
 from ..builtins import BUILTINS, BUILTINS as BUILTIN_FUNCS, CONSTANTS as BUILTIN_CONSTS
 from ..dims import FOOT_QUANTITIES, ONE, SIGNAL_QUANTITIES, XD, ZERO_DIM
+from ..trunksig import TRUNK_SUBJECTS
 from .resolve import SYNERGY_ROLES, Program, _arity_error, resolve_dim
 
 @dataclass(frozen=True)
@@ -524,8 +525,29 @@ class _Elaborator:
             d = ONE
         return Num(M.Call(fn=fn, args=tuple(a.sexpr for a in args)), d, e.span)
 
+    def _trunk_signal(self, e: S.ECall) -> SigV | None:
+        """``trunk(NAME)``: a body-level signal (lang/trunksig.py), or None after a located
+        diagnostic (E030 for a malformed call, E016 for an unknown subject)."""
+        if len(e.args) != 1 or e.args[0].name is not None or not isinstance(e.args[0].value, S.EPath) \
+                or len(e.args[0].value.parts) != 1:
+            self.err("E030", "trunk(...) takes one name, a trunk signal", e.span,
+                     f"write one of: {', '.join(f'trunk({s})' for s in TRUNK_SUBJECTS)}")
+            return None
+        subj = e.args[0].value.parts[0]
+        if subj not in TRUNK_SUBJECTS:
+            self.err("E016", f"unknown trunk signal '{subj}' (the trunk gives {', '.join(TRUNK_SUBJECTS)})",
+                     e.args[0].value.span, did_you_mean(subj, list(TRUNK_SUBJECTS)))
+            return None
+        name = f"trunk.{subj}"
+        if name not in self.signals:
+            self.signals[name] = M.Signal(name=name, leg="", subject=subj, quantity="trunk",
+                                          dim=TRUNK_SUBJECTS[subj], span=e.span)
+        return SigV(name, "", subj, "trunk", e.span)
+
     def _signal(self, inst: _Inst, e: S.ECall) -> SigV | None:
         q = e.fn
+        if q == "trunk":  # body-level: trunk(roll), ... (lang/trunksig.py)
+            return self._trunk_signal(e)
         if len(e.args) != 1 or e.args[0].name is not None or not isinstance(e.args[0].value, S.EPath) \
                 or len(e.args[0].value.parts) != 1:
             what = "a foot" if q in FOOT_QUANTITIES else "a muscle"
