@@ -59,10 +59,10 @@ def _speed(circuit, scenario, sets, overrides):
 @pytest.mark.parametrize("circuit,scenario,param,drives,fixed", [
     ("circuits/hindlegs.circuit", "hindlegs", "hind_drive", (0.2, 1.0, 2.0), ()),
     # the push at each drive by the paper's rule (docs/speed.md: 1.8 N*s/m x the speed it reaches)
-    ("circuits/forelegs.circuit", "forelegs", "fore_drive", (0.3, 1.0, 1.25), ()),
+    ("circuits/forelegs.circuit", "forelegs", "fore_drive", (0.3, 1.0, 2.0), ()),
 ])
 def test_speed_rises_with_the_drive(circuit, scenario, param, drives, fixed):
-    pushes = {0.3: "0.79N", 1.0: "1.12N", 1.25: "1.21N"} if scenario == "forelegs" else {}
+    pushes = {0.3: "0.78N", 1.0: "1.13N", 2.0: "1.42N"} if scenario == "forelegs" else {}
     v = []
     for d in drives:
         sets = [*fixed] + ([f"push={pushes[d]}"] if pushes else [])
