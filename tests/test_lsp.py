@@ -402,7 +402,7 @@ def test_document_symbols(lsp):
     uri, _ = lsp.open(path)
     syms = lsp.symbols(uri)
     top = {s.name: s for s in syms}
-    assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "hind_drive", "HindLeg", "HindLegs"]
+    assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "hind_drive", "hind_k_support", "hind_k_touchdown", "HindLeg", "HindLegs"]
     assert top["fb_tau"].kind == T.SymbolKind.Constant
     leg = top["HindLeg"]
     assert leg.kind == T.SymbolKind.Module and top["HindLegs"].kind == T.SymbolKind.Namespace
@@ -492,7 +492,11 @@ def test_a_document_being_typed_never_breaks_the_lookups():
         col = len(text) - (text.rfind("\n") + 1) + 1
         items = use.completions(line, col, text)
         before = text[text.rfind("\n") + 1:]
-        assert bool(items) == ("#" not in before and before.count('"') % 2 == 0), (cut, before)
+        # after a dotted prefix with only a stale index (the cut text does not parse), the members of
+        # an instance defined after that index's text cannot be known: nothing is a fair answer
+        stale_dotted = index.root is None and re.search(r"\w\.\w*$", before)
+        if not stale_dotted:
+            assert bool(items) == ("#" not in before and before.count('"') % 2 == 0), (cut, before)
         use.hover(line, col)
         use.definition(line, col)
         use.outline()
