@@ -25,6 +25,7 @@ the traceback).
 """
 from __future__ import annotations
 
+import dataclasses
 import json
 import os
 import sys
@@ -145,9 +146,10 @@ def _print_diagnostics(diagnostics) -> int:
     return n
 
 
-def _check(paths: list[str], body_checker=None):
-    """Check circuit files; print diagnostics; raise Exit(1) on any error. Returns the models."""
-    return list(_check_result(paths, body_checker).models)
+def _check(paths: list[str], body_checker=None, require_circuit: bool = True):
+    """Check circuit files; print diagnostics; raise Exit(1) on any error (a file without a
+    circuit is E052 unless ``require_circuit`` is False). Returns the models."""
+    return list(_check_result(paths, body_checker, require_circuit=require_circuit).models)
 
 
 def _body_checker_for(body: Optional[str]):
@@ -170,10 +172,12 @@ def _body_checker_for(body: Optional[str]):
     return body_checker(body)
 
 
-def _check_result(paths: list[str], body_checker=None, through: str = "assemble"):
+def _check_result(paths: list[str], body_checker=None, through: str = "assemble", require_circuit: bool = True,
+                  circuit_name: Optional[str] = None):
     from .frontend import check_files
 
-    res = check_files(list(paths), body_checker=body_checker, through=through)
+    res = check_files(list(paths), body_checker=body_checker, through=through, require_circuit=require_circuit,
+                      circuit=circuit_name)
     n_err = _print_diagnostics(res.diagnostics)
     if n_err or not res.ok:
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
@@ -265,12 +269,40 @@ def info(as_json: bool = typer.Option(False, "--json", help="Print as JSON.")) -
 def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circuit files to check."),
           body: Optional[str] = typer.Option(None, "--body", metavar="BODY|SCENARIO",
                                              help="Also check the circuits' muscles, feet and legs against a body "
-                                                  "file or a scenario's body (errors at the circuit's line).")) -> None:
+                                                  "file or a scenario's body (errors at the circuit's line)."),
+          signals: bool = typer.Option(False, "--signals",
+                                       help="Also list each circuit's signals: name, unit, what it reads (the "
+                                            "columns of an --inputs CSV)."),
+          circuit: Optional[str] = typer.Option(None, "--circuit", metavar="NAME",
+                                                help="Check only this circuit of a file that holds several.")) -> None:
     """Check circuits. Exit 0 when valid; otherwise every diagnostic on stderr and exit 1."""
-    models = _check(files, _body_checker_for(body))
-    for m in models:
+    from .frontend import check_files
+
+    res = check_files(list(files), body_checker=_body_checker_for(body), circuit=circuit)
+    n_err = _print_diagnostics(res.diagnostics)
+    if n_err or not res.ok:
+        sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
+        raise typer.Exit(1)
+    for m in res.models:
         out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+        if signals:
+            from .units import format_dim
+
+            for sg in m.signals:
+                out.print(f"  {sg.name:28s} {format_dim(sg.dim) or '1':6s} {sg.quantity} of {sg.subject} "
+                          f"({sg.leg or 'circuit'})")
+    if circuit is not None:
+        return
+    roots = {os.path.realpath(m.sources[0].path) for m in res.models if m.sources}
+    for f in files:  # a library (kinds and modules, no circuit): say what it holds, not nothing
+        if os.path.realpath(f) not in roots:
+            from .syntax import KindDecl, ModuleDecl, parse
+
+            tree, _ = parse(Path(f).read_text(encoding="utf-8"), f)
+            nk = sum(isinstance(i, KindDecl) for i in tree.items) if tree else 0
+            nm = sum(isinstance(i, ModuleDecl) for i in tree.items) if tree else 0
+            out.print(f"{f}: ok, a library ({nk} kinds, {nm} modules; no circuit to run)")
 
 
 @app.command("fmt")
@@ -538,9 +570,9 @@ def scenarios() -> dict[str, str]:
 
 def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
     p = Path(target)
-    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml"):
-        raise _user_error("E092", f"--circuit needs a body scenario as TARGET, not {target!r}",
-                          "e.g. npgc sim hindlegs --circuit my_legs.circuit")
+    if circuit is not None and target not in _body_scenario_names() and p.suffix not in (".yaml", ".yml", ".circuit"):
+        raise _user_error("E092", f"--circuit needs a body scenario or a .circuit file as TARGET, not {target!r}",
+                          "e.g. npgc sim hindlegs --circuit my_legs.circuit, or npgc sim two.circuit --circuit B")
     # a scenario's name wins over a folder of the same name that is not a compiled output
     # (e.g. the output folder of an earlier `npgc sim free --out free/`)
     named = target in _body_scenario_names() or target in BODYLESS_SCENARIOS
@@ -560,10 +592,12 @@ def _resolve_target(target: str, circuit: Optional[str] = None) -> Target:
         return _scenario_target(p.stem, sc, circuit, sc.doc)
     if p.suffix == ".circuit" or (p.exists() and not named):
         _require_file(target, "circuit file")
-        models = _check([target])
+        models = list(_check_result([target], circuit_name=circuit).models)
         if len(models) != 1:
-            raise _user_error("E052", f"{target} defines {len(models)} circuits; sim runs one")
-        return Target(name=p.stem, kind="circuit", model=models[0])
+            names = ", ".join(m.name for m in models)
+            raise _user_error("E052", f"{target} defines {len(models)} circuits ({names}); sim runs one",
+                              f"pick one with --circuit NAME, e.g. --circuit {models[0].name}")
+        return Target(name=p.stem if circuit is None else circuit, kind="circuit", model=models[0])
     if target in _body_scenario_names():
         from .body.scenario import load_scenario
 
@@ -625,8 +659,20 @@ def _check_set_file_entries(ns, entries) -> None:
             raise e.error_from(x) from None
 
 
+def _record_every(record_dt: Optional[float], dt: float) -> int:
+    """Steps between recorded rows for --record-dt (a multiple of the step, E095 otherwise)."""
+    if record_dt is None:
+        return 1
+    k = round(record_dt / dt)
+    if k < 1 or abs(k * dt - record_dt) > 1e-9 * max(record_dt, dt):
+        raise _user_error("E095", f"--record-dt {record_dt:g} s is not a positive multiple of the step {dt:g} s",
+                          f"e.g. --record-dt {max(1, k) * dt:g}")
+    return k
+
+
 def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],
-              progress=None, event_texts=()):
+              progress=None, event_texts=(), record=None, record_dt: Optional[float] = None,
+              record_inputs: bool = False):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
     from .events import parse_event_text
     from .io.trace import Trace
@@ -650,8 +696,13 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         overrides = Overrides({**ns.base_circuit, **given.circuit},
                               {**{k: e.text() for k, e in t.scenario.circuit_sets.items()},
                                **{k: given.texts[k] for k in given.circuit}})
+        if record_dt is not None:
+            raise _user_error("E090", "--record-dt is for runs without a body; a body scenario records every "
+                                      "record_dt", f"--set record_dt={record_dt:g}s")
+        if record_inputs:
+            raise _user_error("E091", "--record-inputs records an --inputs CSV; a body scenario computes its signals")
         res, _ = run_circuit(t.model, sc, overrides=overrides,
-                             duration=duration, progress=progress, events=events)
+                             duration=duration, progress=progress, events=events, record=record)
         import numpy as np
 
         arrays = dict(res.trace)
@@ -661,6 +712,9 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
                      "realtime_factor": res.realtime_factor if res.wall > 0 else None})
         trace = Trace(time=time_, outputs=arrays, meta=meta)
         status, message = res.status, res.message
+        if meta.get("loop_fallback"):  # the same motion, several times slower: say so
+            err.print(f"warning: the body loop ran in Python, not compiled: {meta['loop_fallback']} "
+                      f"(the run's metadata records it as loop_fallback)")
     else:
         from .run import simulate
         from .lang.symbols import Overrides
@@ -669,8 +723,11 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
         overrides = Overrides(given.circuit, {k: given.texts[k] for k in given.circuit})
         step = dt if dt is not None else given.run.get("dt", DEFAULT_DT)
         trace = simulate(t.model, DEFAULT_DURATION if duration is None else duration, step, overrides,
-                         inputs=inputs, events=events)
+                         inputs=inputs, events=events, record=record, record_inputs=record_inputs,
+                         record_every=_record_every(record_dt, step))
         status, message = trace.meta.get("status", "ok"), trace.meta.get("message")
+        for w in trace.meta.get("warnings", ()):
+            err.print(f"warning: {w}")
     wall = _time.perf_counter() - t0
     meta = trace.meta
     meta.setdefault("steps", meta.get("n_steps", max(0, len(trace.time) - 1)))
@@ -725,14 +782,31 @@ def sim(
                                                "as 'body.*.IP.*', or a substring such as 'body.')."),
     plot: bool = typer.Option(False, "--plot", help="Also draw the figures (Fig. 6) beside the trace."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the gait analysis."),
-    circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE",
-                                          help="With a body scenario: run this circuit instead of the scenario's "
-                                               "own (checked against the scenario's body first)."),
+    circuit: Optional[str] = typer.Option(None, "--circuit", metavar="FILE|NAME",
+                                          help="With a body scenario: run this circuit file instead of the "
+                                               "scenario's own (checked against the scenario's body first). With a "
+                                               ".circuit file that holds several circuits: the one to run."),
     event_texts: Optional[list[str]] = typer.Option(None, "--event", metavar="'KIND KEY=VALUE ...'",
                                                     help="A scenario event (repeatable; docs/scenarios.md), e.g. "
                                                          "--event 'impulse body=trunk t=5s J=0,0.5,0 N*s'."),
+    record: Optional[list[str]] = typer.Option(None, "--record", metavar="GLOB",
+                                               help="Record these neuron outputs and states (repeatable globs, e.g. "
+                                                    "'*.extensor.*' or 'LH.npg.extensor.H.xp'; default every output)."),
+    record_dt: Optional[float] = typer.Option(None, "--record-dt", metavar="SECONDS",
+                                              help="Without a body: record every SECONDS (a multiple of --dt)."),
+    record_inputs: bool = typer.Option(False, "--record-inputs",
+                                       help="Without a body: also record the --inputs signals (keys: their names)."),
+    integrator: Optional[str] = typer.Option(None, "--integrator", metavar="exp_euler|rk4",
+                                             help="How the ODEs are stepped: exponential Euler (the default) or "
+                                                  "fourth-order Runge-Kutta (docs/language.md, Integration)."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
+    import math
+
+    for opt, v in (("--duration", duration), ("--dt", dt)):  # one guard for every kind of run
+        if v is not None and not (v > 0 and math.isfinite(v)):
+            raise _user_error("E095", f"{opt} must be a positive time in seconds, got {v!r}",
+                              "e.g. --duration 2 --dt 0.0005")
     if list_:
         sc = scenarios()
         if as_json:
@@ -762,6 +836,10 @@ def sim(
     if inputs is not None:
         _require_file(inputs, "inputs file")
     tgt = _resolve_target(target or DEFAULT_TARGET, circuit)
+    if integrator is not None:
+        if integrator not in ("exp_euler", "rk4"):
+            raise _user_error("E090", f"--integrator {integrator!r}: the integrators are exp_euler and rk4")
+        tgt = dataclasses.replace(tgt, model=tgt.model.model_copy(update={"integrator": integrator}))
     _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     from .io.atomic import check_writable  # issue 15: before the run, not after it
@@ -770,7 +848,8 @@ def sim(
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar,
-                                               event_texts=event_texts)
+                                               event_texts=event_texts, record=record, record_dt=record_dt,
+                                               record_inputs=record_inputs)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
 
@@ -972,11 +1051,17 @@ def analyze(
     trace: str = typer.Argument(..., help="A trace (.npz) written by `npgc sim`."),
     as_json: bool = typer.Option(False, "--json", help="Print as JSON."),
     settle: float = typer.Option(2.0, "--settle", min=0.0, help="Seconds skipped before the analysis."),
+    signals: Optional[list[str]] = typer.Option(None, "--signals", metavar="GLOB",
+                                                help="Measure these signals' rhythm instead (period, duty, phase "
+                                                     "relative to the first): for circuits that are not NPGs."),
 ) -> None:
     """Gait summary of a trace: speed, fall, cycle period, duty factor, stance/swing, phase, joint ranges."""
     from .analysis import analyze as _analyze
 
     arrays = _load_trace(trace)
+    if signals:
+        _analyze_signals(arrays, trace, signals, settle, as_json)
+        return
     try:
         s = _analyze(arrays, settle=settle)
     except ValueError as e:
@@ -985,6 +1070,31 @@ def analyze(
         sys.stdout.write(s.model_dump_json(indent=2) + "\n")
         return
     _print_summary({"trace": trace}, s, None)
+
+
+def _analyze_signals(arrays, trace: str, patterns: list[str], settle: float, as_json: bool) -> None:
+    from .analysis.signals import match_signals, signal_rhythms
+
+    try:
+        names = match_signals(arrays, [p for s in patterns for p in s.split(",") if p])
+    except KeyError as e:
+        from .diagnostics import did_you_mean
+
+        keys = [k for k in arrays if k != "time"]
+        raise _user_error("E091", f"{trace}: no signal matches {e.args[0]!r}",
+                          did_you_mean(e.args[0], keys) or f"the trace holds {len(keys)} series") from None
+    rows = signal_rhythms(arrays, names, settle=settle)
+    if as_json:
+        sys.stdout.write(_dumps(rows))
+        return
+    t = Table(show_header=True, box=None)
+    for c in ("signal", "cycles", "period s", "CV", "duty", f"phase (vs {names[0]})"):
+        t.add_column(c)
+    for name, r in rows.items():
+        t.add_row(name, str(r["cycles"]), *("-" if r[k] is None else format(r[k], spec) for k, spec in
+                                            (("period", ".4f"), ("period_cv", ".3f"), ("duty", ".3f"),
+                                             ("phase", ".3f"))))
+    out.print(t)
 
 
 @app.command(short_help="Draw the paper's Fig. 6 for a run (PNG, SVG, GIF).")

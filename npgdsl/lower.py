@@ -117,6 +117,7 @@ class Layout:
     channel_base: int  # X offset of the first channel
     channel_count: int
     sources: tuple[tuple[str, str], ...] = field(default=())  # (path, sha256)
+    integrator: str = "exp_euler"  # CheckedModel.integrator
 
     @property
     def n_neurons(self) -> int:
@@ -144,6 +145,32 @@ class Layout:
             return self._neuron_index[path]
         except KeyError:
             raise KeyError(f"no neuron {path!r} in circuit {self.model_name}") from None
+
+    def record_index(self, patterns) -> dict[str, int]:
+        """What ``--record`` selects: trace key -> index into X, for every neuron output
+        (``path``) and state (``path.state``) that one of the globs matches (a pattern
+        without a wildcard also selects a whole module's subtree: ``LH.npg``). Unknown patterns
+        raise KeyError naming the first."""
+        import fnmatch
+
+        keys: dict[str, int] = {}
+        for b in self.blocks:
+            for i, p in enumerate(b.paths):
+                keys[p] = b.first + i
+        for b in self.blocks:
+            for i, p in enumerate(b.paths):
+                for st, off in b.state_base.items():
+                    keys[f"{p}.{st}"] = off + i
+        out: dict[str, int] = {}
+        for pat in patterns:
+            wild = any(c in pat for c in "*?[")
+            hits = [k for k in keys if fnmatch.fnmatchcase(k, pat) or
+                    (not wild and k in self._neuron_index and (k == pat or k.startswith(pat + ".")))]
+            if not hits:
+                raise KeyError(pat)
+            for k in hits:
+                out[k] = keys[k]
+        return out
 
     def signal_index(self, name: str) -> int:
         """Index k of signal ``name``: its value is ``sig[2k]``, its rate ``sig[2k+1]``."""
@@ -323,7 +350,7 @@ def lower(model: CheckedModel) -> Layout:
         signals=signal_names, synapses=tuple(syn), n_x=x_off, n_p=n_p, n_i=i_sig_off, n_d=d_off,
         p_symbols=tuple(p_symbols), x0_symbols=tuple(x0), signal_slots=tuple(signal_slots), w_base=w_base,
         i_pre=0, i_slot=len(syn), n_abs=n_abs, dw_base=dw_base, channel_base=channel_base, channel_count=channel_count,
-        sources=tuple((sf.path, sf.sha256) for sf in model.sources))
+        sources=tuple((sf.path, sf.sha256) for sf in model.sources), integrator=model.integrator)
 
 
 def fill_params(layout: Layout, symbol_values) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -77,3 +77,80 @@ def test_dump_of_a_pass_without_a_value_is_E089_and_writes_nothing(tmp_path, cap
     capsys.readouterr()
     assert (out / "Fictive" / "pass_signs.json").is_file() or (out / "Fictive" / "pass_signs.txt").is_file()
     assert (out / "Fictive" / "pass_codegen.py").is_file()
+
+
+def test_an_empty_file_or_a_library_is_not_passed_silently(tmp_path, capsys):
+    empty = tmp_path / "empty.circuit"
+    empty.write_text("# nothing here\n")
+    for cmd in (["check"], ["compile", "-o", str(tmp_path / "b")], ["graph"]):
+        assert main(cmd[:1] + [str(empty)] + cmd[1:]) == 1
+        assert "E052" in capsys.readouterr().err
+    lib = str(data_dir("circuits") / "std" / "neurons.circuit")
+    assert main(["check", lib]) == 0
+    assert "a library (7 kinds, 0 modules; no circuit to run)" in capsys.readouterr().out
+    for cmd in (["compile", "-o", str(tmp_path / "b")], ["graph"]):
+        assert main(cmd[:1] + [lib] + cmd[1:]) == 1
+        assert "no circuit in" in capsys.readouterr().err
+    assert not (tmp_path / "b").exists()
+
+
+import pytest  # noqa: E402
+
+
+@pytest.mark.parametrize("argv,code,words", [
+    (["sim", "fictive", "--duration", "0"], "E095", "--duration must be a positive time"),
+    (["sim", "hindlegs", "--duration", "0"], "E095", "--duration must be a positive time"),
+    (["sim", "fictive", "--dt", "0"], "E095", "--dt must be a positive time"),
+    (["sim", "fictive", "--duration", "1e300"], "E095", "would need about"),
+    (["sim", "hindlegs", "--set", "dt=0ms"], "B054", "dt: must be > 0"),
+    (["sim", "hindlegs", "--set", "dt=-1ms"], "B054", "dt: must be > 0"),
+    (["sim", "hindlegs", "--set", "duration=-1s"], "B054", "duration: must be > 0"),
+    (["sim", "hindlegs", "--set", "friction=-1"], "B054", "friction: must be >= 0"),
+    (["sim", "hindlegs", "--set", "record_dt=-1ms"], "B054", "record_dt: must be > 0"),
+    (["sim", "hindlegs", "--set", "trunk_mass=-1kg"], "B054", "trunk_mass: must be > 0"),
+])
+def test_values_a_run_cannot_take_are_refused_before_it_starts(tmp_path, capsys, argv, code, words):
+    assert main(argv + ["--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err
+    assert f"error[{code}]" in err and words in err and "internal error" not in err
+    assert not list(tmp_path.iterdir())
+
+
+def test_a_scenario_file_with_a_bad_step_is_located(tmp_path, capsys):
+    from npgdsl.resources import circuits_dir
+
+    text = (circuits_dir() / "scenarios" / "hindlegs.yaml").read_text()
+    assert "\n  dt: 0.5 ms " in text
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace("\n  dt: 0.5 ms ", "\n  dt: 0 ms   ", 1))
+    assert main(["sim", str(bad), "--out", str(tmp_path / "o")]) == 1
+    err = capsys.readouterr().err
+    assert "bad.yaml:" in err and "B052" in err and "must be > 0" in err
+
+
+def test_a_tuning_objective_is_never_nan():
+    """A NaN or inf term (or weight) is a failed run's score, not 'best nan'."""
+    from types import SimpleNamespace
+
+    from pydantic import ValidationError
+
+    from npgdsl.sweep.expr import parse_expr
+    from npgdsl.sweep.spec import Term, TunePlan
+
+    with pytest.raises(ValidationError):
+        Term(expr="x", weight=float("nan"))
+    plan = SimpleNamespace(terms=[(parse_expr("x"), 1e300), (parse_expr("x"), 1e300)], failed=1000.0,
+                           aggregate="mean")
+    f, vals = TunePlan.value(plan, [("ok", {"x": 10.0}), ("ok", {"x": float("nan")}), ("ok", {"x": 1e10})])
+    assert vals == [2e301, 1000.0, 1000.0]  # a NaN metric, an overflow to inf: the failed score
+    assert f == (2e301 + 2000.0) / 3
+
+
+@pytest.mark.parametrize("item,words", [
+    ("body.leg_types.hind.muscles.IP.fmax=-5N", "greater than or equal to 0"),
+    ("body.leg_types.hind.segments.thigh.mass=-0.1kg", "greater than 0"),
+])
+def test_body_values_a_body_cannot_have_are_refused(tmp_path, capsys, item, words):
+    assert main(["sim", "hindlegs", "-t", "0.02", "--set", item, "--out", str(tmp_path)]) == 1
+    err = capsys.readouterr().err
+    assert "error[B054]" in err and words in err

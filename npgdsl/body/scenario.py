@@ -18,7 +18,7 @@ from pydantic import BaseModel, ConfigDict, ValidationError
 
 from ..errors import UserError
 from ..model import Dim
-from ..params import LEG_PARAM_RE, PARAMS  # the run's parameter names (shared with the language)
+from ..params import LEG_PARAM_RE, PARAMS, outside_domain  # the run's parameter names (shared with the language)
 from ..resources import circuits_dir
 from ..units import DIMENSIONLESS, LENGTH, describe_dim, parse_quantity
 from .overrides import BodyParam, apply_overrides, body_params, body_value, is_body_name, relevance
@@ -102,7 +102,8 @@ class Scenario:
         """The SI value of a scenario parameter or a body value ``body.<key path>``."""
         return body_value(self.body, name) if is_body_name(name) else float(self.params[name])
 
-    def with_overrides(self, sets: dict[str, str] | list[str] | None, where: str = "--set") -> "Scenario":
+    def with_overrides(self, sets: dict[str, str] | list[str] | None, where: str = "--set",
+                       check_domains: bool = True) -> "Scenario":
         """A copy with ``--set NAME=VALUE`` overrides applied (dimension-checked): scenario
         parameters, and body values ``body.<key path>`` (a new BodySpec). Messages begin with
         ``where``."""
@@ -128,7 +129,8 @@ class Scenario:
                 names = set(params) | set(PARAMS)
                 raise UserError("B054", f"{where} {k}".strip() + f": unknown scenario parameter of '{self.name}'",
                                 suggest(k, names))
-            params[k] = _convert(v, dim, f"{where} {k}".strip())
+            v = _convert(v, dim, f"{where} {k}".strip())
+            params[k] = _in_domain(k, v, f"{where} {k}".strip()) if check_domains else v
             dims[k] = dim
         body = self._body_with(body_sets, where) if body_sets else self.body
         return dataclasses.replace(self, body=body, params=params, param_dims=dims)
@@ -144,7 +146,7 @@ class Scenario:
             if is_body_name(k):
                 body[k] = SI(v)
             else:
-                params[k] = float(v)
+                params[k] = _in_domain(k, float(v), k)
         sc = dataclasses.replace(self, params=params)
         return dataclasses.replace(sc, body=sc._body_with(body)) if body else sc
 
@@ -191,6 +193,28 @@ class Scenario:
                 raise e.error_from(x, "B052", key=False) from None
             out[name] = v
         return out
+
+
+def _file_params(given, params: dict, dims: dict, body, legs, src, names) -> tuple[dict, dict]:
+    """A scenario file's ``parameters:`` over ``params``: each known (B051), in its unit and
+    domain (B052), at its place in the file."""
+    for k, v in given.items():
+        dim = _param_dim(k, body, legs)
+        if dim is None:
+            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
+        try:
+            params[k] = _in_domain(k, _convert(v, dim, k), k)
+        except UserError as e:
+            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
+        dims[k] = dim
+    return params, dims
+
+
+def _in_domain(name: str, value: float, where: str) -> float:
+    why = outside_domain(name, value)
+    if why is not None:
+        raise UserError("B054", f"{where}: {why}")
+    return value
 
 
 def _convert(v, dim: Dim, where: str) -> float:
@@ -267,18 +291,9 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
         if st.solve is not None and st.solve not in [j.short for j in body.legs[leg].joints]:
             raise src.error("B053", ("start", leg, "solve"), f"unknown joint '{st.solve}'",
                             suggest(st.solve, [j.short for j in body.legs[leg].joints]))
-    params, dims = {}, {}
-    for k, v in sf.parameters.items():
-        dim = _param_dim(k, body, sf.legs)
-        if dim is None:
-            names = list(PARAMS) + [f"{l}.{j.short}" for l in sf.legs for j in body.legs[l].joints] + \
-                [f"{l}.foot_height" for l in sf.legs]
-            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
-        try:
-            params[k] = _convert(v, dim, k)
-        except UserError as e:
-            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
-        dims[k] = dim
+    names = list(PARAMS) + [f"{l}.{j.short}" for l in sf.legs for j in body.legs[l].joints] + \
+        [f"{l}.foot_height" for l in sf.legs]
+    params, dims = _file_params(sf.parameters, {}, {}, body, sf.legs, src, names)
     for req in ("dt", "duration", "record_dt"):
         if req not in params:
             raise src.error("B052", ("parameters",), f"missing parameter '{req}'")
@@ -355,17 +370,8 @@ def _load_extending(src: Located, p: Path, depth: int) -> Scenario:
             raise src.error("B053", ("extends",), f"unknown scenario '{ref}'",
                             suggest(ref, [q.stem for q in scenario_dir().glob('*.yaml')]))
         base = load_scenario(ref, _depth=depth + 1)
-    params, dims = dict(base.params), dict(base.param_dims)
-    for k, v in ef.parameters.items():
-        dim = _param_dim(k, base.body, base.legs)
-        if dim is None:
-            names = list(base.params) + list(PARAMS)
-            raise src.error("B051", ("parameters", k), f"unknown scenario parameter '{k}'", suggest(k, names), key=True)
-        try:
-            params[k] = _convert(v, dim, k)
-        except UserError as e:
-            raise src.error("B052", ("parameters", k), e.message.split(": ", 1)[-1])
-        dims[k] = dim
+    params, dims = _file_params(ef.parameters, dict(base.params), dict(base.param_dims), base.body, base.legs, src,
+                                list(base.params) + list(PARAMS))
     circuit = base.circuit
     if circuit is None and (circuits_dir() / f"{base.name}.circuit").is_file():
         circuit = str((circuits_dir() / f"{base.name}.circuit").resolve())  # the base's default circuit

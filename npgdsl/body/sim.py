@@ -64,7 +64,8 @@ def _native_world(bw):
     worlds) and kept in ``bw.extra``; None when they cannot be bound. Scratch zeroed."""
     old = bw.extra.get("native", False)
     if old is False or (old is not None and (old.world is not bw.world or old.skel is not bw.skel)):
-        bw.extra["native"] = NT.bind_native(bw.world, bw.skel, [bn for _, bn in bw.feet])
+        feet = [bn for _, bn in bw.feet]
+        bw.extra["native"], bw.extra["native_why"] = NT.bind_or_why(bw.world, bw.skel, feet)
     nat = bw.extra["native"]
     if nat is not None:
         nat.NF[:] = 0.0
@@ -303,6 +304,11 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     # the loop without Python (native.py) when DART's functions can be bound for this world
     drive = _native_driver(step_fn) if (NATIVE_LOOP and geo_ok) else None
     nat = _native_world(bw) if drive is not None else None
+    # why the Python loop runs (None: the loop without Python runs, or was not asked for)
+    loop_why = (None if nat is not None or not NATIVE_LOOP else
+                "the feet's geometry is not the toe spheres the compiled loop knows" if not geo_ok else
+                "the step function has no compiled driver (a kernel generated before it, or plain Python)"
+                if drive is None else bw.extra.get("native_why") or "DART's functions could not be bound")
     n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
 
     # compile (or load from Numba's cache) before the clock starts: the wall time is the loop's
@@ -417,6 +423,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             "body_values": dict(getattr(sc.body, "overrides", None) or {}), "steps": steps,
             "status": status, "message": message or "", "wall_s": wall,
             "loop": "native" if nat is not None else "python", "limit_rearms": rearms,
+            **({"loop_fallback": loop_why} if loop_why else {}),
             "leg_lengths": {leg.name: float(sum(sg.length for sg in leg.segments)) for leg in bw.legs}}
     if ev is not None:
         meta["events"] = ev.describe()
@@ -559,7 +566,8 @@ def run_open_loop(scenario: str | Scenario, excitations: dict | None = None, set
 
 
 def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrides=None, compiled=None,
-                duration: float | None = None, neurons=None, progress=None, events=()) -> tuple[SimResult, object]:
+                duration: float | None = None, neurons=None, progress=None, events=(),
+                record=None) -> tuple[SimResult, object]:
     """The product path: compile ``model`` (a CheckedModel), bind it to the scenario's body and
     run the generated kernel's ``coupled_step`` in the loop. Returns (result, compiled); the
     result's trace also holds the neuron outputs at the sampled steps under their paths:
@@ -572,12 +580,12 @@ def run_circuit(model, scenario: str | Scenario = "hindlegs", sets=None, overrid
     c = compiled or compile_model(model)
     bw = build_world(sc)
     res = run_bound(bw, sc, model, c, overrides, duration=duration, neurons=neurons, progress=progress,
-                    events=events)
+                    events=events, record=record)
     return res, c
 
 
 def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None = None, *, arrays=None,
-              neurons=None, progress=None, events=(), timing: bool = False) -> SimResult:
+              neurons=None, progress=None, events=(), timing: bool = False, record=None) -> SimResult:
     """The one body-run path, on a built world ``bw`` of scenario ``sc`` (npgc sim, sweeps,
     tuning, the benchmarks): the controller's arrays (``arrays`` from a caller's memo, else
     ``c.arrays(overrides)``), bound to the body; the signals at time 0 and u(0) from them
@@ -593,8 +601,13 @@ def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None
                b.B, b.BI, b.BS, sig)
     body_init_fibres(b.B, b.BI, b.BS)
     c.kernel.init_outputs(X, P, I, D, sig)
-    paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
-    rec = {p: lay.output_index(p) for p in paths}
+    if record:  # globs of outputs and states (Layout.record_index), as a run without a body takes them
+        from ..run import _chosen
+
+        rec = _chosen(lay, record)
+    else:
+        paths = lay.neurons if neurons is None else [p for p in lay.neurons if p.startswith(tuple(neurons))]
+        rec = {p: lay.output_index(p) for p in paths}
     evs = body_events(tuple(getattr(sc, "events", ())) + tuple(events or ()), bw, b, c, overrides)
     return simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
                     progress=progress, events=evs, timing=timing)
