@@ -67,7 +67,8 @@ def test_idempotent_same_tree_same_comments(path):
     assert again == new
     assert syntax_key(new, str(path)) == syntax_key(text, str(path))
     assert comment_texts(new) == comment_texts(text)
-    assert len(comment_texts(text)) == text.count("#")  # no `#` inside strings in these files
+    # every comment is found: one per line with a `#` (no `#` in strings here; a comment may quote one)
+    assert len(comment_texts(text)) == sum(1 for ln in text.splitlines() if "#" in ln)
 
 
 @pytest.mark.parametrize("path", [p for p in FIXTURES if format_source(p.read_text(), str(p))[0] != p.read_text()]

@@ -40,6 +40,8 @@ SIGNAL_MEANINGS: dict[str, str] = {
     "force": "f_M: the muscle's force",
     "contact": "1 while the foot touches the ground, else 0",
     "grf": "the foot's vertical ground reaction force (a direct leg-loading signal; not in the paper)",
+    "trunk": "a body-level signal of the trunk: trunk(roll), trunk(pitch) (rad), trunk(roll_rate), "
+             "trunk(pitch_rate) (1/s); not in the paper",
 }
 
 INPUT_MODES: dict[str, str] = {
@@ -499,6 +501,11 @@ class Index:
         elif isinstance(e, S.EPath):
             self._path(e, scope, path)
         elif isinstance(e, S.ECall):
+            if e.fn == "trunk" and len(e.args) == 1 and isinstance(e.args[0].value, S.EPath):
+                # a body-level signal: its subject (roll, pitch, ...) is a word of the language
+                self._add(e.args[0].value.span, "keyword", None, e.args[0].value.text)
+                self._add(e.span, "signal", None, e.fn, (e.args[0].value.text, None, mod))
+                return
             if mod is not None and e.fn in SIGNAL_QUANTITIES:
                 subject = None
                 if len(e.args) == 1 and isinstance(e.args[0].value, S.EPath) and len(e.args[0].value.parts) == 1:
