@@ -93,7 +93,7 @@ def test_a_trace_that_cannot_fit_in_memory_is_refused_before_the_run(capsys, mon
     monkeypatch.setenv("NPGDSL_MAX_TRACE_BYTES", str(8e9))
     assert main(["sim", "fictive", "--duration", "1e6", "--out", "/tmp/never-written.npz"]) == 1
     err = capsys.readouterr().err
-    assert "error[E095]: the trace would need about" in err and "more than the 8.0 GB available" in err, err
+    assert "error[E095]: the trace would need about" in err and "more than the 8 GB available" in err, err
     assert not Path("/tmp/never-written.npz").exists()
 
 
