@@ -354,7 +354,7 @@ def apply_overrides(body: BodySpec, values: Mapping[str, Any]) -> BodySpec:
             hint = f"{name} is {p.what}" + (" (write 'deg' or 'rad')" if p.angle else
                                            (f", e.g. '{float(p.value):.4g} {p.unit}'" if p.unit else ""))
         raise UserError("B054", f"--set {name}={_show(merged[name])}: {msg}", hint) from None
-    src = Located(base.source.path, data, base.source.marks, base.source.key_marks)
+    src = Located(base.source.path, data, base.source.marks, base.source.key_marks, base.source.files)
     try:
         spec = resolve(bf, src)
     except UserError as e:
