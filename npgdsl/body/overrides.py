@@ -354,7 +354,7 @@ def apply_overrides(body: BodySpec, values: Mapping[str, Any], given: str = "--s
             hint = f"{name} is {p.what}" + (" (write 'deg' or 'rad')" if p.angle else
                                            (f", e.g. '{float(p.value):.4g} {p.unit}'" if p.unit else ""))
         raise UserError("B054", f"{given} {name}={_show(merged[name])}".strip() + f": {msg}", hint) from None
-    src = Located(base.source.path, data, base.source.marks, base.source.key_marks)
+    src = Located(base.source.path, data, base.source.marks, base.source.key_marks, base.source.files)
     try:
         spec = resolve(bf, src)
     except UserError as e:
