@@ -339,3 +339,14 @@ def test_a_scenario_file_that_extends_another(tmp_path):
         with pytest.raises(UserError) as e:
             load_scenario(str(q))
         assert e.value.code == code and what in e.value.message and str(q) in e.value.message, e.value.message
+
+
+def test_the_cat_push_example_applies_its_sideways_impulse():
+    """examples/scenarios/cat_push.yaml (issue 10): `extends: cat` plus one lateral impulse."""
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.resources import data_dir
+
+    sc = load_scenario(str(data_dir("examples") / "scenarios" / "cat_push.yaml"))
+    assert sc.name == "cat_push" and sc.root == "free" and sc.params["duration"] == 12.0
+    (ev,) = sc.events
+    assert ev.kind == "impulse" and ev.describe()["J"] == [0.0, 0.31, 0.0]

@@ -1,0 +1,13 @@
+# The whole cat walking, pushed sideways: a scenario file that extends `cat` (docs/scenarios.md,
+# docs/quadruped.md) and adds one lateral impulse on the trunk. Run:
+#   npgc sim examples/scenarios/cat_push.yaml
+# The cat's mass is about 3.1 kg (trunk 2.33 kg + four legs), so 0.31 N*s gives it about
+# 0.1 m/s sideways, the size of issue 10's push battery. (The cat as tuned falls by itself at
+# 13.9 s; docs/quadruped.md.)
+scenario: cat_push
+extends: cat
+doc: the whole cat with a sideways push on the trunk at 6 s
+parameters:
+  duration: 12 s
+events:
+  - {event: impulse, body: trunk, t: 6 s, J: "0, 0.31, 0 N*s"}     # to the left: +0.1 m/s sideways
