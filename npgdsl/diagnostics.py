@@ -59,6 +59,7 @@ CODES: dict[str, str] = {
     "E052": "no circuit",
     "E053": "modules nested too deeply",
     "E054": "circuit too large",
+    "E055": "a record pattern that matches nothing, or `record` outside a circuit",
     "E060": "weight sign not accepted by the target",
     "E061": "ambiguous input channel",
     "E062": "kind needs a signal / signal where a number is expected",

@@ -262,6 +262,8 @@ class CheckedModel(Frozen):
     # right-hand side is affine in the state (else forward Euler), or classical fourth-order
     # Runge-Kutta of each neuron's ODEs (inputs and signals held over the step)
     integrator: Literal["exp_euler", "rk4"] = "exp_euler"
+    # what a run records (the circuit's `record` statements: globs of outputs and states); () = every output
+    record: tuple[str, ...] = ()
 
 
 for _m in (Unary, Binary, Call, Affine, ParamDecl, StateDecl, ODE, Clamp, Reset, KindDef, Symbol):

@@ -221,7 +221,7 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     rec = np.empty((n // every + 1, layout.n_neurons))
     rec[0] = X[: layout.n_neurons]
     t0 = _time.perf_counter()
-    chosen = _chosen(layout, record)
+    chosen = _chosen(layout, record or comp.model.record)
     states = {key: i for key, i in chosen.items() if i >= layout.n_neurons}
     if states and events:
         raise UserError("E090", "--record of states goes with runs without events", "record outputs only, or drop --event")

@@ -260,6 +260,15 @@ class MInit(Node):
 
 
 @dataclass(frozen=True)
+class MRecord(Node):
+    """``record "*.extensor.*", "LH.npg"`` in a circuit: what its runs record (globs of neuron
+    outputs and states; ``npgc sim --record`` overrides it)."""
+
+    patterns: tuple[str, ...]
+    spans: tuple[Span, ...]
+
+
+@dataclass(frozen=True)
 class MSetFile(Node):
     """``set "best.yaml"`` in a circuit: the overrides file's values become symbol defaults."""
 
@@ -309,7 +318,8 @@ class MSynergy(Node):
     drive: EPath | None = None    # `drive PATH`: this synergy's tonic unit instead of the moss's
 
 
-MStmt = Union[MInstance, MFamily, MSlot, MSynapse, MParamDecl, MNames, MRole, MMoss, MInit, MSetFile, MSynergy]
+MStmt = Union[MInstance, MFamily, MSlot, MSynapse, MParamDecl, MNames, MRole, MMoss, MInit, MSetFile, MSynergy,
+              MRecord]
 
 
 @dataclass(frozen=True)
@@ -620,6 +630,10 @@ class _Build(Transformer):
     @v_args(meta=True)
     def init_stmt(self, meta, ch):
         return MInit(self._span(meta), ch[0], ch[1])
+
+    @v_args(meta=True)
+    def record_stmt(self, meta, ch):
+        return MRecord(self._span(meta), tuple(str(t)[1:-1] for t in ch), tuple(self._tspan(t) for t in ch))
 
     @v_args(meta=True)
     def set_file(self, meta, ch):
@@ -994,7 +1008,7 @@ def _syntax_hint(tok, expected: list[str]) -> str | None:
     if value in {"phase", "gate", "end", "onset", "in", "from", "to", "slot", "feet", "muscles",
                  "drive", "motors", "moss", "init", "param", "kind", "module", "circuit",
                  "synergy", "feedforward", "feedback", "parts", "signal", "dim", "input",
-                 "state", "output", "clamp", "when", "import", "and", "or", "not"}:
+                 "state", "output", "clamp", "when", "import", "and", "or", "not", "record", "set"}:
         return f"'{value}' is a reserved word of the language; choose another name"
     if value == "=" and "'->'" in expected:
         return "a synapse is written `pre -> post weight`"

@@ -59,3 +59,29 @@ def test_the_inputs_are_recorded_with_the_outputs(tmp_path, capsys):
     assert len(t) == 21 and np.allclose(c, np.interp(t, [0, 0.1, 0.2], [0, 1, 1]))
     assert main(["sim", str(p), "-t", "0.2", "--record-dt", "0.0007", "--out", str(tmp_path / "o")]) == 1
     assert "not a positive multiple" in capsys.readouterr().err
+
+
+def test_a_record_statement_chooses_what_runs_record(tmp_path, capsys):
+    from npgdsl.cli import main
+
+    text = (data_dir("examples") / "fictive.circuit").read_text()
+    init = "    init npg.extensor.H.xp = 2"
+    assert init in text
+    p = tmp_path / "rec.circuit"
+    p.write_text(text.replace(init, '    record "npg.extensor.H", "*.T1.xp"\n' + init))
+    m = check_files([str(p)]).models[0]
+    assert m.record == ("npg.extensor.H", "*.T1.xp")
+    tr = simulate(compile_model(m), 0.2, 0.5e-3)
+    assert set(tr.outputs) == {"npg.extensor.H", "npg.extensor.T1.xp", "npg.flexor.T1.xp"}
+    # --record overrides the statement
+    assert main(["sim", str(p), "-t", "0.1", "--record", "npg.flexor.H", "--out", str(tmp_path / "o")]) == 0
+    capsys.readouterr()
+    with np.load(tmp_path / "o" / "rec.npz") as z:
+        assert {k for k in z.files if k not in ("time", "__meta__")} == {"npg.flexor.H"}
+    # a pattern that matches nothing, and `record` in a module, are E055 at their place
+    p.write_text(text.replace(init, '    record "*.T1.xq"\n' + init))
+    res = check_files([str(p)])
+    assert [d.code for d in res.diagnostics] == ["E055"] and res.diagnostics[0].span.col == 12
+    q = tmp_path / "mod.circuit"
+    q.write_text('import "std/neurons.circuit"\nmodule M {\n    t = Tonic(1)\n    record "t"\n}\ncircuit C { m = M() }\n')
+    assert [d.code for d in check_files([str(q)]).diagnostics] == ["E055"]

@@ -607,6 +607,7 @@ def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None
                b.B, b.BI, b.BS, sig)
     body_init_fibres(b.B, b.BI, b.BS)
     c.kernel.init_outputs(X, P, I, D, sig)
+    record = record or model.record  # --record, else the circuit's `record` statements
     if record:  # globs of outputs and states (Layout.record_index), as a run without a body takes them
         from ..run import _chosen
 

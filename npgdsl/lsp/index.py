@@ -55,7 +55,7 @@ FUNCTION_DOCS: dict[str, str] = {b.name: b.doc for b in BUILTIN_FUNCS.values()} 
 KEYWORDS = ("import", "param", "kind", "module", "circuit", "parts", "input", "state", "output", "clamp",
             "when", "signal", "dim", "slot", "muscles", "feet", "phase", "gate", "moss", "drive", "motors",
             "init", "set", "synergy", "in", "from", "to", "onset", "end", "feedforward", "feedback", "and",
-            "or", "not", "excitatory", "inhibitory")
+            "or", "not", "excitatory", "inhibitory", "record")
 
 
 # ----------------------------------------------------------------------------

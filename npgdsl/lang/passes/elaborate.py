@@ -81,6 +81,7 @@ class Netlist:
     extra_sources: tuple[M.SourceFile, ...] = ()  # overrides files of `set "FILE"`
     synapses: tuple[M.Synapse, ...] = ()  # filled by the signs pass
     defaults: dict | None = None  # symbol -> SI value of its default (the values pass)
+    record: tuple[str, ...] = ()  # the circuit's `record` patterns
 
 
 class _Inst:
@@ -174,7 +175,30 @@ class _Elaborator:
                                     signals=tuple(self.neuron_signals.get(p, ())), span=info["span"]))
         return Netlist(self.circuit, decl.span, tuple(neurons), tuple(self.wires),
                        tuple(self.symbols[k] for k in self.symbols), tuple(self.signals.values()),
-                       tuple(self.legs), tuple(self.actuators), tuple(self.obligations))
+                       tuple(self.legs), tuple(self.actuators), tuple(self.obligations),
+                       record=self._record(decl, neurons))
+
+    def _record(self, decl: S.ModuleDecl, neurons) -> tuple[str, ...]:
+        """The circuit's ``record`` patterns, each matching some neuron output or state (E055)."""
+        import fnmatch
+
+        stmts = [st for st in decl.body if isinstance(st, S.MRecord)]
+        if not stmts:
+            return ()
+        keys = [n.path for n in neurons] + [f"{n.path}.{st.name}" for n in neurons
+                                            for st in self.prog.kinds[n.kind].states]
+        paths = {n.path for n in neurons}
+        out = []
+        for st in stmts:
+            for pat, sp in zip(st.patterns, st.spans):
+                wild = any(c in pat for c in "*?[")
+                if not any(fnmatch.fnmatchcase(k, pat) for k in keys) and not (
+                        not wild and any(p == pat or p.startswith(pat + ".") for p in paths)):
+                    self.err("E055", f"record \"{pat}\": no neuron output or state of circuit {self.circuit} "
+                             f"matches it", sp, did_you_mean(pat, keys) or "a state is `<neuron>.<state>`; "
+                             "globs: `*` and `?`")
+                out.append(pat)
+        return tuple(out)
 
     def _callee(self, call: S.ECall) -> str | None:
         if call.fn in self.prog.kinds:

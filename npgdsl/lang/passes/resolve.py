@@ -382,6 +382,10 @@ def resolve(parsed: Parsed) -> tuple[Program, tuple[Diagnostic, ...]]:
                     circuits.append(name)
                 if not item.is_circuit:
                     for st in item.body:
+                        if isinstance(st, S.MRecord):
+                            diags.append(Diagnostic("E055", f"`record` in module {name}: what a run records goes "
+                                                    "in a circuit", st.span,
+                                                    "write `record \"...\"` inside `circuit NAME { ... }`"))
                         if isinstance(st, S.MSetFile):
                             diags.append(Diagnostic(
                                 "E097", f"`set \"{st.target}\"` in module {name}: an overrides file goes in a circuit",
