@@ -659,15 +659,13 @@ def _check_set_file_entries(ns, entries) -> None:
             raise e.error_from(x) from None
 
 
-def _record_every(record_dt: Optional[float], dt: float) -> int:
-    """Steps between recorded rows for --record-dt (a multiple of the step, E095 otherwise)."""
+def _record_every(record_dt: Optional[float], dt: float) -> Optional[int]:
+    """Steps between recorded rows for --record-dt (None: the circuit's `record every`, or every step)."""
     if record_dt is None:
-        return 1
-    k = round(record_dt / dt)
-    if k < 1 or abs(k * dt - record_dt) > 1e-9 * max(record_dt, dt):
-        raise _user_error("E095", f"--record-dt {record_dt:g} s is not a positive multiple of the step {dt:g} s",
-                          f"e.g. --record-dt {max(1, k) * dt:g}")
-    return k
+        return None
+    from .run import record_every_of
+
+    return record_every_of(record_dt, dt)
 
 
 def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],

@@ -264,6 +264,8 @@ class CheckedModel(Frozen):
     integrator: Literal["exp_euler", "rk4"] = "exp_euler"
     # what a run records (the circuit's `record` statements: globs of outputs and states); () = every output
     record: tuple[str, ...] = ()
+    record_dt: float | None = None  # `record every 1 ms`: the interval of a run without a body (s)
+    record_inputs: bool = False  # `record inputs`: the scripted signals too
 
 
 for _m in (Unary, Binary, Call, Affine, ParamDecl, StateDecl, ODE, Clamp, Reset, KindDef, Symbol):

@@ -191,7 +191,7 @@ def _overrides(model: CheckedModel, overrides) -> Mapping[str, float]:
 
 def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None = DEFAULT_DT,
              overrides: Mapping[str, float] | Sequence[str] | None = None,
-             inputs: str | Path | ScriptedInputs | None = None, record_every: int = 1,
+             inputs: str | Path | ScriptedInputs | None = None, record_every: int | None = None,
              events=(), record: Sequence[str] | None = None, record_inputs: bool = False) -> Trace:
     """Run the model without a body for ``duration`` seconds; returns the trace of every output.
 
@@ -216,6 +216,9 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
                         f"the run's {n * dt:g} s: its last row is held from there on")
     k = comp.kernel
     k.init_outputs(X, P, I, D, np.ascontiguousarray(sigtab[0]))
+    if record_every is None:  # the circuit's `record every T`, else every step
+        record_every = record_every_of(comp.model.record_dt, dt) if comp.model.record_dt else 1
+    record_inputs = record_inputs or comp.model.record_inputs
     every = max(1, int(record_every))
     check_trace_fits(n // every + 1, layout.n_neurons, "shorten --duration, or record less often")
     rec = np.empty((n // every + 1, layout.n_neurons))
@@ -265,6 +268,15 @@ def simulate(model: CheckedModel | Compiled, duration: float, dt: float | None =
     if events:
         meta["events"] = applied
     return Trace(time=times, outputs=outputs, meta=meta)
+
+
+def record_every_of(record_dt: float, dt: float) -> int:
+    """Steps between recorded rows for an interval ``record_dt`` (a positive multiple of ``dt``, E095)."""
+    k = round(record_dt / dt)
+    if k < 1 or abs(k * dt - record_dt) > 1e-9 * max(record_dt, dt):
+        raise UserError("E095", f"a recording interval of {record_dt:g} s is not a positive multiple of the step "
+                                f"{dt:g} s", f"e.g. {max(1, k) * dt:g} s")
+    return k
 
 
 def _chosen(layout, record: Sequence[str] | None) -> dict[str, int]:

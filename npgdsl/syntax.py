@@ -266,6 +266,8 @@ class MRecord(Node):
 
     patterns: tuple[str, ...]
     spans: tuple[Span, ...]
+    every: "ENum | None" = None  # `every 1 ms`: the recording interval of a run without a body
+    inputs: bool = False  # `inputs`: also the scripted signals
 
 
 @dataclass(frozen=True)
@@ -633,7 +635,20 @@ class _Build(Transformer):
 
     @v_args(meta=True)
     def record_stmt(self, meta, ch):
-        return MRecord(self._span(meta), tuple(str(t)[1:-1] for t in ch), tuple(self._tspan(t) for t in ch))
+        globs = [c for c in ch if isinstance(c, Token)]
+        every = next((c for c in ch if isinstance(c, ENum)), None)
+        return MRecord(self._span(meta), tuple(str(t)[1:-1] for t in globs), tuple(self._tspan(t) for t in globs),
+                       every, any(c == "inputs" for c in ch if isinstance(c, str) and not isinstance(c, Token)))
+
+    def rec_glob(self, ch):
+        return ch[0]
+
+    @v_args(meta=True)
+    def rec_every(self, meta, ch):
+        return self.quantity(meta, ch)
+
+    def rec_inputs(self, ch):
+        return "inputs"
 
     @v_args(meta=True)
     def set_file(self, meta, ch):

@@ -85,3 +85,21 @@ def test_a_record_statement_chooses_what_runs_record(tmp_path, capsys):
     q = tmp_path / "mod.circuit"
     q.write_text('import "std/neurons.circuit"\nmodule M {\n    t = Tonic(1)\n    record "t"\n}\ncircuit C { m = M() }\n')
     assert [d.code for d in check_files([str(q)]).diagnostics] == ["E055"]
+
+
+def test_record_every_and_inputs_in_the_circuit(tmp_path, capsys):
+    from npgdsl.cli import main
+
+    p = tmp_path / "c.circuit"
+    p.write_text('import "std/neurons.circuit"\nmodule L {\n    muscles M\n    s = Relay(contact(f))\n'
+                 '    feet f\n}\ncircuit C {\n    l = L()\n    record "l.s", every 10 ms, inputs\n}\n')
+    m = check_files([str(p)]).models[0]
+    assert (m.record, m.record_dt, m.record_inputs) == (("l.s",), 0.01, True)
+    csv = tmp_path / "in.csv"
+    csv.write_text("time,l.f.contact\n0,0\n0.1,1\n0.2,1\n")
+    assert main(["sim", str(p), "--inputs", str(csv), "-t", "0.2", "--out", str(tmp_path / "o")]) == 0
+    capsys.readouterr()
+    with np.load(tmp_path / "o" / "c.npz") as z:
+        assert len(z["time"]) == 21 and {k for k in z.files if k not in ("time", "__meta__")} == {"l.s", "l.f.contact"}
+    p.write_text(p.read_text().replace("every 10 ms", "every 10 N"))
+    assert [d.code for d in check_files([str(p)]).diagnostics] == ["E040"]

@@ -14,5 +14,6 @@ def assemble(prog: Program, net: Netlist) -> M.CheckedModel:
     return M.CheckedModel(
         name=net.circuit, sources=srcs, kinds={k: prog.kinds[k] for k in used_kinds},
         neurons=net.neurons, synapses=net.synapses, symbols=net.symbols, signals=net.signals,
-        legs=net.legs, actuators=net.actuators, span=net.span, record=net.record,
+        legs=net.legs, actuators=net.actuators, span=net.span, record=net.record, record_dt=net.record_dt,
+        record_inputs=net.record_inputs,
     )

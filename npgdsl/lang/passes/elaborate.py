@@ -82,6 +82,8 @@ class Netlist:
     synapses: tuple[M.Synapse, ...] = ()  # filled by the signs pass
     defaults: dict | None = None  # symbol -> SI value of its default (the values pass)
     record: tuple[str, ...] = ()  # the circuit's `record` patterns
+    record_dt: float | None = None  # `record every T`
+    record_inputs: bool = False  # `record inputs`
 
 
 class _Inst:
@@ -176,7 +178,19 @@ class _Elaborator:
         return Netlist(self.circuit, decl.span, tuple(neurons), tuple(self.wires),
                        tuple(self.symbols[k] for k in self.symbols), tuple(self.signals.values()),
                        tuple(self.legs), tuple(self.actuators), tuple(self.obligations),
-                       record=self._record(decl, neurons))
+                       record=self._record(decl, neurons), record_dt=self._record_every(decl),
+                       record_inputs=any(st.inputs for st in decl.body if isinstance(st, S.MRecord)))
+
+    def _record_every(self, decl: S.ModuleDecl) -> float | None:
+        every = [st.every for st in decl.body if isinstance(st, S.MRecord) and st.every is not None]
+        if not every:
+            return None
+        e = every[-1]
+        if XD(*e.scale_dim) != XD(s=1) or not e.value > 0:
+            self.err("E040", f"record every {e.unit and f'{e.value:g} s' or e.value}: the interval is a positive time",
+                     e.span, "e.g. `record every 1 ms`")
+            return None
+        return e.value
 
     def _record(self, decl: S.ModuleDecl, neurons) -> tuple[str, ...]:
         """The circuit's ``record`` patterns, each matching some neuron output or state (E055)."""
