@@ -145,3 +145,16 @@ def test_a_dimension_error_points_at_the_offending_term(tmp_path):
                               "    output x\n}\ncircuit C { k = K(10 ms) }\n")
     got = sorted(_codes(res))
     assert got == [("E041", 3, 15), ("E042", 3, 35)]  # the sum, and the argument of exp (not the whole ODE)
+
+
+def test_a_wrong_unit_passed_into_a_library_module_is_reported_at_the_argument(tmp_path):
+    """h_to_t1 with a unit becomes a synapse weight inside std/npg.circuit: the error points at
+    the argument that passed it, in the user's file, not into the library."""
+    from npgdsl.resources import data_dir
+
+    text = (data_dir("examples") / "fictive.circuit").read_text()
+    assert "param h_to_t1 = 1.5\n" in text
+    p, res = _check(tmp_path, text.replace("param h_to_t1 = 1.5\n", "param h_to_t1 = 1.5 ms\n", 1))
+    (d,) = res.diagnostics
+    assert d.code == "E040" and d.span.path.endswith("x.circuit")
+    assert "h_to_t1 = h_to_t1" in text.splitlines()[d.span.line - 1]

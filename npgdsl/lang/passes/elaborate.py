@@ -745,8 +745,10 @@ class _Elaborator:
                                                    f"argument '{p.name}' of module {decl.name}"))
             else:
                 dim = val.dim if isinstance(val.dim, XD) else ONE
-            self.add_symbol(sym, dim, val.sexpr, "module_param", p.span)
-            inst.values[p.name] = Num(M.Ref(name=sym, role="symbol"), dim, p.span)
+            # a value passed by the caller is reported at the caller's argument, not in the module
+            where = val.span if arg is not None else p.span
+            self.add_symbol(sym, dim, val.sexpr, "module_param", where)
+            inst.values[p.name] = Num(M.Ref(name=sym, role="symbol"), dim, where)
 
     def _neuron_args(self, path: str):
         info = self.neurons[path]
