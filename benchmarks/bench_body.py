@@ -125,6 +125,21 @@ def main():
     except Exception as e:  # the front end / codegen not there yet
         print(f"hindlegs + generated controller: not run ({type(e).__name__}: {e})")
     _row("free, passive (open loop)", lambda t: open_loop("free", {}, ["activation_init=0"], t), a.repeats)
+    # the whole cat walking (issue 10): the `cat` scenario with its circuit and its tuned values
+    from npgdsl.body.bind import body_checker
+    from npgdsl.frontend import check_files
+    from npgdsl.run import compile_model
+
+    cat = load_scenario("cat")
+    cm = check_files([cat.circuit], body_checker=body_checker(cat.body, cat.legs)).models[0]
+    ccomp = compile_model(cm)
+    over = cat.circuit_overrides(cm)
+
+    def walking_cat(timing):
+        bw = build_world(cat)
+        return run_bound(bw, cat, cm, ccomp, over, duration=a.seconds, neurons=(), timing=timing), bw.dt
+
+    _row(f"cat, walking ({len(cm.neurons)} neurons, 4 legs, free)", walking_cat, a.repeats)
 
 
 if __name__ == "__main__":
