@@ -54,7 +54,6 @@ PASSES: tuple[tuple[str, str], ...] = (
     ("codegen", "the layout -> kernel source (npgdsl.codegen, templates in codegen/)"),
 )
 PASS_NAMES = tuple(n for n, _ in PASSES)
-BACKEND = ("lower", "codegen")
 
 
 @dataclass(frozen=True)

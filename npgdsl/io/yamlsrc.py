@@ -276,8 +276,6 @@ def out_is_model_tag(part: str) -> bool:
 
 
 def _allowed_keys(model_cls, loc) -> list[str]:
-    from pydantic import BaseModel
-    import typing
 
     cls = model_cls
     for part in loc:

@@ -349,13 +349,17 @@ class Index:
                     ksp = txt.name_span(f.path, txt.offset(sp.end_line or sp.line, sp.end_col or sp.col), kind)
                     self._add(ksp, "ref", self.kinds.get(kind), kind)
 
-    def _kind(self, k: S.KindDecl, path: str):
-        scope = self.kind_scope(k, path)
-        for p in k.params:
+    def _params(self, params, scope: dict, mod: S.ModuleDecl | None, path: str):
+        """A kind's or module's parameter list: each a definition, its type and its default."""
+        for p in params:
             self._add(p.span, "def", scope.get(p.name))
             self._dim(p.type, scope, path)
             if p.default is not None:
-                self._expr(p.default, scope, None, path)
+                self._expr(p.default, scope, mod, path)
+
+    def _kind(self, k: S.KindDecl, path: str):
+        scope = self.kind_scope(k, path)
+        self._params(k.params, scope, None, path)
         for i in k.inputs:
             self._add(i.span, "def", scope.get(i.name))
         for s in k.states:
@@ -378,11 +382,7 @@ class Index:
 
     def _module(self, m: S.ModuleDecl, path: str):
         scope = self.module_scope(m, path)
-        for p in m.params:
-            self._add(p.span, "def", scope.get(p.name))
-            self._dim(p.type, scope, path)
-            if p.default is not None:
-                self._expr(p.default, scope, m, path)
+        self._params(m.params, scope, m, path)
         for st in m.body:
             if isinstance(st, S.MInstance):
                 if len(st.target.parts) == 1:

@@ -253,12 +253,21 @@ def did_close(ls: CircuitServer, params: T.DidCloseTextDocumentParams):
         ls.text_document_publish_diagnostics(T.PublishDiagnosticsParams(uri=u, diagnostics=[]))
 
 
-@server.feature(T.TEXT_DOCUMENT_HOVER)
-def hover(ls: CircuitServer, params: T.HoverParams) -> T.Hover | None:
+def _at(ls: CircuitServer, params):
+    """(the document's index, line, col) of a request's position, or None before any index."""
     index = ls.current(params.text_document.uri)
     if index is None:
         return None
     line, col, _ = ls.from_position(params.text_document.uri, params.position)
+    return index, line, col
+
+
+@server.feature(T.TEXT_DOCUMENT_HOVER)
+def hover(ls: CircuitServer, params: T.HoverParams) -> T.Hover | None:
+    at = _at(ls, params)
+    if at is None:
+        return None
+    index, line, col = at
     found = index.hover(line, col)
     if found is None:
         return None
@@ -269,10 +278,10 @@ def hover(ls: CircuitServer, params: T.HoverParams) -> T.Hover | None:
 
 @server.feature(T.TEXT_DOCUMENT_DEFINITION)
 def definition(ls: CircuitServer, params: T.DefinitionParams) -> T.Location | None:
-    index = ls.current(params.text_document.uri)
-    if index is None:
+    at = _at(ls, params)
+    if at is None:
         return None
-    line, col, _ = ls.from_position(params.text_document.uri, params.position)
+    index, line, col = at
     d = index.definition(line, col)
     return ls.location(d, index) if d is not None else None
 
