@@ -20,8 +20,10 @@ diagnostic and each pass's value (``npgc compile --dump PASS``).
 """
 from __future__ import annotations
 
+import gc
 import math
 import os
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from typing import Any, Iterable, Sequence
 
@@ -93,6 +95,26 @@ def check_files(paths: Sequence[str], sources: dict[str, str] | None = None,
     """
     if through not in PASS_NAMES:
         raise ValueError(f"no pass named {through!r}")
+    with _no_cycle_collection():
+        return _check_files(paths, sources, body_checker, circuit, require_circuit, through)
+
+
+@contextmanager
+def _no_cycle_collection():
+    """The passes build millions of small acyclic objects for a large circuit; Python's cycle
+    collector would walk all live ones again and again (a 100 k-neuron check spent more than
+    half its time there). Reference counting still frees everything; the collector resumes
+    (if it was on) when the passes end."""
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        if was:
+            gc.enable()
+
+
+def _check_files(paths, sources, body_checker, circuit, require_circuit, through) -> CheckResult:
     models: list[M.CheckedModel] = []
     diags: list[Diagnostic] = []
     srcs: dict[str, str] = {}

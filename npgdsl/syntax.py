@@ -10,7 +10,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 from functools import lru_cache
-from typing import Union
+from typing import Any, Union
 
 import lark
 from lark import Lark, Token, Transformer, v_args
@@ -421,11 +421,62 @@ def _literal(number: str, scale: float, span: Span) -> float:
     return v
 
 
+_CALLBACKS: dict[type, dict[str, tuple[Any, bool]]] = {}
+
+
+def _callbacks(cls) -> dict[str, tuple[Any, bool]]:
+    """Rule name -> (plain function, takes meta) for a Transformer class's callbacks
+    (``@v_args(meta=True)`` methods take ``(self, meta, children)``, the others
+    ``(self, children)``)."""
+    table = _CALLBACKS.get(cls)
+    if table is None:
+        from lark.visitors import _VArgsWrapper, _vargs_meta
+
+        table = {}
+        for klass in reversed(cls.__mro__):
+            if klass in (object, Transformer) or not issubclass(klass, Transformer):
+                continue
+            for name, attr in vars(klass).items():
+                if name.startswith("_") or name == "transform":
+                    continue
+                if isinstance(attr, _VArgsWrapper):
+                    if attr.visit_wrapper is not _vargs_meta:
+                        raise TypeError(f"{cls.__name__}.{name}: only @v_args(meta=True) is supported")
+                    table[name] = (attr.base_func, True)
+                elif callable(attr):
+                    table[name] = (attr, False)
+        _CALLBACKS[cls] = table
+    return table
+
+
 class _Build(Transformer):
     def __init__(self, path: str, text: str):
         super().__init__(visit_tokens=False)
         self._file = path
         self.lines = text.splitlines()
+
+    def transform(self, tree):
+        """lark's ``Transformer.transform``, without its per-node cost (a bound wrapper built
+        on every callback, generators per child list): one table of this class's callbacks,
+        one recursive walk. The depth is bounded beforehand (``_too_deep``); an exception in
+        a callback is a ``VisitError`` as in lark."""
+        table = _callbacks(type(self))
+        default = self.__default__
+
+        def walk(t):
+            ch = [walk(c) if isinstance(c, lark.Tree) else c for c in t.children]
+            entry = table.get(t.data)
+            if entry is None:
+                return default(t.data, ch, t.meta)
+            f, meta = entry
+            try:
+                return f(self, t.meta, ch) if meta else f(self, ch)
+            except lark.exceptions.GrammarError:
+                raise
+            except Exception as e:  # noqa: BLE001 - reported as lark does
+                raise lark.exceptions.VisitError(t.data, t, e) from e
+
+        return walk(tree)
 
     # -- helpers
     def _span(self, meta) -> Span:

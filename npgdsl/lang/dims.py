@@ -54,6 +54,8 @@ class XD:
         return _dim(self.m, self.kg, self.s)
 
     def subst(self, env: dict[str, M.Dim]) -> "XD":
+        if not self.vars:
+            return self
         out = XD(self.m, self.kg, self.s)
         for k, p in self.vars:
             if k in env:

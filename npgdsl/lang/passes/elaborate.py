@@ -148,6 +148,7 @@ class _Elaborator:
         self.neuron_slot_sig: dict[str, dict[str, str]] = {}
         self.init_overrides: dict[str, M.Span] = {}
         self.global_done: set[str] = set()
+        self.kind_plans: dict[str, tuple[list[str], dict[str, XD], bool]] = {}
 
     # ---------------------------------------------------------------- helpers
     def err(self, code, msg, span, hint=None, notes=()):
@@ -155,10 +156,7 @@ class _Elaborator:
 
     def add_symbol(self, name, dim: XD | None, default: M.Expr, origin, span, doc=""):
         d = (dim or ONE).base() if isinstance(dim, XD) else DIMENSIONLESS
-        # every field is built by the elaborator itself: no validation needed (the model is
-        # validated as a whole when it is read from JSON)
-        self.symbols[name] = M.Symbol.model_construct(name=name, dim=d, default=default, origin=origin, span=span,
-                                                      doc=doc)
+        self.symbols[name] = M.Symbol(name=name, dim=d, default=default, origin=origin, span=span, doc=doc)
 
     # ------------------------------------------------------------ structure
     def build(self) -> Netlist:
@@ -755,7 +753,7 @@ class _Elaborator:
         kind = self.prog.kinds[info["kind"]]
         call: S.ECall = info["call"]
         scope: _Inst = info["scope"]
-        names = [p.name for p in kind.params]
+        names, dims, any_signal_dims = self._kind_plan(kind)
         bound = self._bind_args(call, names, f"kind {kind.name}")
         params: dict[str, str] = {}
         sigs: list[M.SignalBinding] = []
@@ -789,8 +787,8 @@ class _Elaborator:
                     self.err("E031", f"kind {kind.name} needs argument '{p.name}'", call.span,
                              f"its parameters are ({', '.join(names)})")
                     continue
-                sexpr = _kind_expr_to_sexpr(p.default, _param_symbols(kind, path))
-                self.add_symbol(sym, XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims), sexpr, "neuron_param", call.span)
+                sexpr = _kind_expr_to_sexpr(p.default, kind, path)
+                self.add_symbol(sym, dims[p.name], sexpr, "neuron_param", call.span)
                 continue
             v = self.value(scope, arg.value)
             if v is None:
@@ -804,16 +802,17 @@ class _Elaborator:
                 continue
             pending.append((p, v))
             self.symbols[sym] = None  # placeholder, dims set below
+        env = tuple(sorted(slot_sig.items()))
+        sig_dims = {k: self._sig_dim(n) for k, n in slot_sig.items()} if any_signal_dims else {}
         for p, v in pending:
             sym = f"{path}.{p.name}"
-            expected = XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims)
-            env = tuple(sorted(slot_sig.items()))
+            expected = dims[p.name]
             self.obligations.append(Obligation(expected, v.dim, v.span,
                                                f"argument '{p.name}' of {kind.name}", env))
-            concrete = expected.subst({k: self._sig_dim(n) for k, n in slot_sig.items()})
+            concrete = expected.subst(sig_dims)
             self.add_symbol(sym, concrete if not concrete.vars else ONE, v.sexpr, "neuron_param", v.span)
         # fix signal-dependent dims of defaulted params
-        for p in kind.params:
+        for p in kind.params if any_signal_dims else ():
             if p.signal_dims and not p.is_signal and params.get(p.name) in self.symbols:
                 sym = params[p.name]
                 s = self.symbols[sym]
@@ -831,8 +830,18 @@ class _Elaborator:
         for st in kind.states:
             sym = f"{path}.{st.name}.init"
             inits[st.name] = sym
-            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, _param_symbols(kind, path)), "init", info["span"])
+            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, kind, path), "init", info["span"])
         self.neuron_inits[path] = inits
+
+    def _kind_plan(self, kind: M.KindDef) -> tuple[list[str], dict[str, XD], bool]:
+        """Per kind, once: its parameter names, each one's declared dimension, and whether
+        any dimension depends on a signal (``dim(s)``)."""
+        plan = self.kind_plans.get(kind.name)
+        if plan is None:
+            dims = {p.name: XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims) for p in kind.params}
+            plan = ([p.name for p in kind.params], dims, any(p.signal_dims for p in kind.params))
+            self.kind_plans[kind.name] = plan
+        return plan
 
     def _sig_dim(self, signal_name: str) -> M.Dim:
         return self.signals[signal_name].dim
@@ -1070,7 +1079,7 @@ class _Elaborator:
                 self.obligations.append(Obligation(exp, v.dim, v.span, f"{p.name} of {kind.name}"))
                 self.add_symbol(sym, exp, v.sexpr, "neuron_param", span)
             elif p.default is not None:
-                self.add_symbol(sym, XD.of(p.dim), _kind_expr_to_sexpr(p.default, _param_symbols(kind, path)), "neuron_param", span)
+                self.add_symbol(sym, XD.of(p.dim), _kind_expr_to_sexpr(p.default, kind, path), "neuron_param", span)
             else:
                 self.err("E031", f"kind {kind.name} needs '{p.name}', which a synergy does not provide", span)
         self.neuron_params[path] = params
@@ -1079,7 +1088,7 @@ class _Elaborator:
         for st in kind.states:
             sym = f"{path}.{st.name}.init"
             inits[st.name] = sym
-            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, _param_symbols(kind, path)), "init", span)
+            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, kind, path), "init", span)
         self.neuron_inits[path] = inits
 
     def _actuators(self, inst: _Inst):
@@ -1097,27 +1106,29 @@ class _Elaborator:
                                              span=fam[4]))
 
 
-def _param_symbols(kind: M.KindDef, path: str) -> dict[str, str]:
-    """Each numeric parameter of a neuron of ``kind`` -> its symbol (defaults may refer to any)."""
-    return {p.name: f"{path}.{p.name}" for p in kind.params if not p.is_signal}
-
-
-def _kind_expr_to_sexpr(e: M.Expr, params: dict[str, str]) -> M.Expr:
-    """A kind-level default (over the kind's params) -> a symbol expression over the neuron's symbols."""
-    if isinstance(e, M.Num):
+def _kind_expr_to_sexpr(e: M.Expr, kind: M.KindDef, path: str) -> M.Expr:
+    """A kind-level default (over the kind's params) -> a symbol expression over the symbols
+    of the neuron at ``path`` (each numeric parameter ``p`` is the symbol ``path.p``)."""
+    if isinstance(e, M.Num):  # the common case: a number, shared as it is
         return e
-    if isinstance(e, M.Ref):
-        if e.role == "param" and e.name in params:
-            return M.Ref(name=params[e.name], role="symbol")
+    numeric = {p.name for p in kind.params if not p.is_signal}
+
+    def conv(x: M.Expr) -> M.Expr:
+        if isinstance(x, M.Num):
+            return x
+        if isinstance(x, M.Ref):
+            if x.role == "param" and x.name in numeric:
+                return M.Ref(name=f"{path}.{x.name}", role="symbol")
+            return M.Num(value=math.nan)
+        if isinstance(x, M.Unary) and x.op == "neg":
+            return M.Unary(op="neg", arg=conv(x.arg))
+        if isinstance(x, M.Binary) and x.op in ("+", "-", "*", "/", "^"):
+            return M.Binary(op=x.op, left=conv(x.left), right=conv(x.right))
+        if isinstance(x, M.Call) and BUILTINS[x.fn].numeric:
+            return M.Call(fn=x.fn, args=tuple(conv(a) for a in x.args))
         return M.Num(value=math.nan)
-    if isinstance(e, M.Unary) and e.op == "neg":
-        return M.Unary(op="neg", arg=_kind_expr_to_sexpr(e.arg, params))
-    if isinstance(e, M.Binary) and e.op in ("+", "-", "*", "/", "^"):
-        return M.Binary(op=e.op, left=_kind_expr_to_sexpr(e.left, params),
-                        right=_kind_expr_to_sexpr(e.right, params))
-    if isinstance(e, M.Call) and BUILTINS[e.fn].numeric:
-        return M.Call(fn=e.fn, args=tuple(_kind_expr_to_sexpr(a, params) for a in e.args))
-    return M.Num(value=math.nan)
+
+    return conv(e)
 
 
 def elaborate(prog: Program, circuit: str) -> tuple[Netlist, tuple[Diagnostic, ...]]:

@@ -28,8 +28,12 @@ def values(prog: Program, net: Netlist) -> tuple[Netlist, tuple[Diagnostic, ...]
     done: dict[str, float] = {}
     failed: set[str] = set()
     diags: list[Diagnostic] = []
-    for root in table:
+    for root, sym in table.items():
         if root in done or root in failed:
+            continue
+        d = sym.default
+        if type(d) is M.Num and math.isfinite(d.value):  # most defaults: a number, no references
+            done[root] = float(d.value)
             continue
         # iterative depth-first walk over the references (long chains need no recursion)
         stack: list[tuple[str, bool]] = [(root, False)]
