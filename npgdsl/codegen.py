@@ -19,7 +19,7 @@ from .lower import KindBlock, Layout
 from .model import Expr, KindDef, Num, Span
 from .resources import circuits_dir, codegen_dir
 
-__all__ = ["KernelSource", "generate", "expr_source"]
+__all__ = ["KernelSource", "generate", "open_loop_source", "expr_source"]
 
 
 @dataclass(frozen=True)
@@ -310,8 +310,11 @@ def _layout_table(layout: Layout) -> str:
     return "\n".join(rows)
 
 
-def generate(layout: Layout) -> KernelSource:
-    """The kernel module's source for ``layout`` (deterministic: same layout, same text)."""
+def generate(layout: Layout, controller: bool = True) -> KernelSource:
+    """The kernel module's source for ``layout`` (deterministic: same layout, same text).
+
+    ``controller=False``: the controller's call in ``coupled_step`` and ``loop_step`` is
+    rendered as a comment, so X holds the muscles' excitations as given (the open loop)."""
     neuron_rows = [f"#   {i:5d}  {k:<16s} {p}" for i, (p, k) in enumerate(zip(layout.neurons, layout.neuron_kinds))]
     sig_rows = ["#", "# Signals (sig[2k] value, sig[2k+1] rate):"] if layout.signals else []
     sig_rows += [f"#   {k:5d}  {s}" for k, s in enumerate(layout.signals)]
@@ -336,5 +339,18 @@ def generate(layout: Layout) -> KernelSource:
         channel_base=layout.channel_base,
         channel_end=layout.channel_base + layout.channel_count,
         i_slot=layout.i_slot, n_abs=layout.n_abs, w_base=layout.w_base, dw_base=layout.dw_base,
+        no_controller="" if controller else "# no controller (the open loop): ",
     )
     return KernelSource(text=text, model_name=layout.model_name, n_neurons=layout.n_neurons)
+
+
+_NO_CIRCUIT = Layout(model_name="(none: the open loop)", blocks=(), neurons=(), neuron_kinds=(), signals=(),
+                     synapses=(), n_x=0, n_p=0, n_i=0, n_d=1, p_symbols=(), x0_symbols=(), signal_slots=(),
+                     w_base=0, i_pre=0, i_slot=0, n_abs=0, dw_base=1, channel_base=0, channel_count=0)
+
+
+def open_loop_source() -> KernelSource:
+    """The kernel module of no circuit without the controller's call: its ``loop_step`` and
+    ``native_steps`` are the coupling loop of the open loop (npgdsl/body/sim.py), where X
+    holds the muscles' excitations. The loop is written once, in the template."""
+    return generate(_NO_CIRCUIT, controller=False)

@@ -140,8 +140,6 @@ def test_progress_and_timing_in_the_compiled_loop():
 def test_plain_step_functions_use_the_python_loop():
     r = run_open_loop("free", {}, sets=["activation_init=0"], duration=0.01)
     assert r.meta["loop"] == "native"  # every scenario's legs are chains about y
-    from npgdsl.body import loop as LP
-
     bw = build_world(load_scenario(HIND))
     from npgdsl.body.bind import bind
 
@@ -149,7 +147,7 @@ def test_plain_step_functions_use_the_python_loop():
 
     def spy(*a):
         calls.append(a[0])
-        return LP.open_loop(*a)
+        return S.open_loop_kernel().loop_step(*a)
 
     r = S.simulate(bw, bind(bw), spy, np.zeros(14), duration=0.01)
     assert r.meta["loop"] == "python" and calls == list(range(20))

@@ -19,9 +19,12 @@ and length of each part (:class:`Buffers`). A Numba call costs about 0.1 µs per
 argument to unbox, so packing turns the ~35 array arguments of the two calls per step that
 this replaced into seven.
 
-``loop_step`` is generated into each kernel module (``codegen/kernel.py.tmpl``): body_sense ->
-the controller -> body_actuate -> :func:`post`. :func:`open_loop` is the same step without a
-controller (``X`` are the excitations), for tests, benchmarks and tonic standing.
+``loop_step`` and ``native_steps`` are generated into each kernel module, and written only
+there (``codegen/kernel.py.tmpl``): :func:`sense` -> body_sense -> the controller ->
+body_actuate -> :func:`post`. The open loop (no controller, ``X`` are the excitations; tests,
+benchmarks, tonic standing) runs the same template rendered without the controller's call
+(``codegen.open_loop_source``, loaded by ``sim.open_loop_kernel``). This module holds the
+parts they call.
 
 ``post`` checks the state (non-finite q, dq, signal or torque; a leg joint faster than the
 divergence bound), writes a trace row every ``stride`` steps (``R``: time, q, dq, contact, grf,
@@ -39,7 +42,6 @@ from numba import njit
 
 from . import muscles as MK
 from . import native as NT
-from .muscles import body_actuate, body_sense
 
 # Parts of F (float64) and FI (int64), in order; FI[2k], FI[2k + 1] = offset, length of part k.
 F_PARTS = ("contact", "grf", "X", "P", "D", "sig", "B", "BS", "tau", "lim_lo", "lim_hi", "fscal", "qprev", "kin",
@@ -344,18 +346,6 @@ def post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs,
     return -2 if change else -1
 
 
-@njit(cache=True, _nrt=False)
-def open_loop(i, flags, q, dq, imp, F, FI, R, RX):
-    """``loop_step`` without a controller: the muscles' excitations are ``X`` as given."""
-    contact, grf, X, P, D, sig, B, BS, tau, lim_lo, lim_hi, fs, qprev, kin, scr = fviews(F, FI)
-    I, BI, lim_dof, armed, want, rx_idx, isc, kini = iviews(FI)
-    sense(flags, imp, contact, grf, fs, qprev, kin, kini, scr)
-    body_sense(q, dq, contact, grf, B, BI, BS, sig)
-    body_actuate(X, B, BI, BS, tau, fs[S_DT])
-    return post(i, q, dq, contact, grf, X, sig, tau, BI, BS, R, RX, lim_lo, lim_hi, fs, lim_dof, armed,
-                want, rx_idx, isc, qprev)
-
-
 # ----------------------------------------------------------------------------------------
 # The loop without Python (npgdsl/body/native.py): DART's own functions called from here.
 # ----------------------------------------------------------------------------------------
@@ -400,26 +390,6 @@ def native_step(NP, NF, tau, nd, timing):
         NF[NF.shape[0] - 1] += _clock(NP) - t0
     else:
         NT.call_v_pb(NP[NT.NP_STEP], NP[NT.NP_WORLD], NP[NT.NP_RESET])
-
-
-@njit(cache=True, nogil=True, _nrt=False)
-def open_native(i0, i1, grf_every, timing, F, FI, R, RX, NP, NF):
-    """Steps i0 .. i1 - 1 of :func:`open_loop` with DART called from here (the generated
-    ``native_steps`` is the same with the controller). Returns (i, status): (i1, -1) when all
-    ran, else the step whose ``post`` returned status != -1, before its torques were set."""
-    nd, nf = NP[NT.NP_ND], NP[NT.NP_NF]
-    q, dq, imp = NF[0:nd], NF[nd:2 * nd], NF[2 * nd:2 * nd + 6 * nf]
-    tau = fviews(F, FI)[8]
-    stride = iviews(FI)[6][S_STRIDE]
-    for i in range(i0, i1):
-        sampled = grf_every or i % stride == 0
-        native_read(NP, NF, nd, nf, sampled)
-        flags = CONTACT_FROM_GEOMETRY | (GRF_FROM_IMPULSES if sampled else 0)
-        bad = open_loop(i, flags, q, dq, imp, F, FI, R, RX)
-        if bad != -1:
-            return i, bad
-        native_step(NP, NF, tau, nd, timing)
-    return i1, -1
 
 
 @njit(cache=True)

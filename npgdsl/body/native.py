@@ -16,8 +16,8 @@ call them itself:
 The state is read and the torques set by the very functions the dartpy calls run, so the
 motion is bit-for-bit the Python loop's; the foot forces, which the Python loop takes from
 DART's contact list, come from the foot bodies' constraint impulses and agree with it to
-round-off (tests/test_body_native.py). ``native_steps`` (generated into every kernel module)
-and :func:`npgdsl.body.loop.open_native` then run many physics steps per call, and the loop
+round-off (tests/test_body_native.py). ``native_steps`` (generated into every kernel module,
+the open loop's too: ``sim.open_loop_kernel``) then runs many physics steps per call, and the loop
 returns to Python only to re-arm a hard limit, on a divergence, and every 0.05 s of
 simulated time (Ctrl-C, the progress bar).
 

@@ -15,11 +15,12 @@ Two loops run it, with the same motion bit for bit (the foot forces agree to rou
   ``world.step()`` per step; on sampled steps one walk over DART's contact list gives the
   contact flags and the foot forces.
 
-``loop_step`` is the generated kernel's (the product path, see docs/internals.md); open-loop
-runs (tests, benchmarks, standing with tonic excitations) use
-:func:`npgdsl.body.loop.open_loop`, where ``X`` are the excitations. :func:`open_loop_step` is
-the older per-array form of one step (body_sense + body_actuate), kept for tests that drive
-the muscles by hand.
+``loop_step`` and ``native_steps`` are the generated kernel's (the product path, see
+docs/internals.md). Open-loop runs (tests, benchmarks, standing with tonic excitations) use
+those of :func:`open_loop_kernel`, the kernel template rendered for no circuit without the
+controller's call, where ``X`` are the excitations: the loop is written once, in
+codegen/kernel.py.tmpl. :func:`open_loop_step` is its ``coupled_step``, the older per-array
+form of one step (body_sense + body_actuate), kept for tests that drive the muscles by hand.
 """
 from __future__ import annotations
 
@@ -29,22 +30,33 @@ from pathlib import Path
 from typing import Optional
 
 import numpy as np
-from numba import njit
 
 from . import muscles as MK
 from . import native as NT
 from .bind import Binding, bind
-from .muscles import body_actuate, body_init_fibres, body_sense
+from .muscles import body_init_fibres, body_sense
 from .scenario import Scenario, load_scenario
 from .kinematics import lateral_points, stick_points
 from .world import BodyWorld, build_world
 
 
-@njit(cache=True)
+_OPEN_LOOP = []
+
+
+def open_loop_kernel():
+    """The open loop's kernel module (npgdsl.codegen.open_loop_source): written into the kernel
+    cache and imported once per process, so Numba's disk cache holds its machine code."""
+    if not _OPEN_LOOP:
+        from ..cache import load_kernel
+        from ..codegen import open_loop_source
+
+        _OPEN_LOOP.append(load_kernel(open_loop_source(), warm=False).module)
+    return _OPEN_LOOP[0]
+
+
 def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
     """The kernel ABI's ``coupled_step`` without a controller: ``X`` are the excitations."""
-    body_sense(q, dq, contact, grf, B, BI, BS, sig)
-    body_actuate(X, B, BI, BS, tau, dt)
+    open_loop_kernel().coupled_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt)
 
 
 # Distance (rad) from a hard limit within which DART enforces it; None: two steps at the
@@ -83,13 +95,9 @@ def _warm(fn, args) -> None:
 
 
 def _native_driver(step_fn):
-    """The compiled multi-step driver for ``step_fn``: loop.open_native for the open loop, the
-    kernel module's ``native_steps`` for its loop_step; None when there is none (a kernel
-    generated before it, or a plain Python step function)."""
-    from . import loop as LP
-
-    if step_fn is LP.open_loop:
-        return LP.open_native
+    """The compiled multi-step driver for ``step_fn``: the kernel module's ``native_steps`` for
+    its loop_step; None when there is none (a kernel generated before it, or a plain Python
+    step function)."""
     g = getattr(getattr(step_fn, "py_func", None), "__globals__", None) or {}
     drive = g.get("native_steps")
     return drive if drive is not None and g.get("loop_step") is step_fn else None
@@ -221,8 +229,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     """Run the coupling loop for ``duration`` (default: the scenario's) and return the trace.
 
     ``step_fn(i, flags, q, dq, imp, F, FI, R, RX)`` is the generated kernel's ``loop_step``, or
-    ``None`` (or :func:`open_loop_step`) for :func:`npgdsl.body.loop.open_loop`, where ``X``
-    holds the muscles' excitations. A diverging run stops at the first bad step with
+    ``None`` (or :func:`open_loop_step`) for the open loop's (:func:`open_loop_kernel`), where
+    ``X`` holds the muscles' excitations. A diverging run stops at the first bad step with
     ``status == "diverged"`` and a message; the trace keeps every sample up to that point.
     ``record_x`` (trace key -> index into ``X``) adds those entries of ``X`` (the
     controller's neuron outputs) to the trace at the sampled steps. ``progress(t, T)``, if
@@ -235,7 +243,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     from . import loop as LP
 
     if step_fn is None or step_fn is open_loop_step:
-        step_fn = LP.open_loop
+        step_fn = open_loop_kernel().loop_step
     sc = bw.scenario
     Pm = sc.params
     dt = bw.dt
