@@ -230,3 +230,50 @@ def test_the_abi_facts_match_the_installed_dartpy():
     assert not problems
     assert funcs == NT.SYMBOLS
     assert {k: v for k, v in vtables.items() if k in NT.VTABLES} == NT.VTABLES
+
+
+_OPEN_CHILD = r"""
+import json
+import npgdsl.body.sim as S
+r = S.run_open_loop("hindlegs", {"*.VL": 0.3}, duration=0.02)
+k = S.open_loop_kernel()
+out = {"loop": r.meta["loop"], "file": k.__file__}
+for n in ("loop_step", "native_steps"):
+    st = getattr(k, n).stats
+    out[n] = [sum(st.cache_hits.values()), sum(st.cache_misses.values())]
+print(json.dumps(out))
+"""
+
+
+def test_the_open_loop_is_the_generated_loop_without_the_controller_and_is_cached(tmp_path):
+    """The coupling loop is written once (the kernel template): the open loop's kernel is the
+    template rendered for no circuit, differing from a circuit's kernel in the controller's
+    call only; it lives in the kernel cache, so a second process loads its compiled loop from
+    Numba's disk cache (hits, no misses) instead of compiling it."""
+    import json
+    import os
+    import subprocess
+    import sys
+
+    from npgdsl.codegen import generate, open_loop_source
+    from npgdsl.lower import lower
+
+    model = check_files([str(ROOT / "circuits" / "hindlegs.circuit")],
+                        body_checker=body_checker(str(ROOT / "circuits" / "bodies" / "cat.yaml"))).models[0]
+
+    def loop_lines(text):  # coupled_step, loop_step and native_steps
+        return text[text.index("def coupled_step("):].splitlines()
+
+    circ, open_ = loop_lines(generate(lower(model)).text), loop_lines(open_loop_source().text)
+    assert len(circ) == len(open_)
+    diff = [(a, b) for a, b in zip(circ, open_) if a != b]
+    assert len(diff) == 2  # coupled_step's and loop_step's call of the controller, commented out
+    for a, b in diff:
+        assert a.strip().startswith("_kernel(0, 1, X, P, I, D, sig.reshape(") and b.strip().startswith("# ")
+    env = dict(os.environ, NPGDSL_CACHE=str(tmp_path / "cache"), PYTHONPATH=str(ROOT))
+    runs = [json.loads(subprocess.run([sys.executable, "-c", _OPEN_CHILD], env=env, capture_output=True, text=True,
+                                      check=True, timeout=300).stdout.strip().splitlines()[-1]) for _ in range(2)]
+    assert runs[0]["loop"] == runs[1]["loop"] == "native"
+    assert runs[0]["file"] == runs[1]["file"] and runs[0]["file"].startswith(str(tmp_path / "cache"))
+    assert runs[0]["loop_step"][1] == runs[0]["native_steps"][1] == 1  # compiled in the first process
+    assert runs[1]["loop_step"] == runs[1]["native_steps"] == [1, 0]  # loaded, not compiled, in the second
