@@ -127,6 +127,10 @@ class _TooBig(Exception):
     """Elaboration stopped by a size limit (its diagnostic is already recorded)."""
 
 
+# a symbol record without validation: add_symbol builds every field itself (a large circuit
+# has hundreds of thousands of symbols)
+_SYMBOL = M.Symbol.builder()
+
 class _Elaborator:
     def __init__(self, prog: Program, circuit: str):
         self.prog = prog
@@ -149,6 +153,9 @@ class _Elaborator:
         self.init_overrides: dict[str, M.Span] = {}
         self.global_done: set[str] = set()
         self.kind_plans: dict[str, tuple[list[str], dict[str, XD], bool]] = {}
+        # per syntax node (alive as long as the program): a literal's value, a call's binding
+        self.num_cache: dict[int, Num] = {}
+        self.bound_cache: dict[tuple[int, tuple[str, ...]], dict[str, S.EArg]] = {}
 
     # ---------------------------------------------------------------- helpers
     def err(self, code, msg, span, hint=None, notes=()):
@@ -156,7 +163,7 @@ class _Elaborator:
 
     def add_symbol(self, name, dim: XD | None, default: M.Expr, origin, span, doc=""):
         d = (dim or ONE).base() if isinstance(dim, XD) else DIMENSIONLESS
-        self.symbols[name] = M.Symbol(name=name, dim=d, default=default, origin=origin, span=span, doc=doc)
+        self.symbols[name] = _SYMBOL(name, d, default, origin, span, doc)
 
     # ------------------------------------------------------------ structure
     def build(self) -> Netlist:
@@ -457,11 +464,14 @@ class _Elaborator:
     def value(self, inst: _Inst, e: S.Expr, numeric: bool = False) -> Any:
         """Evaluate an argument or weight expression in an instance's scope."""
         if isinstance(e, S.ENum):
-            if e.unit is None:
-                dim = ZERO_DIM if e.value == 0.0 else ONE
-            else:
-                dim = XD(*e.scale_dim)
-            return Num(M.Num(value=e.value), dim, e.span)
+            num = self.num_cache.get(id(e))  # a module's literal, once for all its instances
+            if num is None:
+                if e.unit is None:
+                    dim = ZERO_DIM if e.value == 0.0 else ONE
+                else:
+                    dim = XD(*e.scale_dim)
+                num = self.num_cache[id(e)] = Num(M.Num(value=e.value), dim, e.span)
+            return num
         if isinstance(e, S.EPath):
             v = self.lookup(inst, e)
             if isinstance(v, tuple):
@@ -612,6 +622,20 @@ class _Elaborator:
 
     # ---------------------------------------------------------------- wiring
     def _bind_args(self, call: S.ECall, names: list[str], what: str) -> dict[str, S.EArg]:
+        """The arguments of ``call`` by parameter name (once per call: every instance of a
+        module binds its calls the same way; a call with a mistake is bound, and reported,
+        again)."""
+        key = (id(call), tuple(names))
+        bound = self.bound_cache.get(key)
+        if bound is not None:
+            return bound
+        n_diags = len(self.diags)
+        bound = self._bind_args_now(call, names, what)
+        if len(self.diags) == n_diags:
+            self.bound_cache[key] = bound
+        return bound
+
+    def _bind_args_now(self, call: S.ECall, names: list[str], what: str) -> dict[str, S.EArg]:
         bound: dict[str, S.EArg] = {}
         positional = [a for a in call.args if a.name is None]
         if len(positional) > len(names):
