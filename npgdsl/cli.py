@@ -76,6 +76,11 @@ def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
     return _Table(*args, **kw)
 
 
+def _say(text: str) -> None:
+    """A plain line on stdout (no rich markup: a path may hold brackets; rich not imported)."""
+    sys.stdout.write(text + "\n")
+
+
 out = _Console(highlight=False, soft_wrap=True)
 err = _Console(stderr=True, highlight=False, soft_wrap=True)
 
@@ -284,25 +289,26 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
         raise typer.Exit(1)
     for m in res.models:
-        out.print(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
+        _say(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
                   f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
         if signals:
             from .units import format_dim
 
             for sg in m.signals:
-                out.print(f"  {sg.name:28s} {format_dim(sg.dim) or '1':6s} {sg.quantity} of {sg.subject} "
+                _say(f"  {sg.name:28s} {format_dim(sg.dim) or '1':6s} {sg.quantity} of {sg.subject} "
                           f"({sg.leg or 'circuit'})")
     if circuit is not None:
         return
     roots = {os.path.realpath(m.sources[0].path) for m in res.models if m.sources}
     for f in files:  # a library (kinds and modules, no circuit): say what it holds, not nothing
         if os.path.realpath(f) not in roots:
-            from .syntax import KindDecl, ModuleDecl, parse
+            from .lang.passes.parse import parse_file as parse
+            from .syntax import KindDecl, ModuleDecl
 
             tree, _ = parse(Path(f).read_text(encoding="utf-8"), f)
             nk = sum(isinstance(i, KindDecl) for i in tree.items) if tree else 0
             nm = sum(isinstance(i, ModuleDecl) for i in tree.items) if tree else 0
-            out.print(f"{f}: ok, a library ({nk} kinds, {nm} modules; no circuit to run)")
+            _say(f"{f}: ok, a library ({nk} kinds, {nm} modules; no circuit to run)")
 
 
 @app.command("fmt")
@@ -1141,13 +1147,17 @@ def view(
 # --------------------------------------------------------------------------
 
 
+
+# the options sweep and tune share
+_WORKERS = typer.Option(None, "--workers", "-j", min=1, help="Worker processes (default: one per core).")
+_SCHEDULER = typer.Option(None, "--scheduler", metavar="ADDRESS",
+                          help="Run on a Dask cluster (tcp://host:8786), or `local` for a LocalCluster.")
+
 @app.command()
 def sweep(
     file: str = typer.Argument(..., help="A sweep file (YAML; see docs/sweeps.md)."),
-    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1,
-                                          help="Worker processes (default: one per core)."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS",
-                                            help="Run on a Dask cluster (tcp://host:8786), or `local` for a LocalCluster."),
+    workers: Optional[int] = _WORKERS,
+    scheduler: Optional[str] = _SCHEDULER,
     out_dir: Optional[str] = typer.Option(None, "--out", "-o", metavar="DIR",
                                           help="Results folder (default runs/sweep-NAME/); rerun to resume."),
 ) -> None:
@@ -1160,10 +1170,8 @@ def sweep(
 @app.command()
 def tune(
     file: str = typer.Argument(..., help="A tuning file (YAML; see docs/sweeps.md)."),
-    workers: Optional[int] = typer.Option(None, "--workers", "-j", min=1,
-                                          help="Worker processes (default: one per core)."),
-    scheduler: Optional[str] = typer.Option(None, "--scheduler", metavar="ADDRESS",
-                                            help="Run on a Dask cluster (tcp://host:8786), or `local` for a LocalCluster."),
+    workers: Optional[int] = _WORKERS,
+    scheduler: Optional[str] = _SCHEDULER,
     out_dir: Optional[str] = typer.Option(None, "--out", "-o", metavar="DIR",
                                           help="Results folder (default runs/tune-NAME/); rerun to resume."),
 ) -> None:

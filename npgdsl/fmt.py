@@ -48,7 +48,8 @@ from lark import Lark, Token, Tree
 from .diagnostics import Diagnostic
 from .model import Span
 from .resources import grammar_path
-from .syntax import PARSER_OPTIONS, parse
+from .lang.passes.parse import parse_file as parse
+from .syntax import PARSER_OPTIONS
 
 INDENT = 4
 COMMENT_GAP = 2  # spaces before a trailing comment, at least

@@ -19,7 +19,7 @@ _NEW = object.__new__
 
 
 class Frozen(BaseModel):
-    model_config = ConfigDict(frozen=True, extra="forbid", ser_json_inf_nan="strings")
+    model_config = ConfigDict(frozen=True, extra="forbid", ser_json_inf_nan="strings", defer_build=True)
 
     @classmethod
     def builder(cls) -> Callable[..., Any]:

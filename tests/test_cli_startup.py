@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -52,7 +53,7 @@ def test_a_bodyless_run_imports_no_dartpy(tmp_path):
 def test_the_parser_is_built_once_and_kept_in_the_cache(tmp_path):
     from lark import Lark
 
-    from npgdsl import parsecache, syntax
+    from npgdsl import parsecache, parser
     from npgdsl.resources import grammar_path
 
     env = {"NPGDSL_CACHE": str(tmp_path / "c")}
@@ -67,19 +68,20 @@ def test_the_parser_is_built_once_and_kept_in_the_cache(tmp_path):
     assert cached is not None
     texts = [p.read_text() for p in sorted((ROOT / "circuits").rglob("*.circuit"))]
     texts += [p.read_text() for p in sorted((ROOT / "tests" / "fixtures" / "invalid").glob("*.circuit"))]
-    real = syntax._parser
+    real = parser._parser
     try:
         for t in texts:
-            syntax._parser = lambda: fresh
-            a = syntax.parse(t, "x.circuit")
-            syntax._parser = lambda: cached
-            b = syntax.parse(t, "x.circuit")
+            parser._parser = lambda: fresh
+            a = parser.parse_text(t, "x.circuit")
+            parser._parser = lambda: cached
+            b = parser.parse_text(t, "x.circuit")
             assert repr(a) == repr(b)
     finally:
-        syntax._parser = real
+        parser._parser = real
     # a damaged cache file is noticed and rebuilt; an unusable cache folder only costs the build
     files[0].write_bytes(files[0].read_bytes()[:5000])
     assert parsecache._read(files[0]) is None
+    shutil.rmtree(tmp_path / "c" / "syntax")  # the files' trees are cached too: make it parse
     assert _probe("check", "examples/fictive.circuit", env=env)["rc"] == 0
     assert parsecache._read(files[0]) is not None
     assert _probe("check", "examples/fictive.circuit", env={"NPGDSL_CACHE": "/dev/null"})["rc"] == 0

@@ -80,7 +80,7 @@ def _scopes_over(toks: list[dict], line: int, start: int, end: int) -> list[list
 
 def test_the_grammar_reads_the_files_as_the_language_lexer_does(tokens):
     """Quantities, numbers, strings, derivatives and input modes where lark finds them; comments too."""
-    from npgdsl.syntax import _parser
+    from npgdsl.parser import _parser
 
     want = {"QUANTITY": "meta.quantity", "NUMBER": "constant.numeric", "STRING": "string.quoted",
             "DERIV": "meta.derivative", "INPUT_MODE": "storage.modifier.input"}

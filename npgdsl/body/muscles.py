@@ -228,6 +228,18 @@ def _fibre_force(a, x, v, B, o):
 # --------------------------------------------------------------------------
 
 
+
+@njit(cache=True, inline="always")
+def _value_and_rate(sig, k, BS, o, cur, prev):
+    """Signal k's value (muscle state slot ``cur``) and its rate (against slot ``prev`` over
+    the muscle's last step; 0 before the first step)."""
+    sig[2 * k] = BS[o + cur]
+    dt = BS[o + MS_DT]
+    if dt > 0.0:
+        sig[2 * k + 1] = (BS[o + cur] - BS[o + prev]) / dt
+    else:
+        sig[2 * k + 1] = 0.0
+
 @njit(cache=True, _nrt=False)
 def body_sense(q, dq, contact, grf, B, BI, BS, sig):
     nm = BI[H_NM]
@@ -310,21 +322,9 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
             sig[2 * k] = BS[o + MS_X]
             sig[2 * k + 1] = BS[o + MS_V]
         elif qty == Q_VELOCITY:
-            o = oms + j * MS
-            sig[2 * k] = BS[o + MS_V]
-            dt = BS[o + MS_DT]
-            if dt > 0.0:
-                sig[2 * k + 1] = (BS[o + MS_V] - BS[o + MS_VPREV]) / dt
-            else:
-                sig[2 * k + 1] = 0.0
+            _value_and_rate(sig, k, BS, oms + j * MS, MS_V, MS_VPREV)
         elif qty == Q_FORCE:
-            o = oms + j * MS
-            sig[2 * k] = BS[o + MS_F]
-            dt = BS[o + MS_DT]
-            if dt > 0.0:
-                sig[2 * k + 1] = (BS[o + MS_F] - BS[o + MS_FPREV]) / dt
-            else:
-                sig[2 * k + 1] = 0.0
+            _value_and_rate(sig, k, BS, oms + j * MS, MS_F, MS_FPREV)
         elif qty == Q_CONTACT:
             sig[2 * k] = 1.0 if contact[j] != 0 else 0.0
             sig[2 * k + 1] = 0.0

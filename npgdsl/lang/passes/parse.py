@@ -14,6 +14,23 @@ from ... import syntax as S
 from ...diagnostics import Diagnostic, did_you_mean, display_path
 from ...resources import circuits_dir
 
+def parse_file(text: str, path: str) -> tuple[S.SourceFileTree | None, tuple[Diagnostic, ...]]:
+    """One file's syntax tree: (tree, ()) or (None, diagnostics). A file parsed before with
+    the same text comes from the user cache (``npgdsl.treecache``; lark is then not even
+    imported), any other from the parser (``npgdsl.parser``)."""
+    from ... import treecache
+
+    items = treecache.load(text, path)
+    if items is not None:
+        return S.SourceFileTree(path=path, text=text, items=items), ()
+    from ...parser import parse_text
+
+    tree, diags = parse_text(text, path)
+    if tree is not None:
+        treecache.store(text, path, tree.items)
+    return tree, diags
+
+
 @dataclass(frozen=True)
 class Parsed:
     files: tuple[S.SourceFileTree, ...]
@@ -91,7 +108,7 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
                                         "an imported circuit file is UTF-8 text" if "UTF-8" in (why or "")
                                         else None))
             return
-        tree, d = S.parse(text, path)
+        tree, d = parse_file(text, path)
         diags.extend(d)
         if tree is None:
             return
