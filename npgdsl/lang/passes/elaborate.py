@@ -5,7 +5,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import Any, NamedTuple
 
 from ... import model as M
 from ... import syntax as S
@@ -42,9 +42,9 @@ class SigV:
     span: M.Span
 
 
-@dataclass(frozen=True)
-class Obligation:
-    """A dimension the units pass must check: ``actual`` must equal ``expected``."""
+class Obligation(NamedTuple):
+    """A dimension the units pass must check: ``actual`` must equal ``expected`` (a named
+    tuple: a large circuit makes one per argument)."""
 
     expected: XD
     actual: Any  # XD | ZERO_DIM | BOOL
@@ -152,7 +152,7 @@ class _Elaborator:
         self.neuron_slot_sig: dict[str, dict[str, str]] = {}
         self.init_overrides: dict[str, M.Span] = {}
         self.global_done: set[str] = set()
-        self.kind_plans: dict[str, tuple[list[str], dict[str, XD], bool]] = {}
+        self.kind_plans: dict[str, tuple[list[str], dict[str, XD], bool, dict[str, XD]]] = {}
         # per syntax node (alive as long as the program): a literal's value, a call's binding
         self.num_cache: dict[int, Num] = {}
         self.bound_cache: dict[tuple[int, tuple[str, ...]], dict[str, S.EArg]] = {}
@@ -777,7 +777,7 @@ class _Elaborator:
         kind = self.prog.kinds[info["kind"]]
         call: S.ECall = info["call"]
         scope: _Inst = info["scope"]
-        names, dims, any_signal_dims = self._kind_plan(kind)
+        names, dims, any_signal_dims, state_dims = self._kind_plan(kind)
         bound = self._bind_args(call, names, f"kind {kind.name}")
         params: dict[str, str] = {}
         sigs: list[M.SignalBinding] = []
@@ -854,16 +854,17 @@ class _Elaborator:
         for st in kind.states:
             sym = f"{path}.{st.name}.init"
             inits[st.name] = sym
-            self.add_symbol(sym, XD.of(st.dim), _kind_expr_to_sexpr(st.init, kind, path), "init", info["span"])
+            self.add_symbol(sym, state_dims[st.name], _kind_expr_to_sexpr(st.init, kind, path), "init", info["span"])
         self.neuron_inits[path] = inits
 
-    def _kind_plan(self, kind: M.KindDef) -> tuple[list[str], dict[str, XD], bool]:
-        """Per kind, once: its parameter names, each one's declared dimension, and whether
-        any dimension depends on a signal (``dim(s)``)."""
+    def _kind_plan(self, kind: M.KindDef) -> tuple[list[str], dict[str, XD], bool, dict[str, XD]]:
+        """Per kind, once: its parameter names, each one's declared dimension, whether any
+        dimension depends on a signal (``dim(s)``), and each state's dimension."""
         plan = self.kind_plans.get(kind.name)
         if plan is None:
             dims = {p.name: XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims) for p in kind.params}
-            plan = ([p.name for p in kind.params], dims, any(p.signal_dims for p in kind.params))
+            plan = ([p.name for p in kind.params], dims, any(p.signal_dims for p in kind.params),
+                    {st.name: XD.of(st.dim) for st in kind.states})
             self.kind_plans[kind.name] = plan
         return plan
 
