@@ -14,7 +14,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Literal, Optional, Union
+from typing import ClassVar, Literal, Optional, Union
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -162,6 +162,15 @@ class _PlanBase:
     settle: float
     fixed: dict  # name -> SI
     fingerprint: str = ""
+    kind: ClassVar[str]  # "sweep" or "tune": the file's name key, the results folder runs/KIND-NAME/
+
+    def manifest(self) -> dict:
+        """What the results folder's manifest says of this plan."""
+        return {"kind": self.kind, "file": str(Path(self.path).resolve()), "name": self.name,
+                "target": self.info.name, "circuit": self.info.circuit_path, **self._manifest()}
+
+    def _manifest(self) -> dict:
+        return {}
 
     def task(self, run: Run, trace: str | None = None, duration: float | None = None) -> dict:
         circ, scen, dt = self.info.split(run.values)
@@ -171,6 +180,7 @@ class _PlanBase:
 
 @dataclass
 class SweepPlan(_PlanBase):
+    kind: ClassVar[str] = "sweep"
     runs: list[Run] = field(default_factory=list)
     param_names: list[str] = field(default_factory=list)
     metrics: list[str] = field(default_factory=list)
@@ -178,9 +188,13 @@ class SweepPlan(_PlanBase):
     vectorize: bool = True
     duplicates: int = 0
 
+    def _manifest(self) -> dict:
+        return {"runs": len(self.runs), "parameters": self.param_names, "metrics": self.metrics}
+
 
 @dataclass
 class TunePlan(_PlanBase):
+    kind: ClassVar[str] = "tune"
     names: list[str] = field(default_factory=list)
     low: np.ndarray = None
     high: np.ndarray = None
@@ -194,6 +208,9 @@ class TunePlan(_PlanBase):
     generations: int = 1
     seed: int = 1
     sigma: float = 0.25
+
+    def _manifest(self) -> dict:
+        return {"parameters": self.names, "battery": [b[0] for b in self.battery]}
 
     # normalised [0, 1] <-> SI
     def decode(self, u) -> dict[str, float]:
@@ -439,20 +456,43 @@ def _check_name(src: Located, key: str, name: str) -> None:
                         "use letters, digits, '_', '-', '.' (no '/' and no '..'), at most 100 characters")
 
 
+def _open(path: Path, cls, key: str):
+    """The start of a sweep and of a tune file: read and validated, its name (``sweep:``/``tune:``)
+    checked, its target and common keys resolved, at least one parameter given."""
+    src, f = _load(path, cls)
+    _check_name(src, key, getattr(f, key))
+    info, duration, settle, fixed = _common(src, f, path.resolve().parent)
+    if not f.parameters:
+        raise src.error("S011", ("parameters",), f"no parameters to {key}")
+    fingerprint = _fingerprint(key, f, info, {"fixed": fixed, "settle": settle, "duration": duration})
+    return src, f, info, duration, settle, fixed, fingerprint
+
+
+def _check_param(src: Located, info: TargetInfo, name: str, kp: tuple, value=0) -> None:
+    """An S012 error at the key ``kp`` when the target has no parameter ``name``."""
+    if name not in info.params:
+        _convert(src, info, name, value, kp, kp)
+
+
+def _bounds(src: Located, info: TargetInfo, name: str, kp: tuple, spec) -> tuple[float, float]:
+    """A parameter's ``low``/``high`` (at ``kp``) in SI: low below high, positive on a log scale."""
+    lo = _convert(src, info, name, spec.low, kp + ("low",))
+    hi = _convert(src, info, name, spec.high, kp + ("high",))
+    if not lo < hi:
+        raise src.error("S014", kp, f"low ({spec.low}) must be below high ({spec.high})")
+    if spec.log and lo <= 0:
+        raise src.error("S014", kp + ("low",), "log: true needs positive bounds")
+    return lo, hi
+
+
 def load_sweep(path: str | Path) -> SweepPlan:
     path = Path(path)
-    src, f = _load(path, SweepFile)
-    _check_name(src, "sweep", f.sweep)
-    base = path.resolve().parent
-    info, duration, settle, fixed = _common(src, f, base)
-    if not f.parameters:
-        raise src.error("S011", ("parameters",), "no parameters to sweep")
+    src, f, info, duration, settle, fixed, fingerprint = _open(path, SweepFile, "sweep")
     axes: list[tuple[str, list[float]]] = []
     randoms: list[tuple[str, float, float, bool]] = []
     for name, ps in f.parameters.items():
         kp = ("parameters", name)
-        if name not in info.params:
-            _convert(src, info, name, 0, kp, kp)
+        _check_param(src, info, name, kp)
         if isinstance(ps, list):
             ps = SweepParam(grid=ps)
         if ps.grid is not None:
@@ -469,14 +509,8 @@ def load_sweep(path: str | Path) -> SweepPlan:
                                 "use num >= 2, or a grid with one value")
             axes.append((name, [float(x) for x in np.linspace(a, b, r.num)]))
         else:
-            r = ps.random
-            lo = _convert(src, info, name, r.low, kp + ("random", "low"))
-            hi = _convert(src, info, name, r.high, kp + ("random", "high"))
-            if not lo < hi:
-                raise src.error("S014", kp + ("random",), f"low ({r.low}) must be below high ({r.high})")
-            if r.log and lo <= 0:
-                raise src.error("S014", kp + ("random", "low"), "log: true needs positive bounds")
-            randoms.append((name, lo, hi, r.log))
+            lo, hi = _bounds(src, info, name, kp + ("random",), ps.random)
+            randoms.append((name, lo, hi, ps.random.log))
     total = math.prod(len(v) for _, v in axes) * (f.samples or 1 if randoms else 1)
     if total > max_sweep_runs():
         raise _too_many(src, ("samples",) if randoms and "samples" in src.data and f.samples > max_sweep_runs()
@@ -523,8 +557,7 @@ def load_sweep(path: str | Path) -> SweepPlan:
         pass  # body runs are never vectorised; the key is accepted for uniformity
     plan = SweepPlan(str(path), f.sweep, info, duration, settle, fixed, runs=runs, param_names=names,
                      metrics=metrics, trace=f.trace, vectorize=f.vectorize and info.kind == "fictive",
-                     duplicates=dups)
-    plan.fingerprint = _fingerprint("sweep", f, info, {"fixed": fixed, "settle": settle, "duration": duration})
+                     duplicates=dups, fingerprint=fingerprint)
     return plan
 
 
@@ -536,23 +569,12 @@ def _expr_error(src: Located, kp: tuple, text: str, e: ExprError) -> UserError:
 
 def load_tune(path: str | Path) -> TunePlan:
     path = Path(path)
-    src, f = _load(path, TuneFile)
-    _check_name(src, "tune", f.tune)
-    base = path.resolve().parent
-    info, duration, settle, fixed = _common(src, f, base)
-    if not f.parameters:
-        raise src.error("S011", ("parameters",), "no parameters to tune")
+    src, f, info, duration, settle, fixed, fingerprint = _open(path, TuneFile, "tune")
     names, lo, hi, lg, x0v = [], [], [], [], {}
     for name, tp in f.parameters.items():
         kp = ("parameters", name)
-        if name not in info.params:
-            _convert(src, info, name, 0, kp, kp)
-        a = _convert(src, info, name, tp.low, kp + ("low",))
-        b = _convert(src, info, name, tp.high, kp + ("high",))
-        if not a < b:
-            raise src.error("S014", kp, f"low ({tp.low}) must be below high ({tp.high})")
-        if tp.log and a <= 0:
-            raise src.error("S014", kp + ("low",), "log: true needs positive bounds")
+        _check_param(src, info, name, kp)
+        a, b = _bounds(src, info, name, kp, tp)
         if tp.start is not None:
             s = _convert(src, info, name, tp.start, kp + ("start",))
         else:
@@ -595,14 +617,12 @@ def load_tune(path: str | Path) -> TunePlan:
                 raise src.error("S011", kp + ("dt",), "dt: must be positive")
         add = {}
         for k, v in br.add.items():
-            if k not in info.params:
-                _convert(src, info, k, v, kp + ("add", k), kp + ("add", k))
+            _check_param(src, info, k, kp + ("add", k), v)
             # an increment: converted like a value of the parameter (same unit)
             add[k] = _convert(src, info, k, v, kp + ("add", k))
         scale = {}
         for k, v in br.scale.items():
-            if k not in info.params:
-                _convert(src, info, k, 1, kp + ("scale", k), kp + ("scale", k))
+            _check_param(src, info, k, kp + ("scale", k), 1)
             if not (math.isfinite(v)):
                 raise src.error("S011", kp + ("scale", k), "a scale factor must be finite")
             scale[k] = float(v)
@@ -610,7 +630,6 @@ def load_tune(path: str | Path) -> TunePlan:
     plan = TunePlan(str(path), f.tune, info, duration, settle, fixed, names=names, low=np.array(lo),
                     high=np.array(hi), log=np.array(lg, dtype=bool), terms=terms, aggregate=ob.aggregate,
                     failed=ob.failed, battery=battery, population=f.population, generations=f.generations,
-                    seed=f.seed, sigma=f.sigma)
+                    seed=f.seed, sigma=f.sigma, fingerprint=fingerprint)
     plan.x0 = plan.encode(x0v)
-    plan.fingerprint = _fingerprint("tune", f, info, {"fixed": fixed, "settle": settle, "duration": duration})
     return plan

@@ -14,7 +14,7 @@ from .spec import SweepPlan, load_sweep
 from .store import RunStore
 from .target import runtime_for
 
-__all__ = ["run_sweep", "SweepResult", "progress_bar", "warm_up", "chunk_jobs"]
+__all__ = ["run_sweep", "SweepResult", "begin", "outcome", "progress_bar", "warm_up", "chunk_jobs"]
 
 
 @dataclass
@@ -65,25 +65,31 @@ def chunk_jobs(tasks: list[dict], workers: int, vectorize: bool, kind: str, max_
     return [tasks[i:i + per] for i in range(0, len(tasks), per)], None
 
 
+def outcome(res: dict) -> dict:
+    """What a stored row (of a sweep or a tune run) keeps of a worker's result besides its metrics."""
+    return {k: res.get(k) for k in ("status", "error", "wall_time", "sim_seconds", "host", "pid")}
+
+
 def _row(plan: SweepPlan, run, res: dict, trace: str | None) -> dict:
     m = res.get("metrics") or {}
     return {"run_id": run.run_id, "index": run.index, "params": run.params,
-            "metrics": {k: m.get(k) for k in plan.metrics}, "status": res.get("status"), "error": res.get("error"),
-            "wall_time": res.get("wall_time"), "sim_seconds": res.get("sim_seconds"), "host": res.get("host"),
-            "pid": res.get("pid"), "trace": trace}
+            "metrics": {k: m.get(k) for k in plan.metrics}, **outcome(res), "trace": trace}
+
+
+def begin(load, path: str | Path, out: str | Path | None, console: Console | None):
+    """The start of a sweep and of a tune run: (console, plan, results folder, the runtime's spec,
+    the folder's store, locked: use it in a ``with``). The folder is ``out`` or runs/KIND-NAME/."""
+    console = console or Console(stderr=True, highlight=False)
+    plan = load(path)
+    out = Path(out) if out else Path("runs") / f"{plan.kind}-{plan.name}"
+    return console, plan, out, plan.info.spec(plan.settle), RunStore(out, plan.fingerprint, plan.manifest())
 
 
 def run_sweep(path: str | Path, workers: int | None = None, scheduler: str | None = None,
               out: str | Path | None = None, console: Console | None = None) -> SweepResult:
     t_start = time.perf_counter()
-    console = console or Console(stderr=True, highlight=False)
-    plan = load_sweep(path)
-    out = Path(out) if out else Path("runs") / f"sweep-{plan.name}"
-    spec = plan.info.spec(plan.settle)
-    manifest = {"kind": "sweep", "file": str(Path(path).resolve()), "name": plan.name, "target": plan.info.name,
-                "circuit": plan.info.circuit_path, "runs": len(plan.runs), "parameters": plan.param_names,
-                "metrics": plan.metrics}
-    with RunStore(out, plan.fingerprint, manifest) as store:
+    console, plan, out, spec, store = begin(load_sweep, path, out, console)
+    with store:
         by_id = {r.run_id: r for r in plan.runs}
         todo = [r for r in plan.runs if r.run_id not in store]
         skipped = len(plan.runs) - len(todo)

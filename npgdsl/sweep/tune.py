@@ -28,8 +28,7 @@ from rich.console import Console
 
 from .engine import make_engine
 from .spec import TunePlan, load_tune, run_id, write_set_file
-from .store import RunStore
-from .sweep import progress_bar, warm_up
+from .sweep import begin, outcome, progress_bar, warm_up
 from ..io.atomic import atomic_write_bytes
 
 __all__ = ["run_tune", "TuneResult", "plot_history"]
@@ -117,14 +116,8 @@ def _write_history(history: list[dict], plan: TunePlan, path: Path) -> None:
 def run_tune(path: str | Path, workers: int | None = None, scheduler: str | None = None,
              out: str | Path | None = None, console: Console | None = None) -> TuneResult:
     t_start = time.perf_counter()
-    console = console or Console(stderr=True, highlight=False)
-    plan = load_tune(path)
-    out = Path(out) if out else Path("runs") / f"tune-{plan.name}"
-    spec = plan.info.spec(plan.settle)
-    manifest = {"kind": "tune", "file": str(Path(path).resolve()), "name": plan.name, "target": plan.info.name,
-                "circuit": plan.info.circuit_path, "parameters": plan.names,
-                "battery": [b[0] for b in plan.battery]}
-    with RunStore(out, plan.fingerprint, manifest) as store:
+    console, plan, out, spec, store = begin(load_tune, path, out, console)
+    with store:
         state_path = out / "state.pkl"
         if state_path.exists():
             with open(state_path, "rb") as f:
@@ -178,9 +171,7 @@ def run_tune(path: str | Path, workers: int | None = None, scheduler: str | None
                                 t = tasks[r["run_id"]]
                                 rows.append({"run_id": r["run_id"], "generation": gen, "battery": t["battery"],
                                              "params": t["params"], "metrics": r.get("metrics") or {},
-                                             "status": r.get("status"), "error": r.get("error"),
-                                             "wall_time": r.get("wall_time"), "sim_seconds": r.get("sim_seconds"),
-                                             "host": r.get("host"), "pid": r.get("pid")})
+                                             **outcome(r)})
                             store.append(rows)
                             evaluations += len(rows)
                             failed += sum(1 for r in rows if r["status"] != "ok")
