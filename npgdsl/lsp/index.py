@@ -167,6 +167,13 @@ class _Text:
 # ----------------------------------------------------------------------------
 
 
+def _kind_entries(kind: S.KindDecl):
+    """A kind's names (what, name, span, node, callee): its parameters, inputs and states."""
+    for what, decls in (("kind_param", kind.params), ("input", kind.inputs), ("state", kind.states)):
+        for x in decls:
+            yield what, x.name, x.span, x, None
+
+
 class Index:
     """One analysed document (``path``) with the files it imports."""
 
@@ -220,50 +227,50 @@ class Index:
     def callable(self, name: str) -> Def | None:
         return self.kinds.get(name) or self.modules.get(name)
 
-    def kind_scope(self, kind: S.KindDecl, path: str) -> dict[str, Def]:
-        key = id(kind)
+    @staticmethod
+    def _names(owner, path: str, entries) -> dict[str, Def]:
+        """A scope of ``owner``: a Def of each (what, name, span, node, callee) of ``entries``; the
+        first of a name wins."""
+        names: dict[str, Def] = {}
+        for what, name, span, node, callee in entries:
+            names.setdefault(name, Def(what, name, span, node, owner, path, callee))
+        return names
+
+    def _scope(self, decl, path: str, entries) -> dict[str, Def]:
+        """The scope of a kind or module (``entries(decl)``), built once for every lookup in it."""
+        key = id(decl)
         if key not in self._scopes:
-            names: dict[str, Def] = {}
-            for p in kind.params:
-                names.setdefault(p.name, Def("kind_param", p.name, p.span, p, kind, path))
-            for i in kind.inputs:
-                names.setdefault(i.name, Def("input", i.name, i.span, i, kind, path))
-            for s in kind.states:
-                names.setdefault(s.name, Def("state", s.name, s.span, s, kind, path))
-            self._scopes[key] = names
+            self._scopes[key] = self._names(decl, path, entries(decl))
         return self._scopes[key]
+
+    def kind_scope(self, kind: S.KindDecl, path: str) -> dict[str, Def]:
+        return self._scope(kind, path, _kind_entries)
 
     def module_scope(self, mod: S.ModuleDecl, path: str) -> dict[str, Def]:
-        key = id(mod)
-        if key not in self._scopes:
-            names: dict[str, Def] = {}
-            for p in mod.params:
-                names.setdefault(p.name, Def("module_param", p.name, p.span, p, mod, path))
-            for st in mod.body:
-                if isinstance(st, S.MInstance) and len(st.target.parts) == 1:
-                    callee = self.callable(st.call.fn)
-                    what = "instance" if callee is not None and callee.what in ("module", "circuit") else "neuron"
-                    name = st.target.parts[0]
-                    names.setdefault(name, Def(what, name, st.target.span, st, mod, path, st.call.fn))
-                elif isinstance(st, S.MFamily):
-                    names.setdefault(st.name, Def("family", st.name, st.span, st, mod, path, st.call.fn))
-                elif isinstance(st, S.MSlot):
-                    for n, sp in st.names:
-                        names.setdefault(n, Def("slot", n, sp, st, mod, path))
-                elif isinstance(st, S.MParamDecl):
-                    names.setdefault(st.name, Def("local_param", st.name, st.span, st, mod, path))
-                elif isinstance(st, S.MSynergy):
-                    names.setdefault(st.name, Def("synergy", st.name, st.span, st, mod, path))
-            self._scopes[key] = names
-        return self._scopes[key]
+        return self._scope(mod, path, self._module_entries)
+
+    def _module_entries(self, mod: S.ModuleDecl):
+        for p in mod.params:
+            yield "module_param", p.name, p.span, p, None
+        for st in mod.body:
+            if isinstance(st, S.MInstance) and len(st.target.parts) == 1:
+                callee = self.callable(st.call.fn)
+                what = "instance" if callee is not None and callee.what in ("module", "circuit") else "neuron"
+                yield what, st.target.parts[0], st.target.span, st, st.call.fn
+            elif isinstance(st, S.MFamily):
+                yield "family", st.name, st.span, st, st.call.fn
+            elif isinstance(st, S.MSlot):
+                for n, sp in st.names:
+                    yield "slot", n, sp, st, None
+            elif isinstance(st, S.MParamDecl):
+                yield "local_param", st.name, st.span, st, None
+            elif isinstance(st, S.MSynergy):
+                yield "synergy", st.name, st.span, st, None
 
     def legs_names(self, mod: S.ModuleDecl, path: str, what: str) -> dict[str, Def]:
-        out: dict[str, Def] = {}
-        for st in mod.body:
-            if isinstance(st, S.MNames) and st.what == what:
-                for n, sp in st.names:
-                    out.setdefault(n, Def("muscle" if what == "muscles" else "foot", n, sp, st, mod, path))
-        return out
+        one = "muscle" if what == "muscles" else "foot"
+        return self._names(mod, path, ((one, n, sp, st, None) for st in mod.body
+                                       if isinstance(st, S.MNames) and st.what == what for n, sp in st.names))
 
     def _leg_subject(self, mod: S.ModuleDecl | None, path: str, name: str, foot: bool) -> Def | None:
         """A muscle (or foot) named in a signal: the module's own, else a leg module that declares it."""

@@ -253,37 +253,31 @@ def did_close(ls: CircuitServer, params: T.DidCloseTextDocumentParams):
         ls.text_document_publish_diagnostics(T.PublishDiagnosticsParams(uri=u, diagnostics=[]))
 
 
-def _at(ls: CircuitServer, params):
-    """(the document's index, line, col) of a request's position, or None before any index."""
+def _find(ls: CircuitServer, params, look):
+    """(the document's index, what ``look(index, line, col)`` finds at a request's position), or
+    None before any index or where it finds nothing."""
     index = ls.current(params.text_document.uri)
     if index is None:
         return None
     line, col, _ = ls.from_position(params.text_document.uri, params.position)
-    return index, line, col
+    found = look(index, line, col)
+    return None if found is None else (index, found)
 
 
 @server.feature(T.TEXT_DOCUMENT_HOVER)
 def hover(ls: CircuitServer, params: T.HoverParams) -> T.Hover | None:
-    at = _at(ls, params)
+    at = _find(ls, params, Index.hover)
     if at is None:
         return None
-    index, line, col = at
-    found = index.hover(line, col)
-    if found is None:
-        return None
-    text, span = found
+    index, (text, span) = at
     return T.Hover(contents=T.MarkupContent(kind=T.MarkupKind.Markdown, value=text),
                    range=ls.to_range(span, ls.lines_of(_path_of(params.text_document.uri), index)))
 
 
 @server.feature(T.TEXT_DOCUMENT_DEFINITION)
 def definition(ls: CircuitServer, params: T.DefinitionParams) -> T.Location | None:
-    at = _at(ls, params)
-    if at is None:
-        return None
-    index, line, col = at
-    d = index.definition(line, col)
-    return ls.location(d, index) if d is not None else None
+    at = _find(ls, params, Index.definition)
+    return None if at is None else ls.location(at[1], at[0])
 
 
 @server.feature(T.TEXT_DOCUMENT_COMPLETION, T.CompletionOptions(trigger_characters=["."]))
