@@ -44,7 +44,10 @@ class SI(float):
     """A float already in SI units: a quantity field takes it as it is (no unit needed)."""
 
 
-def _quantity(dim: Dim, what: str, unit_required: bool):
+def _quantity(dim: Dim, what: str, example: str, *constraints, unit_required: bool = True):
+    """A float field given as a quantity of dimension ``dim`` ("0.10 m"), in SI; ``what`` and
+    ``example`` (a value of it, with its unit) are said in its errors. A bare number other than 0
+    needs its unit unless ``unit_required`` is false."""
     def parse(v):
         if isinstance(v, SI):  # a value already in SI (an override from a sweep or tuning run)
             return float(v)
@@ -52,7 +55,7 @@ def _quantity(dim: Dim, what: str, unit_required: bool):
             raise ValueError(f"expected {what}, got {v!r}")
         if isinstance(v, (int, float)):
             if unit_required and v != 0:
-                raise ValueError(f"expected {what} with a unit (e.g. '{_example(dim, what)}'), got the bare number {v}")
+                raise ValueError(f"expected {what} with a unit (e.g. '{example}'), got the bare number {v}")
             if not unit_required or v == 0:
                 return float(v)
         if not isinstance(v, str):
@@ -62,42 +65,32 @@ def _quantity(dim: Dim, what: str, unit_required: bool):
         except KeyError as e:
             raise ValueError(f"unknown unit {e.args[0]!r} in {v!r}")
         except ValueError:
-            raise ValueError(f"expected {what} such as '{_example(dim, what)}', got {v!r}")
+            raise ValueError(f"expected {what} such as '{example}', got {v!r}")
         if d != dim:
-            raise ValueError(f"expected {what} (e.g. '{_example(dim, what)}'), got {v!r}, which is {describe_dim(d)}")
+            raise ValueError(f"expected {what} (e.g. '{example}'), got {v!r}, which is {describe_dim(d)}")
         if what == "an angle" and not any(u in v for u in ("deg", "rad")):
             raise ValueError(f"an angle needs its unit, 'deg' or 'rad' (got {v!r})")
         return value
 
     # what the body-file overrides (npgdsl/body/overrides.py) read: the field's dimension and name
     parse.dim, parse.what = dim, what
-    return BeforeValidator(parse)
+    return Annotated[float, BeforeValidator(parse), *constraints]
 
 
-def _example(dim, what):
-    return {
-        "a length": "2 cm", "a mass": "0.1 kg", "a force": "50 N", "an angle": "-30 deg",
-        "a time": "6 ms", "a torque": "0.1 N*m", "a rotational stiffness": "0.02 N*m/rad",
-        "a rotational damping": "0.002 N*m*s/rad", "an inertia": "2e-4 kg*m^2",
-        "a linear damping": "1.5 N*s/m", "a speed": "0.5 m/s", "an angular speed": "-0.3 rad/s",
-        "a fraction": "85 percent",
-    }.get(what, "1")
-
-
-Length = Annotated[float, _quantity(LENGTH, "a length", True)]
-Mass = Annotated[float, _quantity(MASS, "a mass", True), Field(gt=0)]  # a mass is positive
-Force = Annotated[float, _quantity(FORCE, "a force", True)]
-Time = Annotated[float, _quantity(TIME, "a time", True)]
-Angle = Annotated[float, _quantity(DIMENSIONLESS, "an angle", True)]
-TorqueQ = Annotated[float, _quantity(TORQUE, "a torque", True)]
-RotStiffness = Annotated[float, _quantity(ROT_STIFFNESS, "a rotational stiffness", True)]
-RotDamping = Annotated[float, _quantity(ROT_DAMPING, "a rotational damping", True)]
-InertiaQ = Annotated[float, _quantity(INERTIA, "an inertia", True)]
-LinDamping = Annotated[float, _quantity(LIN_DAMPING, "a linear damping", True)]
-Speed = Annotated[float, _quantity(SPEED, "a speed", True)]
-AngSpeed = Annotated[float, _quantity(ANGULAR_SPEED, "an angular speed", True)]
-Fraction = Annotated[float, _quantity(DIMENSIONLESS, "a fraction", False)]
-Number = Annotated[float, _quantity(DIMENSIONLESS, "a number", False)]
+Length = _quantity(LENGTH, "a length", "2 cm")
+Mass = _quantity(MASS, "a mass", "0.1 kg", Field(gt=0))  # a mass is positive
+Force = _quantity(FORCE, "a force", "50 N")
+Time = _quantity(TIME, "a time", "6 ms")
+Angle = _quantity(DIMENSIONLESS, "an angle", "-30 deg")
+TorqueQ = _quantity(TORQUE, "a torque", "0.1 N*m")
+RotStiffness = _quantity(ROT_STIFFNESS, "a rotational stiffness", "0.02 N*m/rad")
+RotDamping = _quantity(ROT_DAMPING, "a rotational damping", "0.002 N*m*s/rad")
+InertiaQ = _quantity(INERTIA, "an inertia", "2e-4 kg*m^2")
+LinDamping = _quantity(LIN_DAMPING, "a linear damping", "1.5 N*s/m")
+Speed = _quantity(SPEED, "a speed", "0.5 m/s")
+AngSpeed = _quantity(ANGULAR_SPEED, "an angular speed", "-0.3 rad/s")
+Fraction = _quantity(DIMENSIONLESS, "a fraction", "85 percent", unit_required=False)
+Number = _quantity(DIMENSIONLESS, "a number", "1", unit_required=False)
 
 
 class M(BaseModel):
