@@ -223,6 +223,28 @@ def _fibre_force(a, x, v, B, o):
                       B[o + MF_ETA])
 
 
+@njit(cache=True, inline="always")
+def _tendon_force(x, lm, B, o):
+    """Normalised tendon force F_SE / F0 of a tendon muscle whose fibre has the normalised length
+    x in an MTU of length lm (m): the tendon is stretched to (lm - x L0) / LT0."""
+    return _se((lm - x * B[o + MF_L0]) / B[o + MF_LT0], B[o + MF_CT], B[o + MF_KT], B[o + MF_LRT])
+
+
+@njit(cache=True, inline="always")
+def _tendon_fibre(a, lm, lo, hi, n, moving, xold, dt, B, o):
+    """The normalised fibre length x of a tendon muscle at which fibre and tendon force balance,
+    F_fibre(a, x, v) = F_SE(x), by n halvings of [lo, hi] (their difference increases with x);
+    the fibre velocity v is (x - xold) / dt (backward Euler) if ``moving``, else 0 (isometric)."""
+    for _ in range(n):
+        x = 0.5 * (lo + hi)
+        v = (x - xold) / (dt * 1.0) if moving else 0.0
+        if _fibre_force(a, x, v, B, o) - _tendon_force(x, lm, B, o) > 0.0:
+            hi = x
+        else:
+            lo = x
+    return 0.5 * (lo + hi)
+
+
 # --------------------------------------------------------------------------
 # The two ABI entry points.
 # --------------------------------------------------------------------------
@@ -230,15 +252,19 @@ def _fibre_force(a, x, v, B, o):
 
 
 @njit(cache=True, inline="always")
+def _put(sig, k, value, rate):
+    """Bound signal k: its value at sig[2k], its rate at sig[2k + 1]."""
+    sig[2 * k] = value
+    sig[2 * k + 1] = rate
+
+
+@njit(cache=True, inline="always")
 def _value_and_rate(sig, k, BS, o, cur, prev):
     """Signal k's value (muscle state slot ``cur``) and its rate (against slot ``prev`` over
     the muscle's last step; 0 before the first step)."""
-    sig[2 * k] = BS[o + cur]
     dt = BS[o + MS_DT]
-    if dt > 0.0:
-        sig[2 * k + 1] = (BS[o + cur] - BS[o + prev]) / dt
-    else:
-        sig[2 * k + 1] = 0.0
+    _put(sig, k, BS[o + cur], (BS[o + cur] - BS[o + prev]) / dt if dt > 0.0 else 0.0)
+
 
 @njit(cache=True, _nrt=False)
 def body_sense(q, dq, contact, grf, B, BI, BS, sig):
@@ -318,30 +344,23 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
         qty = BI[ki + KI_QTY]
         j = BI[ki + KI_SUBJ]
         if qty == Q_LENGTH:
-            o = oms + j * MS
-            sig[2 * k] = BS[o + MS_X]
-            sig[2 * k + 1] = BS[o + MS_V]
+            _put(sig, k, BS[oms + j * MS + MS_X], BS[oms + j * MS + MS_V])
         elif qty == Q_VELOCITY:
             _value_and_rate(sig, k, BS, oms + j * MS, MS_V, MS_VPREV)
         elif qty == Q_FORCE:
             _value_and_rate(sig, k, BS, oms + j * MS, MS_F, MS_FPREV)
         elif qty == Q_CONTACT:
-            sig[2 * k] = 1.0 if contact[j] != 0 else 0.0
-            sig[2 * k + 1] = 0.0
+            _put(sig, k, 1.0 if contact[j] != 0 else 0.0, 0.0)
         elif qty == Q_CUT:
-            sig[2 * k] = 0.0
-            sig[2 * k + 1] = 0.0
+            _put(sig, k, 0.0, 0.0)
         elif qty == Q_GRF:
-            sig[2 * k] = grf[j]
-            sig[2 * k + 1] = 0.0
-        else:  # Q_TRUNK
+            _put(sig, k, grf[j], 0.0)
+        else:  # Q_TRUNK: an angle and its rate, or (j % 4 >= 2) the rate alone
             v, r = trunk_angles(q, dq, j)
             if j % 4 >= 2:
-                sig[2 * k] = r
-                sig[2 * k + 1] = 0.0
+                _put(sig, k, r, 0.0)
             else:
-                sig[2 * k] = v
-                sig[2 * k + 1] = r
+                _put(sig, k, v, r)
 
 
 @njit(cache=True, inline="always")
@@ -424,32 +443,18 @@ def body_actuate(X, B, BI, BS, tau, dt):
         if BI[mi + MI_TENDON] == 0:
             f = f0 * _fibre_force(a, BS[s + MS_X], BS[s + MS_V], B, o)
         else:
-            # Backward Euler on the fibre length x: find x with
-            #   F_fibre(a, x, (x - x_old)/dt) = F_SE((L_MTU - x L0) / LT0);
-            # g(x) = F_fibre - F_SE is increasing in x, so bisect.
-            lt0 = B[o + MF_LT0]
+            # Backward Euler on the fibre length x: F_fibre(a, x, (x - x_old)/dt) = F_SE(x).
             lm = BS[s + MS_LMTU]
             xold = BS[s + MS_X]
-            ct = B[o + MF_CT]
-            kt = B[o + MF_KT]
-            lrt = B[o + MF_LRT]
-            lo_ = 0.05
             hi_ = lm / l0
-            if hi_ <= lo_:
-                hi_ = lo_ + 1e-6
-            for _ in range(40):
-                x = 0.5 * (lo_ + hi_)
-                g = _fibre_force(a, x, (x - xold) / (dt * 1.0), B, o) - _se((lm - x * l0) / lt0, ct, kt, lrt)
-                if g > 0.0:
-                    hi_ = x
-                else:
-                    lo_ = x
-            x = 0.5 * (lo_ + hi_)
+            if hi_ <= 0.05:
+                hi_ = 0.05 + 1e-6
+            x = _tendon_fibre(a, lm, 0.05, hi_, 40, True, xold, dt, B, o)
             BS[s + MS_VPREV] = BS[s + MS_V]
             BS[s + MS_XPREV] = xold
             BS[s + MS_X] = x
             BS[s + MS_V] = (x - xold) / dt
-            f = f0 * _se((lm - x * l0) / lt0, ct, kt, lrt)
+            f = f0 * _tendon_force(x, lm, B, o)
         BS[s + MS_FPREV] = BS[s + MS_F]
         BS[s + MS_F] = f
         BS[s + MS_DT] = dt
@@ -527,23 +532,11 @@ def body_init_fibres(B, BI, BS):
             continue
         o = omf + m * MF
         s = oms + m * MS
-        l0 = B[o + MF_L0]
-        lt0 = B[o + MF_LT0]
         lm = BS[s + MS_LMTU]
-        a = BS[s + MS_ACT]
-        lo_ = 0.05
-        hi_ = max(lm / l0, lo_ + 1e-6)
-        for _ in range(50):
-            x = 0.5 * (lo_ + hi_)
-            g = _fibre_force(a, x, 0.0, B, o) - _se((lm - x * l0) / lt0, B[o + MF_CT], B[o + MF_KT], B[o + MF_LRT])
-            if g > 0.0:
-                hi_ = x
-            else:
-                lo_ = x
-        x = 0.5 * (lo_ + hi_)
+        x = _tendon_fibre(BS[s + MS_ACT], lm, 0.05, max(lm / B[o + MF_L0], 0.05 + 1e-6), 50, False, 0.0, 0.0, B, o)
         BS[s + MS_X] = x
         BS[s + MS_XPREV] = x
         BS[s + MS_V] = 0.0
         BS[s + MS_VPREV] = 0.0
-        BS[s + MS_F] = B[o + MF_FMAX] * _se((lm - x * l0) / lt0, B[o + MF_CT], B[o + MF_KT], B[o + MF_LRT])
+        BS[s + MS_F] = B[o + MF_FMAX] * _tendon_force(x, lm, B, o)
         BS[s + MS_FPREV] = BS[s + MS_F]
