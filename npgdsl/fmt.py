@@ -140,29 +140,25 @@ def _tokens(tree: Tree) -> list[_Tok]:
     return out
 
 
-def _first_tok(node, index: dict[int, int]) -> int | None:
-    """The position (in the token list) of a subtree's or token's first token."""
+def _end_tok(node, index: dict[int, int], last: bool) -> int | None:
+    """The position (in the token list) of a subtree's or token's first (or ``last``) token."""
     if node is None:
         return None
     if isinstance(node, Token):
         return index.get(id(node))
-    for ch in node.children:
-        i = _first_tok(ch, index)
+    for ch in (reversed(node.children) if last else node.children):
+        i = _end_tok(ch, index, last)
         if i is not None:
             return i
     return None
+
+
+def _first_tok(node, index: dict[int, int]) -> int | None:
+    return _end_tok(node, index, False)
 
 
 def _last_tok(node, index: dict[int, int]) -> int | None:
-    if node is None:
-        return None
-    if isinstance(node, Token):
-        return index.get(id(node))
-    for ch in reversed(node.children):
-        i = _last_tok(ch, index)
-        if i is not None:
-            return i
-    return None
+    return _end_tok(node, index, True)
 
 
 # ----------------------------------------------------------------------------
