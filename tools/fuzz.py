@@ -75,32 +75,32 @@ def _quiet(fn, argv) -> int:
     return code
 
 
+def _target(kind: str):
+    """(what hypothesis draws, the check of one drawn input in a scratch folder) of a kind of fuzzing."""
+    if kind == "yaml":
+        return yaml_text(), check_yaml
+    if kind == "cli":
+        return cli_argv(), check_cli
+    sys.path.insert(0, str(ROOT / "tests"))
+    from test_frontend_fuzz import TOKENS, _check
+
+    return (st.lists(st.sampled_from(TOKENS), max_size=60),
+            lambda toks, tmp: _check('import "std/neurons.circuit"\n' + " ".join(toks), tmp))
+
+
 def run(kind: str, examples: int) -> int:
     cfg = settings(max_examples=examples, deadline=None, suppress_health_check=list(HealthCheck), database=None)
+    strategy, check = _target(kind)
     count = {"n": 0}
     with tempfile.TemporaryDirectory() as d:
         tmp = Path(d)
-        if kind == "yaml":
-            @cfg
-            @given(yaml_text())
-            def prop(text):
-                count["n"] += 1
-                check_yaml(text, tmp)
-        elif kind == "cli":
-            @cfg
-            @given(cli_argv())
-            def prop(argv):
-                count["n"] += 1
-                check_cli(argv, tmp)
-        else:
-            sys.path.insert(0, str(ROOT / "tests"))
-            from test_frontend_fuzz import TOKENS, _check
 
-            @cfg
-            @given(st.lists(st.sampled_from(TOKENS), max_size=60))
-            def prop(toks):
-                count["n"] += 1
-                _check('import "std/neurons.circuit"\n' + " ".join(toks), tmp)
+        @cfg
+        @given(strategy)
+        def prop(x):
+            count["n"] += 1
+            check(x, tmp)
+
         prop()
     return count["n"]
 
