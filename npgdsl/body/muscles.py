@@ -266,6 +266,16 @@ def _value_and_rate(sig, k, BS, o, cur, prev):
     _put(sig, k, BS[o + cur], (BS[o + cur] - BS[o + prev]) / dt if dt > 0.0 else 0.0)
 
 
+@njit(cache=True, inline="always")
+def _limit_torque(past, k, w, tmax):
+    """The size of a soft limit's restoring torque ``past`` (rad) beyond its onset:
+    k (exp(past / w) - 1), the exponent capped at 50, the torque at tmax."""
+    t = k * (math.exp(min(past / w, 50.0)) - 1.0)
+    if t > tmax:
+        t = tmax
+    return t
+
+
 @njit(cache=True, _nrt=False)
 def body_sense(q, dq, contact, grf, B, BI, BS, sig):
     nm = BI[H_NM]
@@ -327,13 +337,9 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
         tmax = B[f + LF_TMAX]
         t = 0.0
         if th < B[f + LF_LO]:
-            t = k * (math.exp(min((B[f + LF_LO] - th) / w, 50.0)) - 1.0)
-            if t > tmax:
-                t = tmax
+            t = _limit_torque(B[f + LF_LO] - th, k, w, tmax)
         elif th > B[f + LF_HI]:
-            t = -k * (math.exp(min((th - B[f + LF_HI]) / w, 50.0)) - 1.0)
-            if t < -tmax:
-                t = -tmax
+            t = -_limit_torque(th - B[f + LF_HI], k, w, tmax)
         BS[ojs + d] = t
     # Bound signals.
     nk = BI[H_NK]
