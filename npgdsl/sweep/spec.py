@@ -173,8 +173,13 @@ class _PlanBase:
         return {}
 
     def task(self, run: Run, trace: str | None = None, duration: float | None = None) -> dict:
-        circ, scen, dt = self.info.split(run.values)
-        return {"run_id": run.run_id, "index": run.index, "circuit": circ, "scenario": scen, "dt": dt,
+        return self.job(run.run_id, run.values, trace, duration, index=run.index)
+
+    def job(self, run_id: str, values: dict, trace: str | None = None, duration: float | None = None,
+            **extra) -> dict:
+        """What a worker runs: the run with the overrides ``values`` (SI), for the plan's duration."""
+        circ, scen, dt = self.info.split(values)
+        return {"run_id": run_id, **extra, "circuit": circ, "scenario": scen, "dt": dt,
                 "duration": self.duration if duration is None else duration, "trace": trace}
 
 

@@ -148,10 +148,7 @@ def run_tune(path: str | Path, workers: int | None = None, scheduler: str | None
                         rid = run_id(vals, plan.duration)
                         ids.append(rid)
                         if rid not in tasks and rid not in store:
-                            circ, scen, dt = plan.info.split(vals)
-                            tasks[rid] = {"run_id": rid, "circuit": circ, "scenario": scen, "dt": dt,
-                                          "duration": plan.duration, "trace": None, "params": vals,
-                                          "battery": bname}
+                            tasks[rid] = {**plan.job(rid, vals), "params": vals, "battery": bname}
                     per_cand.append(ids)
                 todo = list(tasks.values())
                 if todo:
