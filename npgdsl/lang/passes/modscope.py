@@ -3,9 +3,9 @@ caller's arguments (numbers become symbols ``path.param``, instances stay refere
 local ``param`` declarations made symbols, its ``muscles`` and ``feet`` declared; an instance
 that declares muscles or feet is a leg.
 
-Input: the :class:`Scope`, one instance (its parents done before it). Output: the leg it is,
-if any; it fills the instance's ``values``, ``muscles`` and ``feet`` (read by every later
-lookup) and adds symbols and obligations to the Tables.
+Input: the :class:`Scope` (the instance tree). Output: the legs; it fills each instance's
+``values``, ``muscles`` and ``feet`` (read by every later lookup) and adds symbols and
+obligations to the Tables.
 """
 from __future__ import annotations
 
@@ -16,6 +16,17 @@ from .instances import Inst
 from .netlist import Obligation
 from .resolve import resolve_dim
 from .scope import Num, RefV, Scope, SigV
+
+
+def module_scopes(env: Scope) -> tuple[M.Leg, ...]:
+    """Every instance's scope, parents first (a module's arguments are evaluated in its
+    caller's scope); the legs, in the order of the tree."""
+    legs = []
+    for inst in env.tree.walk():
+        leg = module_scope(env, inst)
+        if leg is not None:
+            legs.append(leg)
+    return tuple(legs)
 
 
 def module_scope(env: Scope, inst: Inst) -> M.Leg | None:

@@ -4,9 +4,12 @@ by the phase and gate neurons of a phase module, one feedforward part per driven
 feedback row a sensory neuron, a gain and a variable gain -- and their synapses; each member
 of its motor family is the actuator of the muscle of that name.
 
+The ``init`` statements run in the same walk, in source order (neurons.py holds them).
+
 Input: the :class:`Scope` (the instance tree with its ``roles`` and ``moss`` filled by the
-wiring step), an instance's statements. Output: the neurons and synapses it adds (to the tree,
-:class:`~.neurons.NeuronSymbols` and :class:`~.wiring.Wiring`), the actuators.
+wiring step), the :class:`~.neurons.NeuronSymbols` and :class:`~.wiring.Wiring` so far.
+Output: the actuators; the neurons and synapses it makes are added to the tree's sites,
+``ns`` and ``wiring``.
 """
 from __future__ import annotations
 
@@ -17,10 +20,25 @@ from ... import syntax as S
 from ...diagnostics import did_you_mean
 from ..dims import ONE, ZERO_DIM
 from .instances import Inst
-from .neurons import NeuronSymbols, neuron_args, synth_neuron
+from .neurons import NeuronSymbols, init_statement, neuron_args, synth_neuron
 from .resolve import SYNERGY_ROLES
 from .scope import Num, RefV, Scope
 from .wiring import Wiring, add_synapse
+
+
+def expand(env: Scope, ns: NeuronSymbols, wiring: Wiring) -> tuple[M.Actuator, ...]:
+    """Every instance's ``synergy`` and ``init`` statements, in source order (an ``init`` sets
+    a neuron of the tree; it runs here, after every neuron's own symbols), then its actuators."""
+    acts: list[M.Actuator] = []
+    for inst in env.tree.walk():
+        for st in inst.module.body:
+            if isinstance(st, S.MSynergy):
+                synergy(env, ns, wiring, inst, st)
+            elif isinstance(st, S.MInit):
+                init_statement(env, ns, inst, st)
+        if inst.moss is not None:
+            acts.extend(actuators(env, inst))
+    return tuple(acts)
 
 
 def _parts(env: Scope, inst: Inst) -> dict[str, M.KindDef] | None:

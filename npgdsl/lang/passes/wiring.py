@@ -3,8 +3,9 @@ a :class:`Wire` and its weight the symbol ``pre->post[.channel]`` (E022 for a se
 between the same two neurons); ``phase H`` / ``gate IP`` name a module's phase neurons and
 ``moss ...`` its motor system (read by the synergy step).
 
-Input: the :class:`Scope`, an instance's statements. Output: :class:`Wiring` (the wires, in
-source order); it fills the instance's ``roles`` and ``moss``; weights go to the Tables.
+Input: the :class:`Scope` (the instance tree, its scopes bound). Output: :class:`Wiring` (the
+wires, in source order); it fills each instance's ``roles`` and ``moss``; weights go to the
+Tables.
 """
 from __future__ import annotations
 
@@ -40,6 +41,15 @@ def add_synapse(env: Scope, wiring: Wiring, pre: str, post: str, channel: str | 
     name = f"{pre}->{post}" + (f".{channel}" if channel else "")
     tables.add_symbol(name, ONE, weight.sexpr, "weight", span)
     wiring.wires.append(Wire(pre, post, env.tree.sites[post].kind, channel, name, span))
+
+
+def wire(env: Scope) -> Wiring:
+    """The synapses, roles and moss declarations of every instance (all roles are known
+    before any synergy reads them)."""
+    wiring = Wiring()
+    for inst in env.tree.walk():
+        wire_statements(env, wiring, inst)
+    return wiring
 
 
 def wire_statements(env: Scope, wiring: Wiring, inst: Inst) -> None:
