@@ -15,7 +15,7 @@ bound to the body when the run starts (npgdsl/body/bind.py) and its rate comes w
 | ``pitch_rate`` | d(pitch)/dt | 1/s | 0 |
 
 This module holds the table of the language side (it imports neither body nor cli); the
-elaborator resolves ``trunk(...)`` with it (lang/passes/elaborate.py).
+elaborator resolves ``trunk(...)`` with it (lang/passes/scope.py).
 """
 from __future__ import annotations
 

@@ -24,8 +24,8 @@ from .netlist import Obligation
 from .scope import Num, RefV, Scope, SigV
 
 # per kind, once: its parameter names, each one's declared dimension, whether any dimension
-# depends on a signal (``dim(s)``), and each state's dimension
-KindPlan = tuple[list[str], dict[str, XD], bool, dict[str, XD]]
+# depends on a signal (``dim(s)``), each state's dimension, each parameter's obligation's name
+KindPlan = tuple[list[str], dict[str, XD], bool, dict[str, XD], dict[str, str]]
 
 
 @dataclass
@@ -60,12 +60,12 @@ def neuron_args(env: Scope, ns: NeuronSymbols, path: str) -> None:
     kind = env.prog.kinds[info.kind]
     call: S.ECall = info.call
     scope: Inst = info.scope
-    names, dims, any_signal_dims, state_dims = _kind_plan(ns, kind)
+    names, dims, any_signal_dims, state_dims, whats = _kind_plan(ns, kind)
     bound = env.bind_args(call, names, f"kind {kind.name}")
     params: dict[str, str] = {}
     sigs: list[M.SignalBinding] = []
     slot_sig: dict[str, str] = {}
-    pending: list[tuple[M.ParamDecl, Num]] = []
+    pending: list[tuple[M.ParamDecl, Num, str]] = []  # (parameter, value, symbol)
     for p in kind.params:
         arg = bound.get(p.name)
         if p.is_signal:
@@ -107,15 +107,13 @@ def neuron_args(env: Scope, ns: NeuronSymbols, path: str) -> None:
             tables.err("E035", f"parameter '{p.name}' of {kind.name} takes a number; '{v.path}' is a {v.what}",
                        arg.span)
             continue
-        pending.append((p, v))
+        pending.append((p, v, sym))
         tables.symbols[sym] = None  # placeholder, dims set below
     sig_env = tuple(sorted(slot_sig.items()))
     sig_dims = {k: tables.signal_dim(n) for k, n in slot_sig.items()} if any_signal_dims else {}
-    for p, v in pending:
-        sym = f"{path}.{p.name}"
+    for p, v, sym in pending:
         expected = dims[p.name]
-        tables.obligations.append(Obligation(expected, v.dim, v.span,
-                                             f"argument '{p.name}' of {kind.name}", sig_env))
+        tables.obligations.append(Obligation(expected, v.dim, v.span, whats[p.name], sig_env))
         concrete = expected.subst(sig_dims)
         tables.add_symbol(sym, concrete if not concrete.vars else ONE, v.sexpr, "neuron_param", v.span)
     # fix signal-dependent dims of defaulted params
@@ -127,9 +125,9 @@ def neuron_args(env: Scope, ns: NeuronSymbols, path: str) -> None:
                 xd = XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims).subst(
                     {k: tables.signal_dim(n) for k, n in slot_sig.items()})
                 tables.add_symbol(sym, xd if not xd.vars else ONE, s.default, s.origin, s.span)
-    for p, _ in pending:  # placeholders not filled (none, unless a check above failed)
-        if tables.symbols.get(f"{path}.{p.name}", 0) is None:
-            del tables.symbols[f"{path}.{p.name}"]
+    for _, _, sym in pending:  # placeholders not filled (none, unless a check above failed)
+        if tables.symbols.get(sym, 0) is None:
+            del tables.symbols[sym]
     ns.params[path] = params
     ns.signals[path] = sigs
     inits = {}
@@ -142,12 +140,14 @@ def neuron_args(env: Scope, ns: NeuronSymbols, path: str) -> None:
 
 def _kind_plan(ns: NeuronSymbols, kind: M.KindDef) -> KindPlan:
     """Per kind, once: its parameter names, each one's declared dimension, whether any
-    dimension depends on a signal (``dim(s)``), and each state's dimension."""
+    dimension depends on a signal (``dim(s)``), each state's dimension, and what each
+    parameter's obligation is called."""
     plan = ns.plans.get(kind.name)
     if plan is None:
         dims = {p.name: XD(p.dim.m, p.dim.kg, p.dim.s, p.signal_dims) for p in kind.params}
         plan = ([p.name for p in kind.params], dims, any(p.signal_dims for p in kind.params),
-                {st.name: XD.of(st.dim) for st in kind.states})
+                {st.name: XD.of(st.dim) for st in kind.states},
+                {p.name: f"argument '{p.name}' of {kind.name}" for p in kind.params})
         ns.plans[kind.name] = plan
     return plan
 

@@ -94,7 +94,8 @@ class Scope:
             return Num(M.Num(value=BUILTIN_CONSTS[first]), ONE, path.span)
         else:
             if first not in inst.failed:  # an instance already reported (unknown kind): no echo
-                self.tables.err("E010", f"unknown name '{first}'", path.span, did_you_mean(first, self._names_visible(inst)))
+                self.tables.err("E010", f"unknown name '{first}'", path.span,
+                                did_you_mean(first, self._names_visible(inst)))
             return None
         for i, p in enumerate(path.parts[1:], start=1):
             if v is None:
@@ -151,6 +152,8 @@ class Scope:
             if getattr(cur, attr) is not None:
                 return cur
             cur = cur.parent
+        return None
+
     # ------------------------------------------------------------- values
     def value(self, inst: Inst, e: S.Expr, numeric: bool = False) -> Any:
         """Evaluate an argument or weight expression in an instance's scope."""
@@ -311,7 +314,7 @@ class Scope:
                                                  dim=SIGNAL_QUANTITIES[q], span=e.span)
         return SigV(name, owner.path, subj, q, e.span)
 
-    # ---------------------------------------------------------------- wiring
+    # ------------------------------------------------------------- arguments
     def bind_args(self, call: S.ECall, names: list[str], what: str) -> dict[str, S.EArg]:
         """The arguments of ``call`` by parameter name (once per call: every instance of a
         module binds its calls the same way; a call with a mistake is bound, and reported,
@@ -378,5 +381,6 @@ class Scope:
         what = v.what if isinstance(v, RefV) else ("a signal" if isinstance(v, SigV) else "a number")
         self.tables.err("E013", f"'{path.text}' is {('a ' + what) if isinstance(v, RefV) else what}; a synapse "
                         f"connects neurons", path.span,
-                        "name a neuron inside it, e.g. `npg.extensor.H`" if isinstance(v, RefV) and v.what == "module" else None)
+                        "name a neuron inside it, e.g. `npg.extensor.H`"
+                        if isinstance(v, RefV) and v.what == "module" else None)
         return None
