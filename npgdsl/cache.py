@@ -265,6 +265,48 @@ def _install_locator() -> None:
             return super().from_function(py_func, py_file)
 
     caching.CacheImpl._locator_classes.insert(0, KernelCacheLocator)
+    _install_light_load(caching)
+
+
+def _ours(cache) -> bool:
+    """A Numba cache of a kernel (in the kernel cache) or of an npgdsl module."""
+    try:
+        f = Path(cache._impl.locator._py_file).resolve()
+    except (AttributeError, OSError, TypeError):
+        return False
+    return (_NAME_RE.fullmatch(f.stem) is not None and f.parent in _KernelFinder.dirs) or \
+        f.is_relative_to(Path(__file__).resolve().parent)
+
+
+def _install_light_load(caching) -> None:
+    """Load cached machine code of npgdsl's functions without Numba's full target refresh.
+
+    Numba's ``Cache.load_overload`` first refreshes the target context: it imports and
+    installs every typing and lowering registry (about 0.15-0.3 s per process), which only
+    compiling needs (the compiler refreshes again before it compiles, so a miss is
+    unaffected). Loading machine code needs what the code links against: the C helpers,
+    math functions and exception objects (installed when the context is made), the NRT
+    (``rtsys.initialize``) and the hash secret (``numba.cpython.hashing``); both done here
+    before the load. Functions that are not npgdsl's keep Numba's own load."""
+    cls = caching.Cache
+    if getattr(cls.load_overload, "_npgdsl", False):
+        return
+    full = cls.load_overload
+    if not all(hasattr(cls, a) for a in ("_load_overload", "_guard_against_spurious_io_errors")):
+        return  # another Numba: its own load
+
+    def load_overload(self, sig, target_context):
+        if not _ours(self):
+            return full(self, sig, target_context)
+        from numba.core.runtime import rtsys
+        import numba.cpython.hashing  # noqa: F401 - its import defines the hash secret's symbols
+
+        rtsys.initialize(target_context)
+        with self._guard_against_spurious_io_errors():
+            return self._load_overload(sig, target_context)
+
+    load_overload._npgdsl = True
+    cls.load_overload = load_overload
 
 
 def _install_finder(directory: Path) -> None:

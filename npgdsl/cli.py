@@ -1184,9 +1184,12 @@ def main(argv: list[str] | None = None) -> int:
 
     from .errors import UserError
 
+    from .process import entry_process
+
     code = 0
     try:
-        rv = app(args=argv, prog_name="npgc", standalone_mode=False)
+        with entry_process(argv):  # the collector of the npgc process (npgdsl/process.py)
+            rv = app(args=argv, prog_name="npgc", standalone_mode=False)
         code = rv if isinstance(rv, int) else 0
     except Exit as e:
         code = e.exit_code

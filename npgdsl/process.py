@@ -1,0 +1,59 @@
+"""The ``npgc`` process itself (issue 12, start-up): its cyclic garbage collector.
+
+A command of the command line is one process that ends when the command does. Python's
+cycle collector costs such a process twice: collections while the modules, the front end
+and the kernel are loaded (0.06 s for ``npgc sim fictive``, 0.11 s for ``npgc sim``; almost
+everything allocated then lives to the end), and the full collections of the interpreter's
+shutdown, which walk every object once more (0.1 s). So, only when this process *is* ``npgc``
+(the console script, or ``python -m npgdsl.cli``; never when ``main`` is called from a test or
+another program):
+
+* the one-shot commands (ONE_SHOT: ``sim``, ``check``) run with the collector paused, as the
+  front end's passes already do (objects are still freed by their reference counts; only
+  cycles wait, and the process ends with the command);
+* when the command is done, every object is frozen (``gc.freeze``): the shutdown's
+  collections skip them. Files are closed and flushed by then; finalizers registered with
+  ``atexit`` or ``weakref.finalize`` still run.
+
+Sweeps, tuning, the language server and the viewer keep the collector running.
+"""
+from __future__ import annotations
+
+import contextlib
+import gc
+import os
+import sys
+from collections.abc import Sequence
+
+__all__ = ["is_entry", "entry_process", "ONE_SHOT"]
+
+ONE_SHOT = ("sim", "check")
+_SCRIPTS = ("npgc", "npgc.exe", "npgc-script.py")
+
+
+def is_entry() -> bool:
+    """This process is ``npgc``: its main program is the console script or ``-m npgdsl.cli``."""
+    main = sys.modules.get("__main__")
+    spec = getattr(main, "__spec__", None)
+    if spec is not None and getattr(spec, "name", None) == "npgdsl.cli":
+        return True
+    return os.path.basename(getattr(main, "__file__", None) or "") in _SCRIPTS
+
+
+def _command(argv: Sequence[str]) -> str | None:
+    return next((a for a in argv if not a.startswith("-")), None)
+
+
+@contextlib.contextmanager
+def entry_process(argv: Sequence[str] | None):
+    """Around a command of ``npgc`` (``argv``: its arguments, None for ``sys.argv[1:]``)."""
+    if not is_entry():
+        yield
+        return
+    paused = _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT and gc.isenabled()
+    if paused:
+        gc.disable()
+    try:
+        yield
+    finally:
+        gc.freeze()  # the process ends now: its shutdown need not walk these objects again

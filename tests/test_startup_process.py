@@ -1,0 +1,117 @@
+"""Issue 12, start-up of the simulation commands: a warm process loads the kernels' machine
+code without Numba's target refresh (npgdsl.cache._install_light_load), bit for bit the code
+a cold process compiled; the npgc process pauses and freezes its cycle collector
+(npgdsl/process.py) and nothing else does."""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[1]
+PY = sys.executable
+
+_PROBE = r"""
+import json, sys
+from npgdsl.cli import main
+rc = main(sys.argv[1:])
+from numba.core.registry import cpu_target
+ctx = cpu_target.target_context
+print("\nPROBE " + json.dumps({"rc": rc, "registries": len(ctx._registries)}))
+"""
+
+
+def _run(tmp_path, *argv):
+    env = dict(os.environ, NPGDSL_CACHE=str(tmp_path / "cache"), PYTHONPATH=str(ROOT))
+    p = subprocess.run([PY, "-c", _PROBE, *argv], cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+    line = [x for x in p.stdout.splitlines() if x.startswith("PROBE ")]
+    assert line, p.stderr
+    return json.loads(line[-1][6:])
+
+
+def _arrays(path):
+    with np.load(path) as z:
+        return {k: z[k] for k in z.files if k != "__meta__"}
+
+
+@pytest.mark.parametrize("argv", [("fictive", "--duration", "0.3"), ("hindlegs", "--duration", "0.4")],
+                         ids=["fictive", "hindlegs"])
+def test_a_warm_process_loads_the_cached_code_without_the_refresh_and_runs_the_same(tmp_path, argv):
+    cold = _run(tmp_path, "sim", *argv, "--out", str(tmp_path / "cold.npz"))
+    warm = _run(tmp_path, "sim", *argv, "--out", str(tmp_path / "warm.npz"))
+    assert cold["rc"] == warm["rc"] == 0
+    assert cold["registries"] > 0  # compiling refreshed the target context
+    assert warm["registries"] == 0  # loading did not
+    a, b = _arrays(tmp_path / "cold.npz"), _arrays(tmp_path / "warm.npz")
+    assert a.keys() == b.keys() and len(a) > 2
+    for k in a:
+        assert a[k].tobytes() == b[k].tobytes(), k
+
+
+_TWO = r"""
+import hashlib, json, sys
+sys.path.insert(0, "tests")
+import kernel_models as km
+from npgdsl.run import simulate
+
+b = km.Builder("Other", km.STD_KINDS)
+b.neuron("ti", "Tonic", {"level": 1.0})
+b.neuron("x", "Interneuron", {"theta": 0.1, "gain": 1.0, "tau": 0.01})
+b.synapse("ti", "x", 1.5)
+out = []
+for model in (km.fictive_model(), b.build()):
+    t = simulate(model, 0.2, 0.5e-3)
+    digest = hashlib.sha256(b"".join(t[k].tobytes() for k in t.keys())).hexdigest()
+    out.append({"kernel": t.meta["kernel"], "digest": digest})
+from numba.core.registry import cpu_target
+print(json.dumps({"runs": out, "registries": len(cpu_target.target_context._registries)}))
+"""
+
+
+def test_a_miss_after_a_light_load_still_compiles_the_same_code(tmp_path):
+    """A process that loaded one kernel without the refresh, then compiles another (a miss):
+    the compiler refreshes the context itself, and both run as in a cold process."""
+    env = dict(os.environ, NPGDSL_CACHE=str(tmp_path / "cache"), PYTHONPATH=str(ROOT))
+
+    def child():
+        p = subprocess.run([PY, "-c", _TWO], cwd=ROOT, env=env, capture_output=True, text=True, timeout=600)
+        assert p.returncode == 0, p.stderr
+        return json.loads(p.stdout.strip().splitlines()[-1])
+
+    cold = child()
+    second = cold["runs"][1]["kernel"]
+    for f in [*(tmp_path / "cache").glob(f"{second}.py"), *(tmp_path / "cache" / "__pycache__").glob(f"{second}.*")]:
+        f.unlink()
+    warm = child()
+    assert [r["kernel"] for r in warm["runs"]] == [r["kernel"] for r in cold["runs"]]
+    assert [r["digest"] for r in warm["runs"]] == [r["digest"] for r in cold["runs"]]
+    assert warm["registries"] > 0  # the miss compiled, after a refresh
+    assert (tmp_path / "cache" / f"{second}.py").is_file()
+
+
+_GC_CHILD = r"""
+import gc, sys
+from npgdsl.cli import main
+rc = main(sys.argv[1:])
+print("\nGC", gc.isenabled(), gc.get_freeze_count() > 0, rc)
+"""
+
+
+@pytest.mark.parametrize("command, paused", [(["check", "examples/fictive.circuit"], True),
+                                             (["--version"], False)])
+def test_only_the_npgc_process_pauses_and_freezes_its_collector(tmp_path, command, paused):
+    env = dict(os.environ, PYTHONPATH=str(ROOT))
+    script = tmp_path / "npgc"  # the console script's name: this process is npgc
+    script.write_text(_GC_CHILD)
+    for argv, entry in (([PY, str(script)], True), ([PY, "-c", _GC_CHILD], False)):
+        p = subprocess.run(argv + command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+        line = [x for x in p.stdout.splitlines() if x.startswith("GC ")]
+        assert line, p.stderr
+        _, enabled, frozen, rc = line[-1].split()
+        assert rc == "0"
+        assert enabled == str(not (entry and paused)) and frozen == str(entry), (argv, command, line)
