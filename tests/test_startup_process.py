@@ -115,3 +115,24 @@ def test_only_the_npgc_process_pauses_and_freezes_its_collector(tmp_path, comman
         _, enabled, frozen, rc = line[-1].split()
         assert rc == "0"
         assert enabled == str(not (entry and paused)) and frozen == str(entry), (argv, command, line)
+
+
+def test_a_large_trace_deflated_on_several_cores_is_the_one_written_on_one(tmp_path, monkeypatch):
+    """io.trace._savez: members deflated by threads, the file byte for byte the sequential one."""
+    from npgdsl.io import trace as tr
+
+    monkeypatch.setattr(tr.os, "sched_getaffinity", lambda pid: {0, 1, 2}, raising=False)
+    rng = np.random.default_rng(3)
+    n = 6000
+    t = np.arange(n) * 1e-3
+    outputs = {f"N{i}.u": np.cumsum(rng.normal(size=n)) * (i % 5) for i in range(60)}  # 60 x 48 kB
+    outputs["empty.u"] = np.zeros(n)
+    trace = tr.Trace(time=t, outputs=outputs, meta={"circuit": "x", "dt": 1e-3})
+    assert tr._deflated(trace.arrays) is not None  # large enough: the parallel path
+    par = tr.write_npz(tmp_path / "par.npz", trace)
+    monkeypatch.setattr(tr, "_deflated", lambda arrays: None)
+    seq = tr.write_npz(tmp_path / "seq.npz", trace)
+    assert par.read_bytes() == seq.read_bytes()
+    back = tr.read_npz(par)
+    assert back.meta == trace.meta and np.array_equal(back.time, t)
+    assert all(np.array_equal(back[k], v) for k, v in outputs.items())

@@ -101,14 +101,88 @@ ZIP_LEVEL = 1
 
 def _savez(f, arrays: dict, compress: bool) -> None:
     """``numpy.savez_compressed`` (or ``savez``) at ZIP_LEVEL: the same NPZ format, read by
-    ``numpy.load``."""
+    ``numpy.load``. A large trace's members are deflated on several cores at once
+    (:func:`_deflated`); the file is byte for byte the one written on one core."""
     import zipfile
 
     mode = zipfile.ZIP_DEFLATED if compress else zipfile.ZIP_STORED
+    ready = _deflated(arrays) if compress else None
     with zipfile.ZipFile(f, mode="w", compression=mode, compresslevel=ZIP_LEVEL if compress else None) as zf:
         for key, val in arrays.items():
             with zf.open(key + ".npy", "w", force_zip64=True) as fid:  # numpy forces zip64 (gh-10776)
+                if ready is not None and hasattr(fid, "_compressor"):
+                    fid._compressor = _Deflated(next(ready))  # zipfile still counts the bytes and their CRC
                 np.lib.format.write_array(fid, np.asanyarray(val), allow_pickle=False)
+    if ready is not None:
+        ready.close()
+
+
+# Members are deflated in parallel when the arrays hold at least this many bytes (below, the
+# threads cost more than they save), by up to PARALLEL_DEFLATE threads (not in the paper).
+PARALLEL_DEFLATE_BYTES = 1 << 21
+PARALLEL_DEFLATE = 4
+
+
+def _npy_bytes(val) -> bytes:
+    import io
+
+    buf = io.BytesIO()
+    np.lib.format.write_array(buf, np.asanyarray(val), allow_pickle=False)
+    return buf.getvalue()
+
+
+def _deflate(val) -> bytes:
+    """The raw deflate stream zipfile writes for the member ``val`` at ZIP_LEVEL."""
+    import zlib
+
+    c = zlib.compressobj(ZIP_LEVEL, zlib.DEFLATED, -15)
+    return c.compress(_npy_bytes(val)) + c.flush()
+
+
+def _deflated(arrays: dict):
+    """The members' deflate streams in order, computed by a few threads a few members ahead
+    (zlib releases the GIL), or None when one core or a small trace makes it not worth it."""
+    try:
+        cores = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        cores = os.cpu_count() or 1
+    workers = min(PARALLEL_DEFLATE, cores)
+    if workers < 2 or len(arrays) < 2 or sum(np.asarray(v).nbytes for v in arrays.values()) < PARALLEL_DEFLATE_BYTES:
+        return None
+
+    def gen():
+        from collections import deque
+        from concurrent.futures import ThreadPoolExecutor
+
+        with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="npgdsl-deflate") as pool:
+            todo, ahead = iter(arrays.values()), deque()
+            try:
+                for v in todo:  # at most 2 x workers members in memory at once
+                    ahead.append(pool.submit(_deflate, v))
+                    if len(ahead) >= 2 * workers:
+                        yield ahead.popleft().result()
+                while ahead:
+                    yield ahead.popleft().result()
+            finally:
+                for fut in ahead:
+                    fut.cancel()
+
+    return gen()
+
+
+class _Deflated:
+    """A zipfile compressor whose output was computed already: ``compress`` keeps nothing
+    back, ``flush`` returns the whole stream."""
+
+    def __init__(self, stream: bytes):
+        self._stream = stream
+
+    def compress(self, data) -> bytes:
+        return b""
+
+    def flush(self) -> bytes:
+        s, self._stream = self._stream, b""
+        return s
 
 
 # A trace's record is held about three times over before it is on disk: the recording
