@@ -1184,7 +1184,7 @@ def main(argv: list[str] | None = None) -> int:
 
     from .errors import UserError
 
-    from .process import entry_process
+    from .process import entry_process, finish
 
     code = 0
     try:
@@ -1215,7 +1215,7 @@ def main(argv: list[str] | None = None) -> int:
             sys.stderr.write("help: this is a bug in npgdsl; rerun with NPGDSL_DEBUG=1 for the traceback and report it\n")
         code = 2
     sys.stdout.flush()
-    return code
+    return finish(code, argv)
 
 
 def _show_usage_error(e) -> None:

@@ -25,7 +25,7 @@ import os
 import sys
 from collections.abc import Sequence
 
-__all__ = ["is_entry", "entry_process", "ONE_SHOT"]
+__all__ = ["is_entry", "entry_process", "finish", "ONE_SHOT"]
 
 ONE_SHOT = ("sim", "check")
 _SCRIPTS = ("npgc", "npgc.exe", "npgc-script.py")
@@ -50,10 +50,27 @@ def entry_process(argv: Sequence[str] | None):
     if not is_entry():
         yield
         return
-    paused = _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT and gc.isenabled()
-    if paused:
+    if _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT:
         gc.disable()
     try:
         yield
     finally:
         gc.freeze()  # the process ends now: its shutdown need not walk these objects again
+
+
+def finish(code: int, argv: Sequence[str] | None) -> int:
+    """The end of a one-shot command of the npgc process: standard streams flushed, the
+    ``atexit`` handlers run (``weakref.finalize`` among them), then the process ends without
+    the interpreter's teardown of every module and object (and the C++ destructors of DART's
+    world and LLVM's engine behind them). Anywhere else: returns ``code``."""
+    if not (is_entry() and _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT):
+        return code
+    import atexit
+
+    for stream in (sys.stdout, sys.stderr):
+        try:
+            stream.flush()
+        except (OSError, ValueError):  # a closed pipe: nothing more can be said there
+            pass
+    atexit._run_exitfuncs()
+    os._exit(code)

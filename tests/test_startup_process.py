@@ -95,26 +95,38 @@ def test_a_miss_after_a_light_load_still_compiles_the_same_code(tmp_path):
 
 
 _GC_CHILD = r"""
-import gc, sys
+import atexit, gc, sys
 from npgdsl.cli import main
+atexit.register(lambda: print("\nGC", gc.isenabled(), gc.get_freeze_count() > 0, flush=True))
 rc = main(sys.argv[1:])
-print("\nGC", gc.isenabled(), gc.get_freeze_count() > 0, rc)
+print("RETURNED", rc)
+sys.exit(rc)
 """
 
 
-@pytest.mark.parametrize("command, paused", [(["check", "examples/fictive.circuit"], True),
-                                             (["--version"], False)])
-def test_only_the_npgc_process_pauses_and_freezes_its_collector(tmp_path, command, paused):
+@pytest.mark.parametrize("command, one_shot, rc", [(["check", "examples/fictive.circuit"], True, 0),
+                                                   (["check", "no/such.circuit"], True, 1),
+                                                   (["--version"], False, 0)])
+def test_only_the_npgc_process_pauses_and_freezes_its_collector_and_ends_at_once(tmp_path, command, one_shot, rc):
+    """npgdsl/process.py: in the npgc process (here a script called npgc) a one-shot command
+    runs with the collector paused, freezes it, runs the atexit handlers and ends with the
+    command's exit code and its output flushed, without returning from main; elsewhere
+    (python -c, a test, a program) main returns and the collector is left alone."""
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     script = tmp_path / "npgc"  # the console script's name: this process is npgc
     script.write_text(_GC_CHILD)
     for argv, entry in (([PY, str(script)], True), ([PY, "-c", _GC_CHILD], False)):
         p = subprocess.run(argv + command, cwd=ROOT, env=env, capture_output=True, text=True, timeout=300)
+        assert p.returncode == rc, p.stderr
+        if rc == 0 and command[0] == "check":
+            assert "ok" in p.stdout.lower() or "Fictive" in p.stdout, p.stdout
+        if rc == 1:
+            assert "error" in p.stderr, p.stderr
         line = [x for x in p.stdout.splitlines() if x.startswith("GC ")]
-        assert line, p.stderr
-        _, enabled, frozen, rc = line[-1].split()
-        assert rc == "0"
-        assert enabled == str(not (entry and paused)) and frozen == str(entry), (argv, command, line)
+        assert line, (p.stdout, p.stderr)
+        _, enabled, frozen, = line[-1].split()
+        assert enabled == str(not (entry and one_shot)) and frozen == str(entry), (argv, command, line)
+        assert ("RETURNED" in p.stdout) == (not (entry and one_shot)), p.stdout
 
 
 def test_a_large_trace_deflated_on_several_cores_is_the_one_written_on_one(tmp_path, monkeypatch):
