@@ -838,7 +838,8 @@ def sim(
         if integrator not in ("exp_euler", "rk4"):
             raise _user_error("E090", f"--integrator {integrator!r}: the integrators are exp_euler and rk4")
         tgt = dataclasses.replace(tgt, model=tgt.model.model_copy(update={"integrator": integrator}))
-    _check_set_file_entries(_namespace(tgt), entries)
+    if entries:  # built again by the run: only when there are --set-file entries to check
+        _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     from .io.atomic import check_writable  # issue 15: before the run, not after it
 
