@@ -1,21 +1,24 @@
-"""The ``npgc`` process itself (issue 12, start-up): its cyclic garbage collector.
+"""The ``npgc`` process itself (issue 12, start-up): its cycle collector and its end.
 
 A command of the command line is one process that ends when the command does. Python's
 cycle collector costs such a process twice: collections while the modules, the front end
 and the kernel are loaded (0.06 s for ``npgc sim fictive``, 0.11 s for ``npgc sim``; almost
 everything allocated then lives to the end), and the full collections of the interpreter's
-shutdown, which walk every object once more (0.1 s). So, only when this process *is* ``npgc``
-(the console script, or ``python -m npgdsl.cli``; never when ``main`` is called from a test or
-another program):
+shutdown, which walk every object once more; the shutdown then tears down every module and
+object (and DART's world and LLVM's engine behind them): 0.15-0.2 s in all. So, only when
+this process *is* ``npgc`` (the console script, or ``python -m npgdsl.cli``; never when
+``main`` is called from a test or another program):
 
 * the one-shot commands (ONE_SHOT: ``sim``, ``check``) run with the collector paused, as the
   front end's passes already do (objects are still freed by their reference counts; only
   cycles wait, and the process ends with the command);
-* when the command is done, every object is frozen (``gc.freeze``): the shutdown's
-  collections skip them. Files are closed and flushed by then; finalizers registered with
-  ``atexit`` or ``weakref.finalize`` still run.
+* when any command is done, every object is frozen (``gc.freeze``): the shutdown's
+  collections skip them;
+* a one-shot command then ends the process itself (:func:`finish`): stdout and stderr
+  flushed, the ``atexit`` handlers run (``weakref.finalize`` among them), ``os._exit`` with
+  the command's exit code. Every file the command wrote is closed by then (atomic writes).
 
-Sweeps, tuning, the language server and the viewer keep the collector running.
+Sweeps, tuning, the language server and the viewer keep the collector and the ordinary end.
 """
 from __future__ import annotations
 
@@ -63,10 +66,12 @@ def finish(code: int, argv: Sequence[str] | None) -> int:
     ``atexit`` handlers run (``weakref.finalize`` among them), then the process ends without
     the interpreter's teardown of every module and object (and the C++ destructors of DART's
     world and LLVM's engine behind them). Anywhere else: returns ``code``."""
-    if not (is_entry() and _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT):
-        return code
     import atexit
 
+    threading = sys.modules.get("threading")
+    if not (is_entry() and _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT) \
+            or not hasattr(atexit, "_run_exitfuncs") or (threading is not None and threading.active_count() > 1):
+        return code  # the ordinary end (it joins the threads still running)
     for stream in (sys.stdout, sys.stderr):
         try:
             stream.flush()

@@ -107,14 +107,16 @@ def _savez(f, arrays: dict, compress: bool) -> None:
 
     mode = zipfile.ZIP_DEFLATED if compress else zipfile.ZIP_STORED
     ready = _deflated(arrays) if compress else None
-    with zipfile.ZipFile(f, mode="w", compression=mode, compresslevel=ZIP_LEVEL if compress else None) as zf:
-        for key, val in arrays.items():
-            with zf.open(key + ".npy", "w", force_zip64=True) as fid:  # numpy forces zip64 (gh-10776)
-                if ready is not None and hasattr(fid, "_compressor"):
-                    fid._compressor = _Deflated(next(ready))  # zipfile still counts the bytes and their CRC
-                np.lib.format.write_array(fid, np.asanyarray(val), allow_pickle=False)
-    if ready is not None:
-        ready.close()
+    try:
+        with zipfile.ZipFile(f, mode="w", compression=mode, compresslevel=ZIP_LEVEL if compress else None) as zf:
+            for key, val in arrays.items():
+                with zf.open(key + ".npy", "w", force_zip64=True) as fid:  # numpy forces zip64 (gh-10776)
+                    if ready is not None and hasattr(fid, "_compressor"):
+                        fid._compressor = _Deflated(next(ready))  # zipfile still counts the bytes and their CRC
+                    np.lib.format.write_array(fid, np.asanyarray(val), allow_pickle=False)
+    finally:
+        if ready is not None:
+            ready.close()  # the threads are done (or cancelled) before the file is renamed or removed
 
 
 # Members are deflated in parallel when the arrays hold at least this many bytes (below, the
