@@ -63,11 +63,15 @@ class _Console:
         self._console = None
 
     def __getattr__(self, name):
+        return getattr(self.real(), name)
+
+    def real(self):
+        """The rich Console itself, for rich's own objects (a Progress enters it: `with console`)."""
         if self._console is None:
             from rich.console import Console
 
             self._console = Console(**self._kw)
-        return getattr(self._console, name)
+        return self._console
 
 
 def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
@@ -923,7 +927,7 @@ class _progress:
 
         self.prog = Progress(TextColumn("{task.description}"), BarColumn(),
                              TextColumn("{task.completed:.1f}/{task.total:.1f} s simulated"),
-                             TimeElapsedColumn(), TimeRemainingColumn(), console=err, transient=True)
+                             TimeElapsedColumn(), TimeRemainingColumn(), console=err.real(), transient=True)
         self.prog.__enter__()
         self.task = self.prog.add_task(self.what, total=1.0)
 
@@ -948,7 +952,7 @@ def _activity(what: str, enabled: bool = True):
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     prog = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                    console=err, transient=True)
+                    console=err.real(), transient=True)
 
     class _Ctx:
         def __enter__(self):

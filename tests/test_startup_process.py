@@ -148,3 +148,32 @@ def test_a_large_trace_deflated_on_several_cores_is_the_one_written_on_one(tmp_p
     back = tr.read_npz(par)
     assert back.meta == trace.meta and np.array_equal(back.time, t)
     assert all(np.array_equal(back[k], v) for k, v in outputs.items())
+
+
+@pytest.mark.parametrize("target", ["fictive", "hindlegs"])
+def test_on_a_terminal_the_progress_display_and_the_end_work(tmp_path, target):
+    """On a terminal a run shows rich's progress display (a body run's bar, a bodyless run's
+    spinner) on stderr: rich gets the Console itself (cli._Console.real), and the npgc
+    process ends with the summary printed and exit code 0."""
+    import pty
+
+    master, slave = pty.openpty()
+    env = dict(os.environ, PYTHONPATH=str(ROOT), COLUMNS="100")
+    p = subprocess.Popen([PY, "-m", "npgdsl.cli", "sim", target, "--duration", "0.2", "--out", str(tmp_path / "t.npz")],
+                         cwd=ROOT, env=env, stdin=slave, stdout=slave, stderr=slave, close_fds=True)
+    os.close(slave)
+    chunks = []
+    while True:
+        try:
+            b = os.read(master, 1 << 16)
+        except OSError:  # EIO: the other side is closed
+            break
+        if not b:
+            break
+        chunks.append(b)
+    os.close(master)
+    rc = p.wait(timeout=600)
+    text = b"".join(chunks).decode("utf-8", "replace")
+    assert rc == 0, text
+    assert "Traceback" not in text and "TypeError" not in text, text
+    assert "summary" in text and (tmp_path / "t.summary.json").is_file()
