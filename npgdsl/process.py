@@ -9,16 +9,16 @@ object (and DART's world and LLVM's engine behind them): 0.15-0.2 s in all. So, 
 this process *is* ``npgc`` (the console script, or ``python -m npgdsl.cli``; never when
 ``main`` is called from a test or another program):
 
-* the one-shot commands (ONE_SHOT: ``sim``, ``check``) run with the collector paused, as the
-  front end's passes already do (objects are still freed by their reference counts; only
-  cycles wait, and the process ends with the command);
+* ``sim`` and ``check`` (PAUSED) run with the collector paused, as the front end's passes
+  already do (objects are still freed by their reference counts; only cycles wait, and the
+  process ends with the command);
 * when any command is done, every object is frozen (``gc.freeze``): the shutdown's
   collections skip them;
-* a one-shot command then ends the process itself (:func:`finish`): stdout and stderr
-  flushed, the ``atexit`` handlers run (``weakref.finalize`` among them), ``os._exit`` with
-  the command's exit code. Every file the command wrote is closed by then (atomic writes).
-
-Sweeps, tuning, the language server and the viewer keep the collector and the ordinary end.
+* every command but the long-running ones (LONG_RUNNING: the language server, the viewer,
+  sweeps, tuning) then ends the process itself (:func:`finish`; ``npgc --help`` too): stdout
+  and stderr flushed, the ``atexit`` handlers run (``weakref.finalize`` among them),
+  ``os._exit`` with the command's exit code. Every file a command writes is closed by then
+  (atomic writes); a thread still running means the ordinary end.
 """
 from __future__ import annotations
 
@@ -28,9 +28,10 @@ import os
 import sys
 from collections.abc import Sequence
 
-__all__ = ["is_entry", "entry_process", "finish", "ONE_SHOT"]
+__all__ = ["is_entry", "entry_process", "finish", "PAUSED", "LONG_RUNNING"]
 
-ONE_SHOT = ("sim", "check")
+PAUSED = ("sim", "check")
+LONG_RUNNING = ("lsp", "view", "sweep", "tune")
 _SCRIPTS = ("npgc", "npgc.exe", "npgc-script.py")
 
 
@@ -53,7 +54,7 @@ def entry_process(argv: Sequence[str] | None):
     if not is_entry():
         yield
         return
-    if _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT:
+    if _command(sys.argv[1:] if argv is None else argv) in PAUSED:
         gc.disable()
     try:
         yield
@@ -62,14 +63,14 @@ def entry_process(argv: Sequence[str] | None):
 
 
 def finish(code: int, argv: Sequence[str] | None) -> int:
-    """The end of a one-shot command of the npgc process: standard streams flushed, the
+    """The end of a command of the npgc process that is not LONG_RUNNING: standard streams flushed, the
     ``atexit`` handlers run (``weakref.finalize`` among them), then the process ends without
     the interpreter's teardown of every module and object (and the C++ destructors of DART's
     world and LLVM's engine behind them). Anywhere else: returns ``code``."""
     import atexit
 
     threading = sys.modules.get("threading")
-    if not (is_entry() and _command(sys.argv[1:] if argv is None else argv) in ONE_SHOT) \
+    if not is_entry() or _command(sys.argv[1:] if argv is None else argv) in LONG_RUNNING \
             or not hasattr(atexit, "_run_exitfuncs") or (threading is not None and threading.active_count() > 1):
         return code  # the ordinary end (it joins the threads still running)
     for stream in (sys.stdout, sys.stderr):

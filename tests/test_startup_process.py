@@ -104,14 +104,17 @@ sys.exit(rc)
 """
 
 
-@pytest.mark.parametrize("command, one_shot, rc", [(["check", "examples/fictive.circuit"], True, 0),
-                                                   (["check", "no/such.circuit"], True, 1),
-                                                   (["--version"], False, 0)])
-def test_only_the_npgc_process_pauses_and_freezes_its_collector_and_ends_at_once(tmp_path, command, one_shot, rc):
-    """npgdsl/process.py: in the npgc process (here a script called npgc) a one-shot command
-    runs with the collector paused, freezes it, runs the atexit handlers and ends with the
-    command's exit code and its output flushed, without returning from main; elsewhere
-    (python -c, a test, a program) main returns and the collector is left alone."""
+@pytest.mark.parametrize("command, paused, at_once, rc", [(["check", "examples/fictive.circuit"], True, True, 0),
+                                                          (["check", "no/such.circuit"], True, True, 1),
+                                                          (["--version"], False, True, 0),
+                                                          (["view", "--help"], False, False, 0)])
+def test_only_the_npgc_process_pauses_and_freezes_its_collector_and_ends_at_once(tmp_path, command, paused,
+                                                                                 at_once, rc):
+    """npgdsl/process.py: in the npgc process (here a script called npgc) sim and check run
+    with the collector paused; every command freezes it; a command that is not long-running
+    runs the atexit handlers and ends with its exit code and its output flushed, without
+    returning from main; elsewhere (python -c, a test, a program) main returns and the
+    collector is left alone."""
     env = dict(os.environ, PYTHONPATH=str(ROOT))
     script = tmp_path / "npgc"  # the console script's name: this process is npgc
     script.write_text(_GC_CHILD)
@@ -125,8 +128,8 @@ def test_only_the_npgc_process_pauses_and_freezes_its_collector_and_ends_at_once
         line = [x for x in p.stdout.splitlines() if x.startswith("GC ")]
         assert line, (p.stdout, p.stderr)
         _, enabled, frozen, = line[-1].split()
-        assert enabled == str(not (entry and one_shot)) and frozen == str(entry), (argv, command, line)
-        assert ("RETURNED" in p.stdout) == (not (entry and one_shot)), p.stdout
+        assert enabled == str(not (entry and paused)) and frozen == str(entry), (argv, command, line)
+        assert ("RETURNED" in p.stdout) == (not (entry and at_once)), p.stdout
 
 
 def test_a_large_trace_deflated_on_several_cores_is_the_one_written_on_one(tmp_path, monkeypatch):
