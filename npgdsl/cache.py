@@ -299,8 +299,8 @@ def _install_light_load(caching) -> None:
         if not _ours(self):
             return full(self, sig, target_context)
         from numba.core.runtime import rtsys
-        import numba.cpython.hashing  # noqa: F401 - its import defines the hash secret's symbols
 
+        importlib.import_module("numba.cpython.hashing")  # its import defines the hash secret's symbols
         rtsys.initialize(target_context)
         with self._guard_against_spurious_io_errors():
             return self._load_overload(sig, target_context)

@@ -63,10 +63,11 @@ def entry_process(argv: Sequence[str] | None):
 
 
 def finish(code: int, argv: Sequence[str] | None) -> int:
-    """The end of a command of the npgc process that is not LONG_RUNNING: standard streams flushed, the
-    ``atexit`` handlers run (``weakref.finalize`` among them), then the process ends without
-    the interpreter's teardown of every module and object (and the C++ destructors of DART's
-    world and LLVM's engine behind them). Anywhere else: returns ``code``."""
+    """The end of a command of the npgc process that is not LONG_RUNNING: standard streams
+    flushed, the ``atexit`` handlers run (``weakref.finalize`` among them), then the process
+    ends without the interpreter's teardown of every module and object (and the C++
+    destructors of DART's world and LLVM's engine behind them). Anywhere else (and while a
+    thread still runs): returns ``code``."""
     import atexit
 
     threading = sys.modules.get("threading")
