@@ -63,11 +63,15 @@ class _Console:
         self._console = None
 
     def __getattr__(self, name):
+        return getattr(self.real(), name)
+
+    def real(self):
+        """The rich Console itself, for rich's own objects (a Progress enters it: `with console`)."""
         if self._console is None:
             from rich.console import Console
 
             self._console = Console(**self._kw)
-        return getattr(self._console, name)
+        return self._console
 
 
 def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
@@ -844,7 +848,8 @@ def sim(
         if integrator not in ("exp_euler", "rk4"):
             raise _user_error("E090", f"--integrator {integrator!r}: the integrators are exp_euler and rk4")
         tgt = dataclasses.replace(tgt, model=tgt.model.model_copy(update={"integrator": integrator}))
-    _check_set_file_entries(_namespace(tgt), entries)
+    if entries:  # built again by the run: only when there are --set-file entries to check
+        _check_set_file_entries(_namespace(tgt), entries)
     trace_path, summary_path = _out_paths(out_path, tgt.name)
     from .io.atomic import check_writable  # issue 15: before the run, not after it
 
@@ -928,7 +933,7 @@ class _progress:
 
         self.prog = Progress(TextColumn("{task.description}"), BarColumn(),
                              TextColumn("{task.completed:.1f}/{task.total:.1f} s simulated"),
-                             TimeElapsedColumn(), TimeRemainingColumn(), console=err, transient=True)
+                             TimeElapsedColumn(), TimeRemainingColumn(), console=err.real(), transient=True)
         self.prog.__enter__()
         self.task = self.prog.add_task(self.what, total=1.0)
 
@@ -953,7 +958,7 @@ def _activity(what: str, enabled: bool = True):
     from rich.progress import Progress, SpinnerColumn, TextColumn, TimeElapsedColumn
 
     prog = Progress(SpinnerColumn(), TextColumn("{task.description}"), TimeElapsedColumn(),
-                    console=err, transient=True)
+                    console=err.real(), transient=True)
 
     class _Ctx:
         def __enter__(self):
@@ -1192,9 +1197,12 @@ def main(argv: list[str] | None = None) -> int:
 
     from .errors import UserError
 
+    from .process import entry_process, finish
+
     code = 0
     try:
-        rv = app(args=argv, prog_name="npgc", standalone_mode=False)
+        with entry_process(argv):  # the collector of the npgc process (npgdsl/process.py)
+            rv = app(args=argv, prog_name="npgc", standalone_mode=False)
         code = rv if isinstance(rv, int) else 0
     except Exit as e:
         code = e.exit_code
@@ -1220,7 +1228,7 @@ def main(argv: list[str] | None = None) -> int:
             sys.stderr.write("help: this is a bug in npgdsl; rerun with NPGDSL_DEBUG=1 for the traceback and report it\n")
         code = 2
     sys.stdout.flush()
-    return code
+    return finish(code, argv)
 
 
 def _show_usage_error(e) -> None:
