@@ -111,6 +111,16 @@ def _callbacks(cls) -> dict[str, tuple[Any, bool]]:
     return table
 
 
+def _infix(node, op: str):
+    """The callback of a rule ``a OP b`` whose operator is fixed by the rule: ``node(span, op, a, b)``."""
+
+    @v_args(meta=True)
+    def build(self, meta, ch):
+        return node(self._span(meta), op, ch[0], ch[1])
+
+    return build
+
+
 class _Build(Transformer):
     def __init__(self, path: str, text: str):
         super().__init__(visit_tokens=False)
@@ -259,13 +269,8 @@ class _Build(Transformer):
     def dim_pow(self, meta, ch):
         return DPow(self._span(meta), ch[0], int(ch[1]))
 
-    @v_args(meta=True)
-    def dim_mul(self, meta, ch):
-        return DBin(self._span(meta), "*", ch[0], ch[1])
-
-    @v_args(meta=True)
-    def dim_div(self, meta, ch):
-        return DBin(self._span(meta), "/", ch[0], ch[1])
+    dim_mul = _infix(DBin, "*")
+    dim_div = _infix(DBin, "/")
 
     # -- modules
     @v_args(meta=True)
@@ -481,24 +486,13 @@ class _Build(Transformer):
         return EUnary(self._span(meta), "not", ch[0])
 
     @v_args(meta=True)
-    def binop(self, meta, ch):
+    def binop(self, meta, ch):  # also `compare`: the operator is the middle token
         return EBinary(self._span(meta), str(ch[1]), ch[0], ch[2], self._tspan(ch[1]))
 
-    @v_args(meta=True)
-    def compare(self, meta, ch):
-        return EBinary(self._span(meta), str(ch[1]), ch[0], ch[2], self._tspan(ch[1]))
-
-    @v_args(meta=True)
-    def pow(self, meta, ch):
-        return EBinary(self._span(meta), "^", ch[0], ch[1])
-
-    @v_args(meta=True)
-    def and_op(self, meta, ch):
-        return EBinary(self._span(meta), "and", ch[0], ch[1])
-
-    @v_args(meta=True)
-    def or_op(self, meta, ch):
-        return EBinary(self._span(meta), "or", ch[0], ch[1])
+    compare = binop
+    pow = _infix(EBinary, "^")
+    and_op = _infix(EBinary, "and")
+    or_op = _infix(EBinary, "or")
 
 
 @dataclass(frozen=True)

@@ -7,8 +7,8 @@ file ever checked, not one per edit. An entry holds a sha256 of the file's text,
 tree, and a sha256 of the whole payload; it is used only when both match, and it is
 written only for a file that parsed without a diagnostic and is at most
 ``MAX_CACHED_CHARS`` long (a generated 100 k-neuron file would cost more to store than to
-parse once). The key covers the grammar and the code that builds trees (``syntax.py``,
-``units.py``, ``model.py``, ``frozen.py`` and this file) and the Python version: a change
+parse once). The key covers the grammar and the code that builds trees (``syntax.py``, ``parser.py``,
+``units.py``, ``model.py``, ``frozen.py`` and this file), lark's version and the Python version: a change
 to any of them makes every entry a miss.
 
 The tree is stored with :mod:`marshal` (plain tuples, strings and numbers; loading runs no
@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import dataclasses
 import hashlib
+import importlib.util
 import marshal
 import sys
 from pathlib import Path
@@ -28,7 +29,7 @@ from typing import Any
 
 MAGIC = b"npgdsl-syntax-tree 1\n"
 MAX_CACHED_CHARS = 200_000
-_CODE = ("syntax.py", "units.py", "model.py", "frozen.py", "treecache.py")
+_CODE = ("syntax.py", "parser.py", "units.py", "model.py", "frozen.py", "treecache.py")
 
 # tags of the encoded form (every tuple of the encoding is tagged; scalars are themselves)
 _TUPLE, _LIST, _NODE, _SPAN = 0, 1, 2, 3
@@ -52,6 +53,8 @@ def _code() -> str:
         for name in _CODE:
             h.update(b"\0" + (here / name).read_bytes())
         h.update(f"{sys.version_info[0]}.{sys.version_info[1]} {marshal.version}".encode())
+        lark_init = importlib.util.find_spec("lark").origin  # its version, without importing lark
+        h.update(b"\0" + Path(lark_init).read_bytes())
         _code_key = h.hexdigest()
     return _code_key
 

@@ -133,3 +133,17 @@ def test_a_hit_imports_no_lark(cache):
     second = subprocess.run([sys.executable, "-c", code], cwd=ROOT, env=env, capture_output=True, text=True)
     assert json.loads(first.stdout) == [True, True], first.stderr
     assert json.loads(second.stdout) == [True, False], second.stderr
+
+
+def test_the_key_covers_the_code_that_builds_trees():
+    """Every module that makes syntax nodes is hashed into the key (a change to the builder
+    must not serve old trees)."""
+    import re
+
+    here = ROOT / "npgdsl"
+    makers = {p.name for p in here.glob("*.py")
+              if re.search(r"^from \.syntax import|^from \. import syntax", p.read_text(), re.M)
+              and re.search(r"class _Build|def parse_text", p.read_text())}
+    assert makers <= set(treecache._CODE), makers - set(treecache._CODE)
+    assert {"syntax.py", "parser.py"} <= set(treecache._CODE)
+    assert all((here / name).is_file() for name in treecache._CODE)
