@@ -33,11 +33,11 @@ from npgdsl.frontend import check_files  # noqa: E402
 # name: (low, high, unit of the bounds as written in best.yaml, scale from that unit to SI)
 SPACE = {
     "roll_tone": (0.0, 0.5, "", 1.0),
-    "roll_k_stance": (0.0, 1.0, "", 1.0),
+    "roll_k_stance": (0.0, 3.0, "", 1.0),
     "roll_k_swing": (0.0, 3.0, "", 1.0),
-    "roll_kp": (1.0, 30.0, "", 1.0),
+    "roll_kp": (0.0, 60.0, "", 1.0),
     "roll_kv": (0.0, 1.0, "s", 1.0),
-    "roll_k_len": (2.0, 60.0, "", 1.0),
+    "roll_k_len": (2.0, 120.0, "", 1.0),
     "roll_kv_len": (0.0, 0.5, "s", 1.0),
     "coord_contra": (0.0, 1.0, "", 1.0),
     "coord_contra_fore": (0.0, 1.0, "", 1.0),
@@ -48,6 +48,8 @@ SPACE = {
     "coord_swing_delay": (40.0, 200.0, "ms", 1e-3),
     "coord_land_delay": (20.0, 200.0, "ms", 1e-3),
     "coord_land_force": (0.5, 10.0, "N", 1.0),
+    "coord_unload": (0.0, 2.0, "", 1.0),
+    "coord_unload_force": (1.0, 15.0, "N", 1.0),
     "pitch_k_fore": (0.0, 2.0, "", 1.0),
     "pitch_k_hind": (0.0, 2.0, "", 1.0),
     "pitch_kp": (1.0, 30.0, "", 1.0),
@@ -116,6 +118,9 @@ def main(argv=None) -> int:
     ap.add_argument("--pop", type=int, default=10)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--sigma", type=float, default=0.3)
+    ap.add_argument("--scenario", default="cat", help="a scenario name or file (default cat)")
+    ap.add_argument("--agg", choices=("mean", "max"), default="mean",
+                    help="how the battery's scores combine: their mean, or the worst (a basin, not a spike)")
     ap.add_argument("--start", help="a best.yaml or history line's values (JSON) to start from")
     ap.add_argument("--battery", nargs="*", default=[],
                     help="extra runs per candidate, each a comma-separated list of scenario --set values "
@@ -123,11 +128,11 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
-    R = Runner()
+    R = Runner(a.scenario)
     names = list(SPACE)
     x0 = [0.5] * len(names)
     if a.start:
-        st = json.loads(Path(a.start).read_text()) if Path(a.start).exists() else json.loads(a.start)
+        st = _start_values(a.start)
         for i, n in enumerate(names):
             if n in st:
                 lo, hi = SPACE[n][:2]
@@ -151,7 +156,7 @@ def main(argv=None) -> int:
                     s1, i1 = score(o, a.duration)
                     ss.append(s1)
                     infos.append(i1)
-                s = float(np.mean(ss))
+                s = float(np.mean(ss) if a.agg == "mean" else np.max(ss))
                 info = dict(infos[0])
                 if a.battery:
                     info["battery_falls"] = [i.get("fall") for i in infos]
@@ -168,6 +173,20 @@ def main(argv=None) -> int:
         print(f"gen {g}: best {min(F):.3f} median {float(np.median(F)):.3f}; so far {best['score']:.3f} "
               f"(fall {best.get('fall')}, speed {best.get('speed', 0):.3f})", flush=True)
     return 0
+
+
+def _start_values(src: str) -> dict:
+    """A start point: a best.yaml (its ``set:``, in the units SPACE writes), a JSON file or a JSON text."""
+    p = Path(src)
+    if p.exists() and p.suffix in (".yaml", ".yml"):
+        import yaml
+
+        out = {}
+        for k, v in (yaml.safe_load(p.read_text()).get("set") or {}).items():
+            if k in SPACE:
+                out[k] = float(str(v).split()[0])
+        return out
+    return json.loads(p.read_text()) if p.exists() else json.loads(src)
 
 
 def _write_best(path: Path, rec: dict) -> None:
