@@ -42,11 +42,11 @@ SPACE = {
     "coord_contra": (0.0, 1.0, "", 1.0),
     "coord_contra_fore": (0.0, 1.0, "", 1.0),
     "coord_touch": (0.05, 3.0, "", 1.0),
-    "coord_ipsi": (0.0, 2.0, "", 1.0),
+    "coord_ipsi": (0.0, 4.0, "", 1.0),
     "coord_fore_hold": (0.0, 1.0, "", 1.0),
     "coord_fore_gate": (0.0, 1.0, "", 1.0),
     "coord_swing_delay": (40.0, 200.0, "ms", 1e-3),
-    "coord_land_delay": (20.0, 200.0, "ms", 1e-3),
+    "coord_land_delay": (20.0, 400.0, "ms", 1e-3),
     "coord_land_force": (0.5, 10.0, "N", 1.0),
     "coord_unload": (0.0, 2.0, "", 1.0),
     "coord_unload_force": (1.0, 15.0, "N", 1.0),
@@ -55,8 +55,8 @@ SPACE = {
     "pitch_kp": (1.0, 30.0, "", 1.0),
     "pitch_kv": (0.0, 1.0, "s", 1.0),
     "trunk_com": (0.0, 3.0, "cm", 1e-2),
-    "body.girdles.hip.pitch": (0.0, 8.0, "deg", math.pi / 180),
-    "body.girdles.shoulder.pitch": (-4.0, 4.0, "deg", math.pi / 180),
+    "body.girdles.hip.pitch": (0.0, 12.0, "deg", math.pi / 180),
+    "body.girdles.shoulder.pitch": (-8.0, 4.0, "deg", math.pi / 180),
 }
 
 
