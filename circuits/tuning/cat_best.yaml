@@ -1,27 +1,27 @@
-# tools/cat_search.py best: score 15.8901, fall None, speed 0.562 m/s (generation 4)
+# tools/cat_search.py best: score 19.0459, fall None, speed 0.561 m/s (generation 12)
 set:
-  "roll_tone": 0.4773981472749212
-  "roll_k_stance": 0.05541229463731204
-  "roll_k_swing": 0.323125675290751
-  "roll_kp": 7.408169081946434
-  "roll_kv": "0.6810932515612276 s"
-  "roll_k_len": 12.445797098034694
-  "roll_kv_len": "0.4238045159599379 s"
-  "coord_contra": 0.523093407917836
-  "coord_contra_fore": 0.25381611146376226
-  "coord_touch": 1.134075990516762
-  "coord_ipsi": 1.999737820530659
-  "coord_fore_hold": 0.6821808994977253
-  "coord_fore_gate": 0.010441435319466884
-  "coord_swing_delay": "97.95529574957541 ms"
-  "coord_land_delay": "195.1092405100107 ms"
-  "coord_land_force": "2.799543840273214 N"
-  "coord_unload": 0.07997706657266195
-  "coord_unload_force": "8.83311345006253 N"
-  "pitch_k_fore": 1.0527714293158577
-  "pitch_k_hind": 1.2404924550771474
-  "pitch_kp": 1.8225219350569621
-  "pitch_kv": "0.9838882002414959 s"
-  "trunk_com": "2.273042749775994 cm"
-  "body.girdles.hip.pitch": "7.952614134790609 deg"
-  "body.girdles.shoulder.pitch": "-3.814798294504094 deg"
+  "roll_tone": 0.42985741236518893
+  "roll_k_stance": 0.009458432173537912
+  "roll_k_swing": 0.4139380113879208
+  "roll_kp": 17.419137946957754
+  "roll_kv": "0.638491476730256 s"
+  "roll_k_len": 14.695758512208426
+  "roll_kv_len": "0.3842513742559853 s"
+  "coord_contra": 0.5679670051991438
+  "coord_contra_fore": 0.31849831934222134
+  "coord_touch": 1.0245282271133078
+  "coord_ipsi": 2.119702354613451
+  "coord_fore_hold": 0.7178511197361377
+  "coord_fore_gate": 0.09779860205113354
+  "coord_swing_delay": "78.18783274116419 ms"
+  "coord_land_delay": "204.87514620765626 ms"
+  "coord_land_force": "3.142353812640073 N"
+  "coord_unload": 1.1799930455470333
+  "coord_unload_force": "5.840879317504777 N"
+  "pitch_k_fore": 0.9726738182584566
+  "pitch_k_hind": 1.2322323229848928
+  "pitch_kp": 1.0606149570190873
+  "pitch_kv": "0.8168752193006056 s"
+  "trunk_com": "2.206340641060549 cm"
+  "body.girdles.hip.pitch": "7.801465443367805 deg"
+  "body.girdles.shoulder.pitch": "-4.01471396500928 deg"
