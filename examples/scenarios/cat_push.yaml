@@ -3,8 +3,7 @@
 #   npgc sim examples/scenarios/cat_push.yaml
 # The cat's mass is about 3.1 kg (trunk 2.33 kg + four legs), so 0.31 N*s gives it about
 # 0.1 m/s sideways, the size of issue 10's push battery. (The cat as tuned falls by itself at
-# 17.8 s; with this push it does not fall in these 12 s, pushed the other way it falls at 6.8 s;
-# docs/quadruped.md.)
+# 17.6 s; with this push it falls at 6.84 s, 0.84 s after it; docs/quadruped.md.)
 scenario: cat_push
 extends: cat
 doc: the whole cat with a sideways push on the trunk at 6 s
