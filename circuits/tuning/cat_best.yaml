@@ -1,25 +1,27 @@
-# tools/cat_search.py best: score 0.1495, fall None, speed 0.585 m/s (generation 11)
+# tools/cat_search.py best: score 19.0459, fall None, speed 0.561 m/s (generation 12)
 set:
-  "roll_tone": 0.40121387625412247
-  "roll_k_stance": 0.9994184267799812
-  "roll_k_swing": 0.0007046958230100779
-  "roll_kp": 29.93456968719701
-  "roll_kv": "0.48585874114149596 s"
-  "roll_k_len": 21.790581364553486
-  "roll_kv_len": "0.33442888080947125 s"
-  "coord_contra": 0.07854290473963776
-  "coord_contra_fore": 0.6009965030109697
-  "coord_touch": 0.8387701069745251
-  "coord_ipsi": 1.5673798180601792
-  "coord_fore_hold": 0.7542930383483342
-  "coord_fore_gate": 0.10894141543431549
-  "coord_swing_delay": "71.71578344698851 ms"
-  "coord_land_delay": "193.42781134592397 ms"
-  "coord_land_force": "2.3285576696110155 N"
-  "pitch_k_fore": 1.949938331191576
-  "pitch_k_hind": 0.8546387131015176
-  "pitch_kp": 1.3123717265094133
-  "pitch_kv": "0.6632683550442068 s"
-  "trunk_com": "2.3457613355057667 cm"
-  "body.girdles.hip.pitch": "7.641651552945374 deg"
-  "body.girdles.shoulder.pitch": "-2.803475223558193 deg"
+  "roll_tone": 0.42985741236518893
+  "roll_k_stance": 0.009458432173537912
+  "roll_k_swing": 0.4139380113879208
+  "roll_kp": 17.419137946957754
+  "roll_kv": "0.638491476730256 s"
+  "roll_k_len": 14.695758512208426
+  "roll_kv_len": "0.3842513742559853 s"
+  "coord_contra": 0.5679670051991438
+  "coord_contra_fore": 0.31849831934222134
+  "coord_touch": 1.0245282271133078
+  "coord_ipsi": 2.119702354613451
+  "coord_fore_hold": 0.7178511197361377
+  "coord_fore_gate": 0.09779860205113354
+  "coord_swing_delay": "78.18783274116419 ms"
+  "coord_land_delay": "204.87514620765626 ms"
+  "coord_land_force": "3.142353812640073 N"
+  "coord_unload": 1.1799930455470333
+  "coord_unload_force": "5.840879317504777 N"
+  "pitch_k_fore": 0.9726738182584566
+  "pitch_k_hind": 1.2322323229848928
+  "pitch_kp": 1.0606149570190873
+  "pitch_kv": "0.8168752193006056 s"
+  "trunk_com": "2.206340641060549 cm"
+  "body.girdles.hip.pitch": "7.801465443367805 deg"
+  "body.girdles.shoulder.pitch": "-4.01471396500928 deg"
