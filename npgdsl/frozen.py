@@ -4,8 +4,8 @@ fields, inf and NaN serialised as strings).
 The passes build hundreds of thousands of records for a large circuit, every field made by
 the pass itself. ``Frozen.builder()`` gives them a constructor without validation:
 ``build(v1, v2, ...)`` (every field, in declaration order) is the same object as
-``cls(f1=v1, f2=v2, ...)`` (equal, same hash,
-same ``model_dump`` and fields set) in about half the time. A model read from JSON
+``cls(f1=v1, f2=v2, ...)`` (equal, same hash, same ``model_dump`` and fields set) in about
+half the time; its text is generated once per class. A model read from JSON
 (``model_validate_json``) is validated as a whole, as before.
 """
 from __future__ import annotations
@@ -24,20 +24,20 @@ class Frozen(BaseModel):
     @classmethod
     def builder(cls) -> Callable[..., Any]:
         """A constructor taking every field positionally, in the model's field order, without
-        validation: the caller guarantees each value's type."""
+        validation: the caller guarantees each value's type. (Its text is made once per class,
+        with one argument per field: a fixed signature is twice as fast as ``*values``.)"""
         order = tuple(cls.model_fields)
-        fields_set = frozenset(order)
-        n = len(order)
-
-        def build(*values: Any):
-            if len(values) != n:
-                raise TypeError(f"{cls.__name__}: {n} fields {order}, got {len(values)} values")
-            obj = _NEW(cls)
-            _SET(obj, "__dict__", dict(zip(order, values)))
-            _SET(obj, "__pydantic_fields_set__", set(fields_set))
-            _SET(obj, "__pydantic_extra__", None)
-            _SET(obj, "__pydantic_private__", None)
-            return obj
-
-        build.__qualname__ = build.__name__ = f"build_{cls.__name__}"
-        return build
+        if not all(name.isidentifier() and not name.startswith("_") for name in order):
+            raise TypeError(f"{cls.__name__}: a field name that cannot be an argument")
+        args = ", ".join(order)
+        items = ", ".join(f"{name!r}: {name}" for name in order)
+        text = (f"def build_{cls.__name__}({args}):\n"
+                f"    obj = _NEW(cls)\n"
+                f"    _SET(obj, '__dict__', {{{items}}})\n"
+                f"    _SET(obj, '__pydantic_fields_set__', set(fields_set))\n"
+                f"    _SET(obj, '__pydantic_extra__', None)\n"
+                f"    _SET(obj, '__pydantic_private__', None)\n"
+                f"    return obj\n")
+        scope = {"_NEW": _NEW, "_SET": _SET, "cls": cls, "fields_set": frozenset(order)}
+        exec(compile(text, f"<builder of {cls.__name__}>", "exec"), scope)  # noqa: S102 - our own text
+        return scope[f"build_{cls.__name__}"]

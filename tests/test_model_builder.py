@@ -28,7 +28,7 @@ def test_a_built_symbol_is_the_validated_one():
 
 def test_the_builder_takes_every_field_in_order():
     build = M.Span.builder()
-    with pytest.raises(TypeError, match="5 fields"):
+    with pytest.raises(TypeError, match="missing 2 required positional arguments"):
         build("a.circuit", 1, 2)
     s = build("a.circuit", 1, 2, None, None)
     assert s == M.Span(path="a.circuit", line=1, col=2)
