@@ -12,7 +12,6 @@ from dataclasses import dataclass, field
 from typing import Union
 
 from .model import Span
-from .resources import grammar_path  # noqa: F401 - public here (the grammar file)
 
 # ----------------------------------------------------------------------------
 # Syntax tree

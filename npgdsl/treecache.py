@@ -45,10 +45,10 @@ class _NotCacheable(Exception):
 def _code() -> str:
     global _code_key
     if _code_key is None:
-        from . import syntax
+        from .resources import grammar_path
 
         h = hashlib.sha256(MAGIC)
-        h.update(syntax.grammar_path().read_bytes())
+        h.update(grammar_path().read_bytes())
         here = Path(__file__).resolve().parent
         for name in _CODE:
             h.update(b"\0" + (here / name).read_bytes())

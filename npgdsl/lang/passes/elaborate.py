@@ -58,8 +58,7 @@ def _elaborate(prog: Program, circuit: str, tables: Tables) -> Netlist:
     check_slots(tree, tables)
     neurons = ns.neurons(tree.sites)
     rec = record(prog, decl, neurons, tables)
-    symbols = tables.symbols
-    return Netlist(circuit, decl.span, neurons, tuple(wiring.wires), tuple(symbols[k] for k in symbols),
+    return Netlist(circuit, decl.span, neurons, tuple(wiring.wires), tuple(tables.symbols.values()),
                    tuple(tables.signals.values()), legs, acts, tuple(tables.obligations),
                    record=rec.patterns, record_dt=rec.dt, record_inputs=rec.inputs)
 
