@@ -42,22 +42,13 @@ from pathlib import Path
 from types import ModuleType
 
 from . import __version__
+from .resources import cache_dir
 from .io.atomic import clean_stale_temporaries, file_lock
 from .errors import UserError
 
 __all__ = ["cache_dir", "kernel_hash", "kernel_name", "load_kernel", "Kernel", "warm_up", "body_source_hash"]
 
 PREFIX = "npgk_"
-
-
-def cache_dir() -> Path:
-    env = os.environ.get("NPGDSL_CACHE")
-    if env:
-        d = Path(env).expanduser()
-    else:
-        base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
-        d = Path(base).expanduser() / "npgdsl"
-    return d
 
 
 BODY_SOURCES = ("muscles.py", "loop.py", "native.py")  # npgdsl/body modules the kernel calls into

@@ -38,6 +38,9 @@ from typing import Any, Optional, Sequence
 import typer
 
 from . import __version__
+from .cli_text import install as _install_text_values
+
+_install_text_values()  # text options reach the commands without pydantic (npgdsl/cli_text.py)
 from .io.atomic import atomic_write_bytes, atomic_write_text
 
 # The target of `npgc sim` without TARGET (and so of `make sim`): the paper's
@@ -283,8 +286,21 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
                                        help="Also list each circuit's signals: name, unit, what it reads (the "
                                             "columns of an --inputs CSV)."),
           circuit: Optional[str] = typer.Option(None, "--circuit", metavar="NAME",
-                                                help="Check only this circuit of a file that holds several.")) -> None:
+                                                help="Check only this circuit of a file that holds several."),
+          no_cache: bool = typer.Option(False, "--no-cache",
+                                        help="Run every pass even when these files were checked clean before "
+                                             "and nothing they depend on has changed.")) -> None:
     """Check circuits. Exit 0 when valid; otherwise every diagnostic on stderr and exit 1."""
+    # a clean check of unchanged files is answered from the user cache (npgdsl.checkcache)
+    keep = body is None and not no_cache
+    if keep:
+        from . import checkcache
+
+        key = checkcache.command_key(files, (f"--circuit={circuit}", f"--signals={signals}"))
+        said = checkcache.lookup(key)
+        if said is not None:
+            sys.stdout.write(said)
+            return
     from .frontend import check_files
 
     res = check_files(list(files), body_checker=_body_checker_for(body), circuit=circuit)
@@ -292,19 +308,18 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
     if n_err or not res.ok:
         sys.stderr.write(f"{n_err} error{'s' if n_err != 1 else ''}\n")
         raise typer.Exit(1)
+    lines = []
     for m in res.models:
-        _say(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
-                  f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
+        lines.append(f"{m.name}: ok ({len(m.neurons)} neurons, {len(m.synapses)} synapses, "
+                     f"{len(m.symbols)} parameters, {len(m.signals)} signals)")
         if signals:
             from .units import format_dim
 
             for sg in m.signals:
-                _say(f"  {sg.name:28s} {format_dim(sg.dim) or '1':6s} {sg.quantity} of {sg.subject} "
-                          f"({sg.leg or 'circuit'})")
-    if circuit is not None:
-        return
+                lines.append(f"  {sg.name:28s} {format_dim(sg.dim) or '1':6s} {sg.quantity} of {sg.subject} "
+                             f"({sg.leg or 'circuit'})")
     roots = {os.path.realpath(m.sources[0].path) for m in res.models if m.sources}
-    for f in files:  # a library (kinds and modules, no circuit): say what it holds, not nothing
+    for f in files if circuit is None else ():  # a library (kinds and modules, no circuit): say what it holds
         if os.path.realpath(f) not in roots:
             from .lang.passes.parse import parse_file as parse
             from .syntax import KindDecl, ModuleDecl
@@ -312,7 +327,11 @@ def check(files: list[str] = typer.Argument(..., metavar="FILE...", help="Circui
             tree, _ = parse(Path(f).read_text(encoding="utf-8"), f)
             nk = sum(isinstance(i, KindDecl) for i in tree.items) if tree else 0
             nm = sum(isinstance(i, ModuleDecl) for i in tree.items) if tree else 0
-            _say(f"{f}: ok, a library ({nk} kinds, {nm} modules; no circuit to run)")
+            lines.append(f"{f}: ok, a library ({nk} kinds, {nm} modules; no circuit to run)")
+    said = "".join(line + "\n" for line in lines)
+    sys.stdout.write(said)
+    if keep and not res.diagnostics:
+        checkcache.store(key, res.inputs, said)
 
 
 @app.command("fmt")

@@ -65,6 +65,9 @@ class CheckResult:
     sources: dict[str, str] = field(default_factory=dict)
     # pass name -> its value: the whole program's for parse and resolve, else circuit name -> value
     stages: dict[str, Any] = field(default_factory=dict)
+    # every file the parse pass read or looked for ((absolute path, sha256 or None), see
+    # lang.passes.parse.Parsed.inputs), or None when a text came from ``sources``
+    inputs: tuple[tuple[str, str | None], ...] | None = ()
 
     @property
     def ok(self) -> bool:
@@ -119,18 +122,21 @@ def _check_files(paths, sources, body_checker, circuit, require_circuit, through
     diags: list[Diagnostic] = []
     srcs: dict[str, str] = {}
     stages: dict[str, Any] = {}
+    inputs: list | None = []
     for p in paths:
         r = _check_one(p, sources, body_checker, circuit, require_circuit, through)
         models.extend(r.models)
         diags.extend(r.diagnostics)
         srcs.update(r.sources)
+        inputs = None if inputs is None or r.inputs is None else inputs + list(r.inputs)
         for name, value in r.stages.items():
             if name in ("parse", "resolve"):
                 stages.setdefault(name, value)
             else:
                 stages.setdefault(name, {}).update(value)
     diags = list(_dedupe(diags))
-    return CheckResult(tuple(models) if not diags else tuple(), tuple(diags), srcs, stages)
+    return CheckResult(tuple(models) if not diags else tuple(), tuple(diags), srcs, stages,
+                       tuple(dict.fromkeys(inputs)) if inputs is not None else None)
 
 
 def _has_error(diags: Iterable[Diagnostic]) -> bool:
@@ -144,7 +150,7 @@ def _check_one(path: str, sources, body_checker, circuit, require_circuit, throu
     stages: dict[str, Any] = {"parse": parsed}
     diags = list(d0)
     if _has_error(d0):  # a file that did not parse or load: later passes would only report its echoes
-        return CheckResult((), tuple(_dedupe(diags)), srcs, stages)
+        return CheckResult((), tuple(_dedupe(diags)), srcs, stages, parsed.inputs)
     prog, d1 = resolve(parsed)
     stages["resolve"] = prog
     diags.extend(d1)
@@ -211,7 +217,7 @@ def _check_one(path: str, sources, body_checker, circuit, require_circuit, throu
                 stages["codegen"][m.name] = generate(stages["lower"][m.name])
     for name in PASS_NAMES[last + 1:]:
         stages.pop(name, None)
-    return CheckResult(tuple(models) if not diags else tuple(), tuple(diags), srcs, stages)
+    return CheckResult(tuple(models) if not diags else tuple(), tuple(diags), srcs, stages, parsed.inputs)
 
 
 def _jsonable(x: Any) -> Any:

@@ -1,7 +1,7 @@
 """The LALR parser of ``grammar/npgdsl.lark``, built once and kept in the user cache.
 
 Building the parser (reading the grammar, computing the LALR tables) costs about as much as
-checking a whole circuit, so the tables are stored in the cache folder (``cache.cache_dir()``)
+checking a whole circuit, so the tables are stored in the cache folder (``resources.cache_dir()``)
 as ``lark_<key>.marshal``, where the key is a hash over the grammar text, the parser options
 and the lark and Python versions. The file holds lark's own serialisation of the parser
 (``Lark.memo_serialize``: plain dicts, lists and strings, the data lark's standalone
@@ -34,7 +34,7 @@ def _key(grammar: str, options: dict) -> str:
 
 
 def cache_file(grammar: str, options: dict) -> Path:
-    from .cache import cache_dir
+    from .resources import cache_dir
 
     return cache_dir() / f"lark_{_key(grammar, options)}.marshal"
 
@@ -42,36 +42,26 @@ def cache_file(grammar: str, options: dict) -> Path:
 def _read(path: Path):
     from lark import Lark
 
-    try:
-        blob = path.read_bytes()
-    except OSError:
-        return None
-    if not blob.startswith(MAGIC):
-        return None
-    rest = blob[len(MAGIC):]
-    digest, _, payload = rest.partition(b"\n")
-    if hashlib.sha256(payload).hexdigest().encode() != digest:
+    from .io.sealed import read_sealed
+
+    data = read_sealed(path, MAGIC)
+    if data is None:
         return None
     try:
-        data = marshal.loads(payload)
         return Lark.__new__(Lark)._load(data)
     except Exception:  # noqa: BLE001 - a stale or foreign file: rebuild
         return None
 
 
 def _write(path: Path, parser) -> None:
+    """Keep the parser's tables; a read-only or unusable cache: the next process builds it again."""
     from lark.grammar import Rule
     from lark.lexer import TerminalDef
 
-    from .io.atomic import atomic_write_bytes
-    from .errors import UserError
+    from .io.sealed import write_sealed
 
     data, memo = parser.memo_serialize([TerminalDef, Rule])
-    payload = marshal.dumps({"data": data, "memo": memo})
-    try:
-        atomic_write_bytes(path, MAGIC + hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload)
-    except (OSError, UserError):
-        pass  # a read-only or unusable cache: the next process builds the parser again
+    write_sealed(path, MAGIC, {"data": data, "memo": memo})
 
 
 def cached_parser(grammar: str, **options):

@@ -2,10 +2,12 @@
 
 In a source checkout they are the top-level ``grammar/``, ``codegen/`` and
 ``circuits/`` folders; in an installed wheel they are shipped as
-``npgdsl/_data/...`` (see ``pyproject.toml``). One function finds either.
+``npgdsl/_data/...`` (see ``pyproject.toml``). One function finds either. The user
+cache's folder is found here too (:func:`cache_dir`).
 """
 from __future__ import annotations
 
+import os
 from functools import lru_cache
 from pathlib import Path
 
@@ -34,3 +36,13 @@ def codegen_dir() -> Path:
 
 def circuits_dir() -> Path:
     return data_dir("circuits")
+
+
+def cache_dir() -> Path:
+    """The user cache: kernels, parser tables, syntax trees, check results (``NPGDSL_CACHE``,
+    else ``$XDG_CACHE_HOME/npgdsl``, else ``~/.cache/npgdsl``)."""
+    env = os.environ.get("NPGDSL_CACHE")
+    if env:
+        return Path(env).expanduser()
+    base = os.environ.get("XDG_CACHE_HOME") or str(Path.home() / ".cache")
+    return Path(base).expanduser() / "npgdsl"

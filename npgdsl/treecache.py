@@ -2,7 +2,7 @@
 parsed again (the standard library's files, on every check).
 
 One entry per file path (``syntax/<hash of the path and the code>.marshal`` in
-``cache.cache_dir()``), overwritten when the file changes: the cache holds one tree per
+``resources.cache_dir()``), overwritten when the file changes: the cache holds one tree per
 file ever checked, not one per edit. An entry holds a sha256 of the file's text, the
 tree, and a sha256 of the whole payload; it is used only when both match, and it is
 written only for a file that parsed without a diagnostic and is at most
@@ -60,7 +60,7 @@ def _code() -> str:
 
 
 def _entry(path: str) -> Path:
-    from .cache import cache_dir
+    from .resources import cache_dir
 
     key = hashlib.sha256((_code() + "\0" + path).encode("utf-8", "surrogatepass")).hexdigest()[:32]
     return cache_dir() / "syntax" / f"{key}.marshal"
@@ -126,18 +126,15 @@ def load(text: str, path: str):
     """The tree cached for ``path`` if its text is ``text``, else None."""
     if len(text) > MAX_CACHED_CHARS:
         return None
+    from .io.sealed import read_sealed
+
+    entry = read_sealed(_entry(path), MAGIC)
     try:
-        blob = _entry(path).read_bytes()
-        if not blob.startswith(MAGIC):
-            return None
-        digest, _, payload = blob[len(MAGIC):].partition(b"\n")
-        if hashlib.sha256(payload).hexdigest().encode() != digest:
-            return None
-        text_hash, encoded = marshal.loads(payload)
+        text_hash, encoded = entry
         if text_hash != hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest():
             return None
         return _decoder()(encoded)
-    except Exception:  # noqa: BLE001 - any unreadable, stale or foreign entry is a miss
+    except Exception:  # noqa: BLE001 - a missing, stale or foreign entry is a miss
         return None
 
 
@@ -147,11 +144,8 @@ def store(text: str, path: str, tree) -> None:
         return
     try:
         encoded = _encode(tree)
-        payload = marshal.dumps((hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest(), encoded))
-        from .io.atomic import atomic_write_bytes
+    except Exception:  # noqa: BLE001 - _NotCacheable, or a tree too deep to encode: parse next time
+        return
+    from .io.sealed import write_sealed
 
-        entry = _entry(path)
-        entry.parent.mkdir(parents=True, exist_ok=True)
-        atomic_write_bytes(entry, MAGIC + hashlib.sha256(payload).hexdigest().encode() + b"\n" + payload)
-    except Exception:  # noqa: BLE001 - a read-only, full or unusable cache: parse next time
-        pass
+    write_sealed(_entry(path), MAGIC, (hashlib.sha256(text.encode("utf-8", "surrogatepass")).hexdigest(), encoded))

@@ -82,6 +82,7 @@ def test_the_parser_is_built_once_and_kept_in_the_cache(tmp_path):
     files[0].write_bytes(files[0].read_bytes()[:5000])
     assert parsecache._read(files[0]) is None
     shutil.rmtree(tmp_path / "c" / "syntax")  # the files' trees are cached too: make it parse
+    shutil.rmtree(tmp_path / "c" / "check")  # and the clean check's outcome (npgdsl.checkcache)
     assert _probe("check", "examples/fictive.circuit", env=env)["rc"] == 0
     assert parsecache._read(files[0]) is not None
     assert _probe("check", "examples/fictive.circuit", env={"NPGDSL_CACHE": "/dev/null"})["rc"] == 0

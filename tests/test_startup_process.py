@@ -132,23 +132,29 @@ def test_only_the_npgc_process_pauses_and_freezes_its_collector_and_ends_at_once
         assert ("RETURNED" in p.stdout) == (not (entry and at_once)), p.stdout
 
 
-def test_a_large_trace_deflated_on_several_cores_is_the_one_written_on_one(tmp_path, monkeypatch):
-    """io.trace._savez: members deflated by threads, the file byte for byte the sequential one."""
+@pytest.mark.parametrize("deflater", ["isal", "zlib"])
+def test_a_trace_deflated_by_isal_or_by_zlib_reads_back_the_same(tmp_path, monkeypatch, deflater):
+    """io.trace._savez: ISA-L deflates the members (zlib without isal); numpy.load reads
+    either file, every array equal to the one written, and the members are compressed."""
+    import zipfile
+
     from npgdsl.io import trace as tr
 
-    monkeypatch.setattr(tr.os, "sched_getaffinity", lambda pid: {0, 1, 2}, raising=False)
+    assert tr._isal is not None  # a dependency (pyproject.toml)
+    if deflater == "zlib":
+        monkeypatch.setattr(tr, "_isal", None)
     rng = np.random.default_rng(3)
     n = 6000
     t = np.arange(n) * 1e-3
-    outputs = {f"N{i}.u": np.cumsum(rng.normal(size=n)) * (i % 5) for i in range(60)}  # 60 x 48 kB
+    outputs = {f"N{i}.u": np.cumsum(rng.normal(size=n)) * (i % 5) for i in range(60)}
     outputs["empty.u"] = np.zeros(n)
     trace = tr.Trace(time=t, outputs=outputs, meta={"circuit": "x", "dt": 1e-3})
-    assert tr._deflated(trace.arrays) is not None  # large enough: the parallel path
-    par = tr.write_npz(tmp_path / "par.npz", trace)
-    monkeypatch.setattr(tr, "_deflated", lambda arrays: None)
-    seq = tr.write_npz(tmp_path / "seq.npz", trace)
-    assert par.read_bytes() == seq.read_bytes()
-    back = tr.read_npz(par)
+    path = tr.write_npz(tmp_path / "t.npz", trace)
+    with zipfile.ZipFile(path) as zf:
+        empty = zf.getinfo("empty.u.npy")
+        assert empty.compress_type == zipfile.ZIP_DEFLATED and empty.compress_size < empty.file_size / 20
+        assert zf.testzip() is None  # every member's CRC
+    back = tr.read_npz(path)
     assert back.meta == trace.meta and np.array_equal(back.time, t)
     assert all(np.array_equal(back[k], v) for k, v in outputs.items())
 

@@ -95,103 +95,39 @@ def write_npz(path: str | os.PathLike, trace: Trace, meta: Mapping | None = None
     return path
 
 
-# Deflate level of a trace: the samples of a run compress about 2x at any level, and level 1
-# writes a 12 s hindlegs trace 1.7x faster than numpy's default (6) for a file 0.6 % larger.
-ZIP_LEVEL = 1
-# Deflate strategy: run-length matches only (zlib's Z_RLE). A trace's bytes are float64
-# samples, whose repeats are runs (sign and exponent bytes, zero tails) far more than longer
-# matches: a 12 s hindlegs trace deflates 1.8x faster than with the default strategy, for a
-# file 9 % larger (not in the paper). Any deflate stream is read by numpy.load alike.
-ZIP_STRATEGY = zlib.Z_RLE
+# Members are deflated by ISA-L's igzip (the ``isal`` package, a dependency) at its level 1:
+# a 12 s hindlegs trace (253 columns, 24 MB) deflates in 0.03-0.05 s, 6-7x faster than zlib's
+# fastest (level 1, run-length strategy: 0.28 s on one core), into a file 7 % smaller (11.7 MB
+# against 12.6; benchmarks/bench_trace_write.py). Without isal (a platform it has no wheel for)
+# zlib writes it as before. Any deflate stream is read by numpy.load alike.
+ZIP_LEVEL = 1  # isal's level (0-3); zlib's when it deflates (not in the paper)
+ZIP_STRATEGY = zlib.Z_RLE  # zlib's strategy when it deflates: float64 samples repeat in runs
+
+try:
+    from isal import isal_zlib as _isal
+except ImportError:  # pragma: no cover - isal is a dependency; zlib stands in without it
+    _isal = None
+
+
+def _compressor():
+    """A raw deflate compressor (zipfile's: no header, 15-bit window)."""
+    if _isal is not None:
+        return _isal.compressobj(ZIP_LEVEL, _isal.DEFLATED, -15)
+    return zlib.compressobj(ZIP_LEVEL, zlib.DEFLATED, -15, 8, ZIP_STRATEGY)
 
 
 def _savez(f, arrays: dict, compress: bool) -> None:
-    """``numpy.savez_compressed`` (or ``savez``) at ZIP_LEVEL and ZIP_STRATEGY: the same NPZ
-    format, read by ``numpy.load``. A large trace's members are deflated on several cores at
-    once (:func:`_deflated`); the file is byte for byte the one written on one core."""
+    """``numpy.savez_compressed`` (or ``savez``) with :func:`_compressor`: the same NPZ
+    format, read by ``numpy.load``."""
     import zipfile
 
     mode = zipfile.ZIP_DEFLATED if compress else zipfile.ZIP_STORED
-    ready = (_deflated(arrays) or map(_deflate, arrays.values())) if compress else None
-    try:
-        with zipfile.ZipFile(f, mode="w", compression=mode, compresslevel=ZIP_LEVEL if compress else None) as zf:
-            for key, val in arrays.items():
-                with zf.open(key + ".npy", "w", force_zip64=True) as fid:  # numpy forces zip64 (gh-10776)
-                    if ready is not None:
-                        stream = next(ready)
-                        if hasattr(fid, "_compressor"):  # else zipfile deflates it (default strategy)
-                            fid._compressor = _Deflated(stream)  # zipfile still counts the bytes and their CRC
-                    np.lib.format.write_array(fid, np.asanyarray(val), allow_pickle=False)
-    finally:
-        if hasattr(ready, "close"):
-            ready.close()  # the threads are done (or cancelled) before the file is renamed or removed
-
-
-# Members are deflated in parallel when the arrays hold at least this many bytes (below, the
-# threads cost more than they save), by up to PARALLEL_DEFLATE threads (not in the paper).
-PARALLEL_DEFLATE_BYTES = 1 << 21
-PARALLEL_DEFLATE = 4
-
-
-def _npy_bytes(val) -> bytes:
-    import io
-
-    buf = io.BytesIO()
-    np.lib.format.write_array(buf, np.asanyarray(val), allow_pickle=False)
-    return buf.getvalue()
-
-
-def _deflate(val) -> bytes:
-    """The member ``val`` as a raw deflate stream (zipfile's: no zlib header, 15-bit window)
-    at ZIP_LEVEL and ZIP_STRATEGY."""
-    c = zlib.compressobj(ZIP_LEVEL, zlib.DEFLATED, -15, 8, ZIP_STRATEGY)
-    return c.compress(_npy_bytes(val)) + c.flush()
-
-
-def _deflated(arrays: dict):
-    """The members' deflate streams in order, computed by a few threads a few members ahead
-    (zlib releases the GIL), or None when one core or a small trace makes it not worth it."""
-    try:
-        cores = len(os.sched_getaffinity(0))
-    except (AttributeError, OSError):
-        cores = os.cpu_count() or 1
-    workers = min(PARALLEL_DEFLATE, cores)
-    if workers < 2 or len(arrays) < 2 or sum(np.asarray(v).nbytes for v in arrays.values()) < PARALLEL_DEFLATE_BYTES:
-        return None
-
-    def gen():
-        from collections import deque
-        from concurrent.futures import ThreadPoolExecutor
-
-        with ThreadPoolExecutor(max_workers=workers, thread_name_prefix="npgdsl-deflate") as pool:
-            todo, ahead = iter(arrays.values()), deque()
-            try:
-                for v in todo:  # at most 2 x workers members in memory at once
-                    ahead.append(pool.submit(_deflate, v))
-                    if len(ahead) >= 2 * workers:
-                        yield ahead.popleft().result()
-                while ahead:
-                    yield ahead.popleft().result()
-            finally:
-                for fut in ahead:
-                    fut.cancel()
-
-    return gen()
-
-
-class _Deflated:
-    """A zipfile compressor whose output was computed already: ``compress`` keeps nothing
-    back, ``flush`` returns the whole stream."""
-
-    def __init__(self, stream: bytes):
-        self._stream = stream
-
-    def compress(self, data) -> bytes:
-        return b""
-
-    def flush(self) -> bytes:
-        s, self._stream = self._stream, b""
-        return s
+    with zipfile.ZipFile(f, mode="w", compression=mode, compresslevel=ZIP_LEVEL if compress else None) as zf:
+        for key, val in arrays.items():
+            with zf.open(key + ".npy", "w", force_zip64=True) as fid:  # numpy forces zip64 (gh-10776)
+                if compress and hasattr(fid, "_compressor"):  # else zipfile deflates it itself
+                    fid._compressor = _compressor()  # zipfile still counts the bytes and their CRC
+                np.lib.format.write_array(fid, np.asanyarray(val), allow_pickle=False)
 
 
 # A trace's record is held about three times over before it is on disk: the recording

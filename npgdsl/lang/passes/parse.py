@@ -37,6 +37,11 @@ class Parsed:
     roots: tuple[str, ...]  # the files the user named
     # each `set "FILE"` statement (set_file_key) -> (shown path, sha256, entries) or its Diagnostic
     set_files: dict = field(default_factory=dict)
+    # every path the pass looked at on disk, in order: (absolute path, sha256 of its bytes, or
+    # None where no file was found: an import's first place to look). The result of the
+    # passes is a function of these (and the compiler): npgdsl.checkcache keeps it by them.
+    # None when a text came from ``sources`` (an editor's buffer) or a file could not be read.
+    inputs: tuple[tuple[str, str | None], ...] | None = ()
 
 
 def _read(path: str) -> tuple[str | None, str | None, tuple[int, int] | None]:
@@ -68,13 +73,21 @@ def _is_file(p: Path) -> bool:
         return False
 
 
-def resolve_import(target: str, importer: str) -> str | None:
-    """An import is looked up beside the importing file, then in the library (circuits/)."""
+def resolve_import(target: str, importer: str, misses: list | None = None) -> str | None:
+    """An import is looked up beside the importing file, then in the library (circuits/).
+    The places looked at that hold no file are appended to ``misses`` (if given)."""
     cands = [Path(importer).parent / target, circuits_dir() / target]
     for c in cands:
         if _is_file(c):
             return display_path(str(c))
+        if misses is not None:
+            misses.append(str(c))
     return None
+
+
+def _sha(text: str) -> str:
+    """The sha256 of a file's bytes, from its text (UTF-8 decodes and encodes back exactly)."""
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
 
 
 def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> tuple[Parsed, tuple[Diagnostic, ...]]:
@@ -84,8 +97,10 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
     seen: set[str] = set()
     roots = []
     set_files: dict = {}
+    inputs: list[tuple[str, str | None]] | None = []
 
     def load(path: str, span: M.Span | None):
+        nonlocal inputs
         key = os.path.realpath(path)
         if key in seen:
             return
@@ -93,8 +108,15 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
         text = sources.get(path, sources.get(os.path.normpath(path)))
         path = display_path(path) if text is None else path
         why = at = None
-        if text is None:
+        if text is not None:
+            inputs = None  # a buffer, not a file: nothing on disk says what was checked
+        else:
             text, why, at = _read(path)
+            if inputs is not None:
+                if text is None:
+                    inputs = None
+                else:
+                    inputs.append((os.path.abspath(path), _sha(text)))
         if text is None:
             shown = path if len(path) <= 200 else path[:100] + "..." + path[-40:]
             if span is None:
@@ -117,14 +139,20 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
             if isinstance(item, S.ModuleDecl):
                 for st in item.body:
                     if isinstance(st, S.MSetFile):
-                        set_files[set_file_key(st)] = read_set_file_statement(st)
+                        got = set_files[set_file_key(st)] = read_set_file_statement(st)
+                        if inputs is not None:
+                            found = _set_file_path(st)
+                            inputs.append((os.path.abspath(found), got[1] if isinstance(got, tuple) else None))
         for item in tree.items:
             if isinstance(item, S.ImportDecl):
                 if not item.target.endswith(".circuit"):
                     diags.append(Diagnostic("E051", "an import names a .circuit file", item.span,
                                             f"write `import \"{Path(item.target[:200]).stem}.circuit\"`"))
                     continue
-                found = resolve_import(item.target, path)
+                misses: list[str] = []
+                found = resolve_import(item.target, path, misses)
+                if inputs is not None:
+                    inputs.extend((os.path.abspath(m), None) for m in misses)
                 if found is None:
                     lib = sorted(str(p.relative_to(circuits_dir())) for p in circuits_dir().rglob("*.circuit"))
                     hint = did_you_mean(item.target, lib)
@@ -138,11 +166,16 @@ def parse_pass(paths: Sequence[str], sources: dict[str, str] | None = None) -> t
     for p in paths:
         roots.append(os.path.realpath(p))
         load(p, None)
-    return Parsed(tuple(files), tuple(roots), set_files), tuple(diags)
+    return Parsed(tuple(files), tuple(roots), set_files, tuple(inputs) if inputs is not None else None), tuple(diags)
 
 
 def set_file_key(st: S.MSetFile) -> tuple[str, int, int]:
     return (st.span.path, st.span.line, st.span.col)
+
+
+def _set_file_path(st: S.MSetFile) -> Path:
+    p = Path(st.target)
+    return p if p.is_absolute() else Path(st.span.path).parent / p
 
 
 def read_set_file_statement(st: S.MSetFile):
@@ -151,8 +184,7 @@ def read_set_file_statement(st: S.MSetFile):
     from ...errors import UserError
     from ...io.setfile import read_set_file
 
-    p = Path(st.target)
-    found = p if p.is_absolute() else Path(st.span.path).parent / p
+    found = _set_file_path(st)
     if not found.is_file():
         return Diagnostic("E092", f"overrides file not found: '{st.target}' (looked beside {st.span.path})",
                           st.span, "the path is relative to this circuit file")
