@@ -68,6 +68,21 @@ class _Console:
     def __getattr__(self, name):
         return getattr(self.real(), name)
 
+    # what makes rich call a stream a terminal although it is not a tty
+    _FORCING = ("FORCE_COLOR", "TTY_INTERACTIVE", "TTY_COMPATIBLE")
+
+    @property
+    def is_terminal(self) -> bool:
+        """rich's answer; for a stream that is no tty (a pipe, a file) without importing rich."""
+        if self._console is None and not any(k in os.environ for k in self._FORCING):
+            stream = sys.stderr if self._kw.get("stderr") else sys.stdout
+            try:
+                if not stream.isatty():
+                    return False
+            except (AttributeError, ValueError, OSError):  # a closed or foreign stream: ask rich
+                pass
+        return self.real().is_terminal
+
     def real(self):
         """The rich Console itself, for rich's own objects (a Progress enters it: `with console`)."""
         if self._console is None:
@@ -81,6 +96,33 @@ def Table(*args, **kw):  # noqa: N802 - rich's Table, imported on first use
     from rich.table import Table as _Table
 
     return _Table(*args, **kw)
+
+
+def _print_pairs(rows) -> None:
+    """Two columns on stdout, names and values, as rich's borderless table lays them out (the
+    values wrapped at the terminal's width, or COLUMNS, else 80; names in bold on a terminal),
+    without importing rich: the summary that ends every `npgc sim`."""
+    import shutil
+    import textwrap
+
+    rows = [(str(k), str(v)) for k, v in rows]
+    if not rows:
+        return
+    kw = max(len(k) for k, _ in rows)
+    width = max(kw + 22, shutil.get_terminal_size((80, 24)).columns)
+    try:
+        bold = sys.stdout.isatty() and "NO_COLOR" not in os.environ
+    except (AttributeError, ValueError):
+        bold = False
+    lines = []
+    for k, v in rows:
+        wrapped = [w for para in (v.splitlines() or [""])
+                   for w in (textwrap.wrap(para, width - kw - 2, break_long_words=False, break_on_hyphens=False)
+                             or [""])]
+        name = f"\x1b[1m{k}\x1b[0m{' ' * (kw - len(k))}" if bold else k.ljust(kw)
+        lines.append(f"{name}  {wrapped[0]}".rstrip())
+        lines.extend(f"{' ' * kw}  {w}".rstrip() for w in wrapped[1:])
+    sys.stdout.write("\n".join(lines) + "\n")
 
 
 def _say(text: str) -> None:
@@ -266,10 +308,7 @@ def info(as_json: bool = typer.Option(False, "--json", help="Print as JSON.")) -
     if as_json:
         sys.stdout.write(_dumps(data))
         return
-    t = Table(show_header=False, box=None)
-    for k, v in data.items():
-        t.add_row(k, str(v))
-    out.print(t)
+    _print_pairs(data.items())
 
 
 # --------------------------------------------------------------------------
@@ -1000,27 +1039,18 @@ class _nullcontext:
 
 
 def _print_summary(record: dict, summary, summary_path: Path | None) -> None:
-    t = Table(show_header=False, box=None, pad_edge=False)
-    t.add_column(style="bold")
-    t.add_column()
-    for k in ("target", "circuit", "trace"):
-        if record.get(k):
-            t.add_row(k, str(record[k]))
+    rows = [(k, record[k]) for k in ("target", "circuit", "trace") if record.get(k)]
     if record.get("duration") is not None:
-        t.add_row("simulated", f"{record['duration']:g} s" + (f" at dt {record['dt']:g} s" if record.get("dt") else ""))
+        rows.append(("simulated", f"{record['duration']:g} s" + (f" at dt {record['dt']:g} s" if record.get("dt") else "")))
     if summary.wall_time is not None:
-        t.add_row("wall time", f"{summary.wall_time:.2f} s")
-    for k, v in summary.table():
-        t.add_row(k, v)
-    for n in summary.notes:
-        t.add_row("note", n)
-    for f in record.get("figures", ()):
-        t.add_row("figure", f)
-    for n in record.get("figure_notes", ()):
-        t.add_row("note", n)
+        rows.append(("wall time", f"{summary.wall_time:.2f} s"))
+    rows.extend(summary.table())
+    rows.extend(("note", n) for n in summary.notes)
+    rows.extend(("figure", f) for f in record.get("figures", ()))
+    rows.extend(("note", n) for n in record.get("figure_notes", ()))
     if summary_path is not None:
-        t.add_row("summary", str(summary_path))
-    out.print(t)
+        rows.append(("summary", summary_path))
+    _print_pairs(rows)
 
 
 # --------------------------------------------------------------------------

@@ -19,7 +19,7 @@ from npgdsl.cli import main
 # bound for npgdsl/io/ with the layering of issue 12)
 LIGHT = ("npgdsl.body.catalog", "npgdsl.io.yamlsrc")
 rc = main(sys.argv[1:])
-heavy = sorted({m.split(".")[0] for m in sys.modules if m.split(".")[0] in ("dartpy", "numba", "numpy", "pandas", "matplotlib", "scipy")}
+heavy = sorted({m.split(".")[0] for m in sys.modules if m.split(".")[0] in ("dartpy", "numba", "numpy", "pandas", "matplotlib", "scipy", "rich")}
                | {m for m in sys.modules if m.startswith("npgdsl.body.") and m not in LIGHT})
 print("\nPROBE " + json.dumps({"rc": rc, "modules": heavy}))
 """
@@ -48,6 +48,40 @@ def test_a_bodyless_run_imports_no_dartpy(tmp_path):
     assert r["rc"] == 0, r
     assert "dartpy" not in r["modules"] and "matplotlib" not in r["modules"], r
     assert "numba" in r["modules"]  # the kernel needs it
+    assert "rich" not in r["modules"]  # no terminal: no progress display; the summary is plain text
+
+
+def test_a_body_run_without_a_terminal_imports_no_rich(tmp_path):
+    r = _probe("sim", "hindlegs", "--duration", "0.2", "--out", str(tmp_path / "h"))
+    assert r["rc"] == 0 and "dartpy" in r["modules"] and "rich" not in r["modules"], r
+
+
+def test_the_summary_pairs_are_laid_out_as_rich_lays_out_its_table(capsys, monkeypatch):
+    """cli._print_pairs (the summary of `npgc sim`, `npgc info`): the same lines as rich's
+    borderless two-column table at the same width, without rich's trailing spaces."""
+    import io
+
+    from rich.console import Console
+    from rich.table import Table
+
+    from npgdsl import cli
+
+    rows = [("target", "hindlegs"), ("phase_left_right", "0.499"), ("empty", ""),
+            ("LH", "period 0.865 s (cv 0.2%), duty 0.689, stance 0.596 s, swing 0.269 s, 10 cycles, and "
+                   "a value long enough to wrap twice at eighty columns of a terminal window"),
+            ("note", "two\nlines")]
+    for width in (80, 60, 120):
+        monkeypatch.setenv("COLUMNS", str(width))
+        cli._print_pairs(rows)
+        ours = capsys.readouterr().out
+        buf = io.StringIO()
+        t = Table(show_header=False, box=None, pad_edge=False)
+        t.add_column()
+        t.add_column()
+        for k, v in rows:
+            t.add_row(k, v)
+        Console(file=buf, width=width).print(t)
+        assert ours.splitlines() == [line.rstrip() for line in buf.getvalue().splitlines()], width
 
 
 def test_the_parser_is_built_once_and_kept_in_the_cache(tmp_path):
