@@ -55,19 +55,89 @@ S_STRIDE, S_LEGDOF0 = 0, 1
 # contact flags are to be computed from the geometry (foot_contacts) instead of the mask
 GRF_FROM_IMPULSES = 1 << 40
 CONTACT_FROM_GEOMETRY = 1 << 41
-# Foot chains (sim._foot_tables). kin: a header of G_N floats (root kind 0 support / 1 free,
+# Foot chains (foot_tables). kin: a header of G_N floats (root kind 0 support / 1 free,
 # support height, the support pivot in the trunk frame x y z, the ground box's centre x y z and
-# half sizes x y z), then per foot KF_N floats (the toe sphere's centre in the foot's frame
-# x y z, its radius, then per joint: the offset in the parent's frame x y z and the axis sign,
-# every axis being the parent's y); kini per foot [n joints, dof of each] (stride KI_N).
+# half sizes x y z), then per foot KF_N floats: MAXS spheres (centre in the foot's frame x y z,
+# radius), then per joint JN floats (the offset in the parent's frame x y z, the fixed rotation
+# from the parent's frame to the joint's, row-major 3 x 3, the unit axis x y z). kini per foot
+# KI_N ints: the number of joints and of spheres, then per joint its dof and its kind (J_PLANAR:
+# no fixed rotation and the axis the parent's +-y, the sign in the axis; J_GENERAL: any).
 MAXJ = 6
+MAXS = 4
 G_N = 11
-KI_N = 1 + MAXJ
-KF_N = 4 + 4 * MAXJ
+JN = 15
+KF_N = 4 * MAXS + JN * MAXJ
+KI_N = 2 + 2 * MAXJ
+J_PLANAR, J_GENERAL = 0, 1
 # scr: scratch of the contact and foot-force maths (no allocation per step): the trunk's
-# rotation (9), joint x and z of one leg (MAXJ each)
-SCR_R, SCR_PX, SCR_PZ = 0, 9, 9 + MAXJ
-SCR_N = SCR_PZ + MAXJ
+# rotation, the chain's rotation, two products and the foot's rotation (3 x 3 each, row-major)
+SCR_R, SCR_B, SCR_T, SCR_U = 0, 9, 18, 27
+SCR_N = 45
+
+
+def foot_tables(bw):
+    """The foot-chain tables (kin, kini) of a built world (``BodyWorld``), and None; or None and
+    the reason the compiled contact geometry cannot stand in for DART's contact list: then the
+    contact flags cannot come from the feet's geometry (:func:`foot_contacts`) nor the foot
+    forces from the feet's impulses (:func:`grf_from_impulses`), and the Python loop walks
+    DART's contact list. Every number is read back from DART's own objects (joint axes and
+    frames, shape offsets and radii), so the tables describe the world that runs."""
+    import dartpy as dart
+
+    skel = bw.skel
+    nfeet = len(bw.feet)
+    kin = np.zeros(G_N + nfeet * KF_N)
+    kini = np.zeros(nfeet * KI_N, dtype=np.int64)
+    P = bw.scenario.params
+    g = bw.scenario.body.ground
+    kin[0] = 0.0 if bw.root == "support" else 1.0
+    kin[1] = P.get("support_height", 0.0) if bw.root == "support" else 0.0
+    kin[2:5] = bw.pivot
+    kin[5:8] = (0.0, 0.0, -g.size[2] / 2.0)  # world.py: the ground box's top at z = 0
+    kin[8:11] = (g.size[0] / 2.0, g.size[1] / 2.0, g.size[2] / 2.0)
+    foot_bodies = {bn.getName() for _, bn in bw.feet}
+    for b in range(skel.getNumBodyNodes()):
+        bn = skel.getBodyNode(b)
+        if bn.getName() not in foot_bodies and any(bn.getShapeNode(i).hasCollisionAspect()
+                                                   for i in range(bn.getNumShapeNodes())):
+            return None, f"body {bn.getName()!r} collides, and only the feet's spheres are known"
+    eye = np.eye(3)
+    for k, (fs, bn) in enumerate(bw.feet):
+        where = f"foot {fs.leg}"
+        leg = bw.scenario.body.legs[fs.leg]
+        by_child = {j.child: j for j in leg.joints}
+        chain, seg = [], fs.segment
+        while seg in by_child:
+            chain.append(by_child[seg])
+            seg = by_child[seg].parent
+        chain.reverse()
+        if seg != "trunk" or not 0 < len(chain) <= MAXJ:
+            return None, f"{where}: not a chain of 1 to {MAXJ} joints from the trunk"
+        bf, bi = G_N + k * KF_N, k * KI_N
+        spheres = [bn.getShapeNode(i) for i in range(bn.getNumShapeNodes())
+                   if bn.getShapeNode(i).hasCollisionAspect()]
+        if not 0 < len(spheres) <= MAXS or any(not isinstance(s.getShape(), dart.dynamics.SphereShape)
+                                               for s in spheres):
+            return None, f"{where}: its colliding shapes are not 1 to {MAXS} spheres"
+        kini[bi], kini[bi + 1] = len(chain), len(spheres)
+        for m, sn in enumerate(spheres):
+            kin[bf + 4 * m:bf + 4 * m + 3] = np.asarray(sn.getRelativeTranslation(), float)
+            kin[bf + 4 * m + 3] = sn.getShape().getRadius()
+        for n, j in enumerate(chain):
+            J = skel.getJoint(j.name)
+            if J.getType() != "RevoluteJoint" or not np.array_equal(
+                    np.asarray(J.getTransformFromChildBodyNode().matrix()), np.eye(4)):
+                return None, f"{where}: joint {j.name} is not a revolute joint at its child's origin"
+            T = np.asarray(J.getTransformFromParentBodyNode().matrix(), float)
+            ax = np.asarray(J.getAxis(), float)
+            o = bf + 4 * MAXS + JN * n
+            kin[o:o + 3] = T[:3, 3]
+            kin[o + 3:o + 12] = T[:3, :3].ravel()
+            kin[o + 12:o + 15] = ax
+            planar = np.array_equal(T[:3, :3], eye) and ax[0] == 0.0 and ax[2] == 0.0 and abs(ax[1]) == 1.0
+            kini[bi + 2 + 2 * n] = bw.dof[j.name]
+            kini[bi + 3 + 2 * n] = J_PLANAR if planar else J_GENERAL
+    return (kin, kini), None
 
 
 class Buffers:
@@ -135,29 +205,71 @@ def set_contacts(flags, contact):
 
 
 @njit(cache=True, inline="always")
-def _leg(q, kin, kini, k, px, pz):
-    """Leg k at positions q, in the trunk frame: its joints' x and z (into px, pz) and the
-    centre of its toe sphere (returned as x, y, z). Every joint turns about its parent's y,
-    so the leg turns in its x-z plane; y only adds the offsets."""
+def _mul(A, B, C):
+    """C = A B (3 x 3, row-major; C is neither A nor B)."""
+    for r in range(3):
+        for c in range(3):
+            C[3 * r + c] = A[3 * r] * B[c] + A[3 * r + 1] * B[3 + c] + A[3 * r + 2] * B[6 + c]
+
+
+@njit(cache=True, inline="always")
+def _mul_ry(B, phi, C):
+    """C = B R_y(phi) (R_y(phi): the rotation by phi about y)."""
+    c, s = math.cos(phi), math.sin(phi)
+    for r in range(3):
+        b0, b1, b2 = B[3 * r], B[3 * r + 1], B[3 * r + 2]
+        C[3 * r] = b0 * c + b1 * 0.0 + b2 * -s
+        C[3 * r + 1] = b0 * 0.0 + b1 * 1.0 + b2 * 0.0
+        C[3 * r + 2] = b0 * s + b1 * 0.0 + b2 * c
+
+
+@njit(cache=True, inline="always")
+def _rot_axis(ax, ay, az, th, C):
+    """C = the rotation by th about the unit axis (ax, ay, az) (Rodrigues)."""
+    c, s = math.cos(th), math.sin(th)
+    v = 1.0 - c
+    C[0], C[1], C[2] = c + ax * ax * v, ax * ay * v - az * s, ax * az * v + ay * s
+    C[3], C[4], C[5] = ay * ax * v + az * s, c + ay * ay * v, ay * az * v - ax * s
+    C[6], C[7], C[8] = az * ax * v - ay * s, az * ay * v + ax * s, c + az * az * v
+
+
+@njit(cache=True, inline="always")
+def _foot_frame(q, kin, kini, k, M, B, T, U):
+    """Foot k's frame at positions q, in the trunk's frame: its rotation (into M) and its
+    origin (returned as x, y, z). The chain's rotation is kept as B R_y(phi): a planar joint
+    (about its parent's y, no fixed rotation) only adds its angle to phi, and B changes at a
+    general joint only (B <- B R_y(phi) F Rot(axis, angle), phi <- 0; F the joint frame's fixed
+    rotation, e.g. a girdle's pitch). A chain of planar joints keeps B the identity, whose
+    products are exact: its numbers are those of the sums of angles, bit for bit."""
     bi = k * KI_N
-    bf = G_N + k * KF_N
+    bf = G_N + k * KF_N + 4 * MAXS
+    for m in range(9):
+        B[m] = 0.0
+    B[0] = B[4] = B[8] = 1.0
     x = 0.0
     y = 0.0
     z = 0.0
     phi = 0.0
     for j in range(kini[bi]):
-        jx = kin[bf + 4 + 4 * j]
-        jz = kin[bf + 6 + 4 * j]
-        x += math.cos(phi) * jx + math.sin(phi) * jz
-        y += kin[bf + 5 + 4 * j]
-        z += -math.sin(phi) * jx + math.cos(phi) * jz
-        px[j] = x
-        pz[j] = z
-        phi += kin[bf + 7 + 4 * j] * q[kini[bi + 1 + j]]
-    tx = kin[bf]
-    tz = kin[bf + 2]
-    return (x + math.cos(phi) * tx + math.sin(phi) * tz, y + kin[bf + 1],
-            z - math.sin(phi) * tx + math.cos(phi) * tz)
+        o = bf + JN * j
+        jx, jy, jz = kin[o], kin[o + 1], kin[o + 2]
+        c, s = math.cos(phi), math.sin(phi)
+        vx = c * jx + s * jz  # R_y(phi) offset, then B
+        vz = -s * jx + c * jz
+        x += B[0] * vx + B[1] * jy + B[2] * vz
+        y += B[3] * vx + B[4] * jy + B[5] * vz
+        z += B[6] * vx + B[7] * jy + B[8] * vz
+        th = q[kini[bi + 2 + 2 * j]]
+        if kini[bi + 3 + 2 * j] == J_PLANAR:
+            phi += kin[o + 13] * th
+        else:
+            _mul_ry(B, phi, M)  # M = B R_y(phi)
+            _rot_axis(kin[o + 12], kin[o + 13], kin[o + 14], th, T)
+            _mul(kin[o + 3:o + 12], T, U)  # U = F Rot(axis, angle)
+            _mul(M, U, B)
+            phi = 0.0
+    _mul_ry(B, phi, M)
+    return x, y, z
 
 
 @njit(cache=True, inline="always")
@@ -205,63 +317,76 @@ def _trunk_pose(qp, kin, R):
 
 @njit(cache=True, _nrt=False)
 def foot_contacts(qp, kin, kini, contact, scr):
-    """Each foot's contact flag as DART's collision detector decides it for the toe sphere
+    """Each foot's contact flag as DART's collision detector decides it for the foot's spheres
     against the ground box (DARTCollide's sphere-box test: the sphere's centre clamped into the
-    box; in contact when inside, or when the clamped point is no farther than the radius), at
-    ``qp``, the positions of the step's start, where DART ran its detection. The toe's centre
-    comes from the trunk's pose and the leg's joint angles (every axis the parent's y). Equal
-    to ``inCollision`` of DART's last result, step for step (tests/test_body_loop.py)."""
+    box; in contact when inside, or when the clamped point is no farther than the radius; a
+    foot touches when any of its spheres does, as ``inCollision`` of its body), at ``qp``, the
+    positions of the step's start, where DART ran its detection. The spheres' centres come from
+    the trunk's pose and the leg's joint angles (:func:`_foot_frame`). Equal to
+    ``inCollision`` of DART's last result, step for step (tests/test_body_loop.py)."""
     R = scr[SCR_R:SCR_R + 9]
     ox, oy, oz = _trunk_pose(qp, kin, R)
-    px = scr[SCR_PX:SCR_PX + MAXJ]
-    pz = scr[SCR_PZ:SCR_PZ + MAXJ]
+    B = scr[SCR_B:SCR_B + 9]
+    T = scr[SCR_T:SCR_T + 9]
+    U = scr[SCR_U:SCR_U + 9]
+    M = scr[SCR_U + 9:SCR_U + 18]
+    hx, hy, hz = kin[8], kin[9], kin[10]
     for k in range(contact.shape[0]):
-        x, y, z = _leg(qp, kin, kini, k, px, pz)
-        # world, then the ground box's frame (axis-aligned, centre kin[5:8], half sizes kin[8:11])
-        cx = ox + R[0] * x + R[1] * y + R[2] * z
-        cy = oy + R[3] * x + R[4] * y + R[5] * z
-        cz = oz + R[6] * x + R[7] * y + R[8] * z
-        bx, by, bz = cx - kin[5], cy - kin[6], cz - kin[7]
-        hx, hy, hz = kin[8], kin[9], kin[10]
-        bx, inx = _clamp(bx, hx)
-        by, iny = _clamp(by, hy)
-        bz, inz = _clamp(bz, hz)
-        if inx and iny and inz:
-            contact[k] = 1.0
-            continue
-        dx = bx + kin[5] - cx
-        dy = by + kin[6] - cy
-        dz = bz + kin[7] - cz
-        contact[k] = 1.0 if kin[G_N + k * KF_N + 3] - math.sqrt(dx * dx + dy * dy + dz * dz) >= 0.0 else 0.0
+        x, y, z = _foot_frame(qp, kin, kini, k, M, B, T, U)
+        hit = 0.0
+        for m in range(kini[k * KI_N + 1]):
+            so = G_N + k * KF_N + 4 * m
+            tx, ty, tz = kin[so], kin[so + 1], kin[so + 2]
+            sx = x + M[0] * tx + M[1] * ty + M[2] * tz  # the centre in the trunk's frame
+            sy = y + M[3] * tx + M[4] * ty + M[5] * tz
+            sz = z + M[6] * tx + M[7] * ty + M[8] * tz
+            # world, then the ground box's frame (axis-aligned, centre kin[5:8], half sizes kin[8:11])
+            cx = ox + R[0] * sx + R[1] * sy + R[2] * sz
+            cy = oy + R[3] * sx + R[4] * sy + R[5] * sz
+            cz = oz + R[6] * sx + R[7] * sy + R[8] * sz
+            bx, inx = _clamp(cx - kin[5], hx)
+            by, iny = _clamp(cy - kin[6], hy)
+            bz, inz = _clamp(cz - kin[7], hz)
+            if inx and iny and inz:
+                hit = 1.0
+                break
+            dx = bx + kin[5] - cx
+            dy = by + kin[6] - cy
+            dz = bz + kin[7] - cz
+            if kin[so + 3] - math.sqrt(dx * dx + dy * dy + dz * dz) >= 0.0:
+                hit = 1.0
+                break
+        contact[k] = hit
 
 
 @njit(cache=True, _nrt=False)
 def grf_from_impulses(qp, imp, dt, kin, kini, contact, grf, scr):
     """Each foot's vertical contact force (N, on the foot) from the constraint impulse DART
     applied to the foot's body in the last step (``imp``: 6 per foot, torque then force, in
-    the foot's frame): the toe's ground contact is the only constraint that acts on a foot's
-    body (hard limits act on joints). DART builds the contact at the step's start, so the
-    force is turned into the world by the foot's orientation there (``qp``): the trunk's
-    rotation, then the leg's joint angles about the parent's y axis. Equal to the force of
-    DART's contact list to round-off (tests/test_body_loop.py, for every root)."""
+    the foot's frame): the ground contacts of the foot's spheres are the only constraints that
+    act on a foot's body (hard limits act on joints). DART builds the contacts at the step's
+    start, so the force is turned into the world by the foot's orientation there (``qp``): the
+    trunk's rotation, then the leg's chain (:func:`_foot_frame`). Equal to the sum of the
+    forces of DART's contact list on the foot to round-off (tests/test_body_loop.py, for every
+    root and the whole cat's abduction joints and two-sphere paws)."""
     R = scr[SCR_R:SCR_R + 9]
     _trunk_pose(qp, kin, R)
+    B = scr[SCR_B:SCR_B + 9]
+    T = scr[SCR_T:SCR_T + 9]
+    U = scr[SCR_U:SCR_U + 9]
+    M = scr[SCR_U + 9:SCR_U + 18]
     for k in range(grf.shape[0]):
         if contact[k] == 0.0:
             grf[k] = 0.0
             continue
-        bi = k * KI_N
-        bf = G_N + k * KF_N
-        phi = 0.0
-        for j in range(kini[bi]):
-            phi += kin[bf + 7 + 4 * j] * qp[kini[bi + 1 + j]]
+        _foot_frame(qp, kin, kini, k, M, B, T, U)
         fx = imp[6 * k + 3] / dt
         fy = imp[6 * k + 4] / dt
         fz = imp[6 * k + 5] / dt
-        c, sn = math.cos(phi), math.sin(phi)
-        gx = c * fx + sn * fz  # R_y(phi) f: in the trunk's frame
-        gz = -sn * fx + c * fz
-        grf[k] = R[6] * gx + R[7] * fy + R[8] * gz
+        gx = M[0] * fx + M[1] * fy + M[2] * fz  # in the trunk's frame
+        gy = M[3] * fx + M[4] * fy + M[5] * fz
+        gz = M[6] * fx + M[7] * fy + M[8] * fz
+        grf[k] = R[6] * gx + R[7] * gy + R[8] * gz
 
 
 @njit(cache=True, inline="always")
@@ -361,11 +486,24 @@ def native_read(NP, NF, nd, nf, sampled):
         NF[k] = NT.call_d_p(fp, dof)
         NF[nd + k] = NT.call_d_p(fv, dof)
     if sampled:
-        fi = NP[NT.NP_GETIMP]
-        for f in range(nf):
-            v = NT.call_p_p(fi, NP[NT.NP_DOF0 + nd + f])  # const Eigen::Vector6d&
-            for c in range(6):
-                NF[2 * nd + 6 * f + c] = NT.load_f64(v + 8 * c)
+        _impulses(NP, NF, 2 * nd, nd, nf)
+
+
+@njit(cache=True, inline="always")
+def _impulses(NP, out, off, nd, nf):
+    """Each foot's constraint impulse (BodyNode::getConstraintImpulse: 6 doubles) into out[off:]."""
+    fi = NP[NT.NP_GETIMP]
+    for f in range(nf):
+        v = NT.call_p_p(fi, NP[NT.NP_DOF0 + nd + f])  # const Eigen::Vector6d&
+        for c in range(6):
+            out[off + 6 * f + c] = NT.load_f64(v + 8 * c)
+
+
+@njit(cache=True, _nrt=False)
+def read_impulses(NP, imp):
+    """The feet's constraint impulses of the last step into imp (6 per foot), for the Python
+    loop: its foot forces then come from :func:`grf_from_impulses`, as the compiled loop's."""
+    _impulses(NP, imp, 0, NP[NT.NP_ND], NP[NT.NP_NF])
 
 
 @njit(cache=True, inline="always")

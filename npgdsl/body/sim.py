@@ -178,49 +178,11 @@ class _Feet:
 
 
 def _foot_tables(bw: BodyWorld):
-    """The foot-chain tables of npgdsl/body/loop.py, (kin, kini), or None when a leg is not a
-    chain of joints about its parent's y axis from the trunk to the foot: then the contact
-    flags cannot come from the toe spheres' geometry (loop.foot_contacts) nor the foot forces
-    from the feet's impulses (loop.grf_from_impulses), and the Python loop walks DART's
-    contact list."""
+    """The foot-chain tables of npgdsl/body/loop.py, (kin, kini), or None when the compiled
+    contact geometry does not know the feet (loop.foot_tables says why)."""
     from . import loop as LP
 
-    nfeet = len(bw.feet)
-    kin = np.zeros(LP.G_N + nfeet * LP.KF_N)
-    kini = np.zeros(nfeet * LP.KI_N, dtype=np.int64)
-    P = bw.scenario.params
-    g = bw.scenario.body.ground
-    kin[0] = 0.0 if bw.root == "support" else 1.0
-    kin[1] = P.get("support_height", 0.0) if bw.root == "support" else 0.0
-    kin[2:5] = bw.pivot
-    kin[5:8] = (0.0, 0.0, -g.size[2] / 2.0)  # world.py: the ground box's top at z = 0
-    kin[8:11] = (g.size[0] / 2.0, g.size[1] / 2.0, g.size[2] / 2.0)
-    for k, (fs, bn) in enumerate(bw.feet):
-        leg = bw.scenario.body.legs[fs.leg]
-        by_child = {j.child: j for j in leg.joints}
-        chain, seg = [], fs.segment
-        while seg in by_child:
-            chain.append(by_child[seg])
-            seg = by_child[seg].parent
-        chain.reverse()
-        if seg != "trunk" or not 0 < len(chain) <= LP.MAXJ:
-            return None
-        for j in chain:
-            ax = np.asarray(j.axis, float)
-            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0 or j.pitch != 0.0:
-                return None
-        if bn.getNumShapeNodes() != 2:  # the capsule and one toe sphere (no paw_width)
-            return None
-        bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
-        toe = _toe(bn)
-        kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)
-        kin[bf + 3] = toe.getShape().getRadius()
-        kini[bi] = len(chain)
-        for n, j in enumerate(chain):
-            kin[bf + 4 + 4 * n:bf + 7 + 4 * n] = j.offset
-            kin[bf + 7 + 4 * n] = j.axis[1]
-            kini[bi + 1 + n] = bw.dof[j.name]
-    return kin, kini
+    return LP.foot_tables(bw)[0]
 
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=None, D=None,
@@ -291,7 +253,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     contact0 = np.zeros(nf)
     body_sense(skel.getPositions(), skel.getVelocities(), contact0, np.zeros(nf), B, BI, BS, sig)
     body_init_fibres(B, BI, BS)
-    tables = _foot_tables(bw)
+    tables, geo_why = LP.foot_tables(bw)
     geo_ok = tables is not None
     kin, kini = tables if geo_ok else (np.zeros(0), np.zeros(0, np.int64))
     q0 = skel.getPositions()
@@ -306,10 +268,11 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     armed, want = buf.view("armed"), buf.view("want")
     use_geo = geo_ok and CONTACTS_FROM_GEOMETRY
     GEO = LP.CONTACT_FROM_GEOMETRY
-    no_imp = np.zeros(6 * nf)  # the Python loop's foot forces come from the contact list
+    imp = np.zeros(6 * nf)  # the Python loop's foot forces come from the contact list, or (imp_nat)
+    # from the feet's impulses read through DART's own function, as in the loop without Python
     getP, getV, setF, wstep = skel.getPositions, skel.getVelocities, skel.setForces, world.step
     lastres = world.getLastCollisionResult
-    cmask, forces = feet.mask, feet.forces
+    cmask, forces, read_imp = feet.mask, feet.forces, LP.read_impulses
     status, message, bad = "ok", None, -1
     i = 0
     t_step = 0.0
@@ -320,13 +283,16 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     nat = _native_world(bw) if drive is not None else None
     # why the Python loop runs (None: the loop without Python runs, or was not asked for)
     loop_why = (None if nat is not None or not NATIVE_LOOP else
-                "the feet's geometry is not the toe spheres the compiled loop knows" if not geo_ok else
+                f"the compiled contact geometry does not know the feet ({geo_why})" if not geo_ok else
                 "the step function has no compiled driver (a kernel generated before it, or plain Python)"
                 if drive is None else bw.extra.get("native_why") or "DART's functions could not be bound")
     n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
+    imp_nat = None if not use_geo else nat if nat is not None else _native_world(bw)
 
     # compile (or load from Numba's cache) before the clock starts: the wall time is the loop's
-    _warm(step_fn, (0, 0, q0, q0, no_imp, F, FI, R, RX))
+    _warm(step_fn, (0, 0, q0, q0, imp, F, FI, R, RX))
+    if imp_nat is not None:
+        _warm(read_imp, (imp_nat.NP, imp))
     if nat is not None:
         _warm(drive, (1, 1, bool(grf_every_step), bool(timing), F, FI, R, RX, nat.NP, nat.NF))
     rearms = 0
@@ -367,13 +333,18 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 next_ev = ev.next(i + 1)
             q = getP()
             dq = getV()
-            if grf_every_step or i % stride == 0:  # flags and foot forces from DART's contact list
+            if imp_nat is not None and i:  # the sources of the loop without Python (read in Python)
+                m = GEO
+                if grf_every_step or i % stride == 0:
+                    read_imp(imp_nat.NP, imp)
+                    m |= LP.GRF_FROM_IMPULSES
+            elif grf_every_step or i % stride == 0:  # flags and foot forces from DART's contact list
                 m = forces(lastres(), grf)
             else:
                 # flags from the toe spheres at the last step's start (loop.foot_contacts), or
                 # DART's last collision result (and always on the first step: no detection yet)
                 m = GEO if use_geo and i else cmask(lastres())
-            bad = step_fn(i, m, q, dq, no_imp, F, FI, R, RX)
+            bad = step_fn(i, m, q, dq, imp, F, FI, R, RX)
             if bad != -1:
                 if bad == -2:
                     rearm()
