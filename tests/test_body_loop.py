@@ -98,3 +98,101 @@ def test_trace_metadata_records_the_body_values():
     r = S.run_open_loop("hindlegs", {}, ["body.leg_types.hind.muscles.IP.fmax=60N"], duration=0.01)
     assert r.meta["body_values"] == {"body.leg_types.hind.muscles.IP.fmax": 60.0}
     assert S.run_open_loop("hindlegs", {}, duration=0.01).meta["body_values"] == {}
+
+
+# ---- the whole cat (circuits/bodies/cat_roll.yaml): abduction joints about x in pitched girdle
+# frames, 5 mm links, paws of two spheres; the compiled loop knows them (issue 10 item 6)
+
+
+def test_the_cat_s_chains_are_dart_s_frames():
+    """loop._foot_frame gives each foot body's pose as DART computes it (rotation and origin,
+    through the trunk's pose), for random postures of the free cat: the abduction joints are
+    general joints, the others planar, each paw two spheres."""
+    from npgdsl.body.world import build_world
+
+    bw = build_world(load_scenario("cat"))
+    (kin, kini), why = LP.foot_tables(bw)
+    assert why is None
+    for k in range(len(bw.feet)):
+        b = k * LP.KI_N
+        assert kini[b + 1] == 2  # two spheres
+        kinds = list(kini[b + 3:b + 3 + 2 * kini[b]:2])
+        assert kinds[0] == LP.J_GENERAL and set(kinds[1:]) == {LP.J_PLANAR}
+    rng = np.random.default_rng(7)
+    scr = np.zeros(LP.SCR_N)
+    q0 = bw.skel.getPositions()
+    for _ in range(20):
+        q = q0 + rng.uniform(-0.6, 0.6, len(q0))
+        bw.skel.setPositions(q)
+        R = scr[LP.SCR_R:LP.SCR_R + 9]
+        o = np.array(LP._trunk_pose(q, kin, R))
+        R = R.reshape(3, 3)
+        for k, (_, bn) in enumerate(bw.feet):
+            M = np.zeros(9)
+            p = np.array(LP._foot_frame(q, kin, kini, k, M, np.zeros(9), np.zeros(9), np.zeros(9)))
+            T = np.asarray(bw.skel.getBodyNode(bn.getName()).getWorldTransform().matrix())
+            assert np.allclose(R @ M.reshape(3, 3), T[:3, :3], rtol=0, atol=1e-14)
+            assert np.allclose(o + R @ p, T[:3, 3], rtol=0, atol=1e-14)
+    bw.skel.setPositions(q0)
+
+
+def test_the_cat_s_contacts_and_forces_equal_dart_s_contact_list(monkeypatch):
+    """The free cat on its abduction joints and two-sphere paws, falling over sideways under
+    one-sided excitations, every step recorded: the flags from the geometry equal DART's
+    (the contact list's) step for step, the feet's impulses give the contact list's forces to
+    round-off, and everything else is bit for bit."""
+    exc = {"LH.ABD": 0.6, "RF.ADD": 0.5, "LF.T": 0.3, "*.Sol": 0.2, "RH.AB": 0.1, "LH.VL": 0.3}
+    runs = []
+    for fast in (False, True):
+        monkeypatch.setattr(S, "CONTACTS_FROM_GEOMETRY", fast)
+        monkeypatch.setattr(S, "NATIVE_LOOP", fast)
+        r = S.run_open_loop("cat", exc, sets=["record_dt=0.5ms"], duration=0.8)
+        assert r.meta["loop"] == ("native" if fast else "python") and r.status == "ok"
+        runs.append(r.trace)
+    ref, new = runs
+    legs = ("LH", "RH", "LF", "RF")
+    flips = sum(int(np.abs(np.diff(ref[f"{leg}.contact"])).sum()) for leg in legs)
+    assert sum(ref[f"{leg}.contact"].sum() for leg in legs) > 500 and flips > 4  # landed, lifted off
+    assert np.max(np.abs(ref["trunk.roll"])) > 0.3  # a roll, not a planar fall
+    assert min(np.ptp(ref[f"{leg}.abduction.angle"]) for leg in legs) > 0.05  # every abduction moved
+    assert max(np.max(ref[f"{leg}.grf"]) for leg in legs) > 10.0
+    for k in ref:
+        if k.endswith(".grf"):
+            scale = max(1.0, float(np.max(np.abs(ref[k]))))
+            assert np.max(np.abs(ref[k] - new[k])) < 1e-9 * scale, k
+        else:
+            assert np.array_equal(ref[k], new[k], equal_nan=True), k
+
+
+def test_the_walking_cat_runs_compiled_and_is_the_python_loop_s_bit_for_bit(monkeypatch):
+    """The whole cat's controller (it binds grf) with a sideways push: the loop without Python
+    and the Python loop (which reads the same feet's impulses) give every key of the trace
+    bit for bit."""
+    from npgdsl.events import parse_event_text
+
+    sc = load_scenario("cat")
+    m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    ev = [parse_event_text("impulse body=trunk t=0.6s J=0,0.31,0 N*s", sc.body_names())]
+    runs = []
+    for native in (True, False):
+        monkeypatch.setattr(S, "NATIVE_LOOP", native)
+        out, _ = S.run_circuit(m, sc, duration=1.0, overrides=sc.circuit_overrides(m), events=ev)
+        assert out.status == "ok" and out.meta["loop"] == ("native" if native else "python")
+        assert "loop_fallback" not in out.meta
+        runs.append(out.trace)
+    a, b = runs
+    assert a.keys() == b.keys() and max(np.max(a[f"{leg}.grf"]) for leg in ("LH", "RH", "LF", "RF")) > 5.0
+    for k in a:
+        assert np.array_equal(a[k], b[k], equal_nan=True), k
+
+
+def test_a_body_the_geometry_does_not_know_runs_in_python_and_says_why():
+    from npgdsl.body.bind import bind
+    from npgdsl.body.world import build_world
+
+    bw = build_world(load_scenario("cat"))
+    bw.trunk.getShapeNode(0).createCollisionAspect()  # the trunk's box now collides too
+    tables, why = LP.foot_tables(bw)
+    assert tables is None and "body 'trunk' collides" in why
+    r = S.simulate(bw, bind(bw), None, duration=0.01)
+    assert r.meta["loop"] == "python" and "body 'trunk' collides" in r.meta["loop_fallback"]
