@@ -125,7 +125,9 @@ def main():
     except Exception as e:  # the front end / codegen not there yet
         print(f"hindlegs + generated controller: not run ({type(e).__name__}: {e})")
     _row("free, passive (open loop)", lambda t: open_loop("free", {}, ["activation_init=0"], t), a.repeats)
-    # the whole cat walking (issue 10): the `cat` scenario with its circuit and its tuned values
+    # the whole cat walking (issue 10): the `cat` scenario with its circuit and its tuned values,
+    # its abduction joints and two-sphere paws in the compiled contact geometry (the native loop)
+    import npgdsl.body.sim as S
     from npgdsl.body.bind import body_checker
     from npgdsl.frontend import check_files
     from npgdsl.run import compile_model
@@ -139,7 +141,11 @@ def main():
         bw = build_world(cat)
         return run_bound(bw, cat, cm, ccomp, over, duration=a.seconds, neurons=(), timing=timing), bw.dt
 
-    _row(f"cat, walking ({len(cm.neurons)} neurons, 4 legs, free)", walking_cat, a.repeats)
+    name = f"cat, walking ({len(cm.neurons)} neurons, 4 legs, free)"
+    _row(name, walking_cat, a.repeats)
+    S.NATIVE_LOOP = False  # the same walk in the Python loop (the fallback), for the comparison
+    _row(name, walking_cat, a.repeats)
+    S.NATIVE_LOOP = True
 
 
 if __name__ == "__main__":

@@ -5,15 +5,18 @@ on sampled steps (every record_dt, or every step when a circuit binds 'grf'), th
 forces; ``loop_step`` (one compiled function: muscles, controller, torques, divergence check,
 trace sample; npgdsl/body/loop.py); set the torques; World::step.
 
-Two loops run it, with the same motion bit for bit (the foot forces agree to round-off):
+Two loops run it, with the same run bit for bit (where the Python loop must take the foot
+forces from DART's contact list, they agree with the impulses' to round-off):
 
 * the loop without Python (the default; npgdsl/body/native.py): the generated
   ``native_steps`` calls DART's own functions from compiled code, many steps per call; the
   foot forces come from the feet's constraint impulses (loop.grf_from_impulses);
-* the Python loop (the fallback when DART's functions cannot be bound, or ``NATIVE_LOOP =
-  False``): ``skel.getPositions()``, ``getVelocities()``, ``loop_step``, ``setForces``,
-  ``world.step()`` per step; on sampled steps one walk over DART's contact list gives the
-  contact flags and the foot forces.
+* the Python loop (the fallback when DART's functions cannot be bound or the feet's geometry
+  is not known, or ``NATIVE_LOOP = False``): ``skel.getPositions()``, ``getVelocities()``,
+  ``loop_step``, ``setForces``, ``world.step()`` per step; the contact flags from the feet's
+  geometry and the foot forces from the feet's impulses, as the loop without Python, where it
+  can; otherwise on sampled steps one walk over DART's contact list gives the contact flags
+  and the foot forces.
 
 ``loop_step`` and ``native_steps`` are the generated kernel's (the product path, see
 docs/internals.md). Open-loop runs (tests, benchmarks, standing with tonic excitations) use
@@ -62,13 +65,17 @@ def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
 # Distance (rad) from a hard limit within which DART enforces it; None: two steps at the
 # divergence bound plus 0.05 rad (see loop.post). A huge value keeps every limit armed.
 ARM_MARGIN: float | None = None
-# The Python loop's contact flags on steps without foot forces: from the toe spheres' geometry
-# (loop.foot_contacts, DART's sphere-box test on the same positions) where the body allows it;
-# False: from DART's last collision result (the reference; tests).
+# The Python loop's contact flags and foot forces: where the body allows it (loop.foot_tables),
+# the flags from the feet's spheres' geometry (loop.foot_contacts, DART's sphere-box test on
+# the same positions), and where DART's functions can be bound the foot forces from the feet's
+# impulses (loop.grf_from_impulses, read through BodyNode::getConstraintImpulse), the sources
+# of the loop without Python; False: flags and forces from DART's collision result and contact
+# list (the reference; tests).
 CONTACTS_FROM_GEOMETRY = True
 # The loop without Python where DART's functions can be bound and the feet's geometry is known
-# (npgdsl/body/native.py): many steps per compiled call, the motion of the Python loop bit for
-# bit and its foot forces to round-off; False: the Python loop.
+# (npgdsl/body/native.py): many steps per compiled call, the Python loop's run bit for bit
+# (every trace key; against the reference sources of CONTACTS_FROM_GEOMETRY = False the
+# foot forces agree to round-off); False: the Python loop.
 NATIVE_LOOP = True
 
 
