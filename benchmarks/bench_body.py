@@ -60,10 +60,15 @@ def _row(name, run, repeats):
     ratio; the coupled step is the timed run's wall time per step less the timers' own cost
     (calibrated beside it). ``repeats`` runs; medians and the range of the ratio."""
     pers, bares, ratios, rtfs = [], [], [], []
-    loop = run(True)[0].meta.get("loop", "python")  # which loop runs (its timers are calibrated)
+    first = run(True)[0]
+    loop = first.meta.get("loop", "python")  # which loop runs (its timers are calibrated)
+    if first.meta.get("loop_fallback"):
+        print(f"  ({name}: the Python loop runs: {first.meta['loop_fallback']})")
     for _ in range(repeats):
         cost = _timer_cost(loop == "native")
         timed, dt = run(True)
+        if timed.meta.get("loop", "python") != loop:
+            print(f"  ({name}: a timed run ran the {timed.meta.get('loop')} loop: {timed.meta.get('loop_fallback')})")
         cost = 0.5 * (cost + _timer_cost(loop == "native"))
         bare = timed.meta["world_step_s"] / timed.steps * 1e6
         per = timed.wall / timed.steps * 1e6 - cost

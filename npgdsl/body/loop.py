@@ -8,8 +8,9 @@ steps run in one compiled call (``native_steps``, npgdsl/body/native.py):
 ``flags`` has bit k set when foot k touches the ground (DART's ``inCollision``), bit 41
 (``CONTACT_FROM_GEOMETRY``) when the flags are to be computed from the feet's spheres'
 geometry instead (:func:`foot_contacts`: chains of revolute joints about any axis, in joint
-frames with any fixed rotation, feet of up to MAXS spheres; :func:`foot_tables`), and bit 40 (``GRF_FROM_IMPULSES``) when ``imp`` holds the
-feet's constraint impulses of the last step (6 per foot, in the foot's frame), from which
+frames with any fixed rotation, feet of up to MAXS spheres; :func:`foot_tables`), and bit 40
+(``GRF_FROM_IMPULSES``) when ``imp`` holds the feet's constraint impulses of the last step (6
+per foot, in the foot's frame), from which
 :func:`grf_from_impulses` computes each foot's vertical contact force (otherwise ``grf`` stays
 as Python wrote it from DART's contact list); ``q`` and ``dq`` are the step's state; every
 other array of the run (contact flags, foot forces, the controller's X, P, D, signals, the
