@@ -167,21 +167,23 @@ def test_the_cat_s_contacts_and_forces_equal_dart_s_contact_list(monkeypatch):
 def test_the_walking_cat_runs_compiled_and_is_the_python_loop_s_bit_for_bit(monkeypatch):
     """The whole cat's controller (it binds grf) with a sideways push: the loop without Python
     and the Python loop (which reads the same feet's impulses) give every key of the trace
-    bit for bit."""
+    bit for bit, hard-limit re-arming included."""
     from npgdsl.events import parse_event_text
 
     sc = load_scenario("cat")
     m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
     ev = [parse_event_text("impulse body=trunk t=0.6s J=0,0.31,0 N*s", sc.body_names())]
-    runs = []
+    runs, rearms = [], []
     for native in (True, False):
         monkeypatch.setattr(S, "NATIVE_LOOP", native)
         out, _ = S.run_circuit(m, sc, duration=1.0, overrides=sc.circuit_overrides(m), events=ev)
         assert out.status == "ok" and out.meta["loop"] == ("native" if native else "python")
         assert "loop_fallback" not in out.meta
         runs.append(out.trace)
+        rearms.append(out.meta["limit_rearms"])
     a, b = runs
     assert a.keys() == b.keys() and max(np.max(a[f"{leg}.grf"]) for leg in ("LH", "RH", "LF", "RF")) > 5.0
+    assert rearms[0] == rearms[1] > 0  # the compiled loop left for Python to re-arm limits, and came back
     for k in a:
         assert np.array_equal(a[k], b[k], equal_nan=True), k
 
