@@ -294,7 +294,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 "the step function has no compiled driver (a kernel generated before it, or plain Python)"
                 if drive is None else bw.extra.get("native_why") or "DART's functions could not be bound")
     n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
-    imp_nat = None if not use_geo else nat if nat is not None else _native_world(bw)
+    imp_nat = _native_world(bw) if use_geo and nat is None else None  # the Python loop's impulses
 
     # compile (or load from Numba's cache) before the clock starts: the wall time is the loop's
     _warm(step_fn, (0, 0, q0, q0, imp, F, FI, R, RX))
