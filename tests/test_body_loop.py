@@ -104,20 +104,29 @@ def test_trace_metadata_records_the_body_values():
 # frames, 5 mm links, paws of two spheres; the compiled loop knows them (issue 10 item 6)
 
 
-def test_the_cat_s_chains_are_dart_s_frames():
+@pytest.mark.parametrize("oblique", [False, True])
+def test_the_cat_s_chains_are_dart_s_frames(oblique):
     """loop._foot_frame gives each foot body's pose as DART computes it (rotation and origin,
     through the trunk's pose), for random postures of the free cat: the abduction joints are
-    general joints, the others planar, each paw two spheres."""
+    general joints, the others planar, each paw two spheres. ``oblique``: every abduction
+    axis and every knee or elbow axis turned to an oblique unit axis in DART itself (the
+    tables are read from DART's joints)."""
     from npgdsl.body.world import build_world
 
     bw = build_world(load_scenario("cat"))
+    if oblique:
+        for name in bw.dof:
+            if name.endswith((".abduction", ".knee", ".elbow")):
+                a = np.array([0.8, 0.36, -0.48]) if name.endswith("abduction") else np.array([0.28, 0.96, 0.0])
+                bw.skel.getJoint(name).setAxis(a / np.linalg.norm(a))
     (kin, kini), why = LP.foot_tables(bw)
     assert why is None
     for k in range(len(bw.feet)):
         b = k * LP.KI_N
         assert kini[b + 1] == 2  # two spheres
         kinds = list(kini[b + 3:b + 3 + 2 * kini[b]:2])
-        assert kinds[0] == LP.J_GENERAL and set(kinds[1:]) == {LP.J_PLANAR}
+        assert kinds == ([LP.J_GENERAL, LP.J_PLANAR, LP.J_GENERAL, LP.J_PLANAR] if oblique else
+                         [LP.J_GENERAL, LP.J_PLANAR, LP.J_PLANAR, LP.J_PLANAR])
     rng = np.random.default_rng(7)
     scr = np.zeros(LP.SCR_N)
     q0 = bw.skel.getPositions()
