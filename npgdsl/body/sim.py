@@ -5,15 +5,18 @@ on sampled steps (every record_dt, or every step when a circuit binds 'grf'), th
 forces; ``loop_step`` (one compiled function: muscles, controller, torques, divergence check,
 trace sample; npgdsl/body/loop.py); set the torques; World::step.
 
-Two loops run it, with the same motion bit for bit (the foot forces agree to round-off):
+Two loops run it, with the same run bit for bit (where the Python loop must take the foot
+forces from DART's contact list, they agree with the impulses' to round-off):
 
 * the loop without Python (the default; npgdsl/body/native.py): the generated
   ``native_steps`` calls DART's own functions from compiled code, many steps per call; the
   foot forces come from the feet's constraint impulses (loop.grf_from_impulses);
-* the Python loop (the fallback when DART's functions cannot be bound, or ``NATIVE_LOOP =
-  False``): ``skel.getPositions()``, ``getVelocities()``, ``loop_step``, ``setForces``,
-  ``world.step()`` per step; on sampled steps one walk over DART's contact list gives the
-  contact flags and the foot forces.
+* the Python loop (the fallback when DART's functions cannot be bound or the feet's geometry
+  is not known, or ``NATIVE_LOOP = False``): ``skel.getPositions()``, ``getVelocities()``,
+  ``loop_step``, ``setForces``, ``world.step()`` per step; the contact flags from the feet's
+  geometry and the foot forces from the feet's impulses, as the loop without Python, where it
+  can; otherwise on sampled steps one walk over DART's contact list gives the contact flags
+  and the foot forces.
 
 ``loop_step`` and ``native_steps`` are the generated kernel's (the product path, see
 docs/internals.md). Open-loop runs (tests, benchmarks, standing with tonic excitations) use
@@ -62,13 +65,17 @@ def open_loop_step(q, dq, contact, grf, X, P, I, D, sig, B, BI, BS, tau, dt):
 # Distance (rad) from a hard limit within which DART enforces it; None: two steps at the
 # divergence bound plus 0.05 rad (see loop.post). A huge value keeps every limit armed.
 ARM_MARGIN: float | None = None
-# The Python loop's contact flags on steps without foot forces: from the toe spheres' geometry
-# (loop.foot_contacts, DART's sphere-box test on the same positions) where the body allows it;
-# False: from DART's last collision result (the reference; tests).
+# The Python loop's contact flags and foot forces: where the body allows it (loop.foot_tables),
+# the flags from the feet's spheres' geometry (loop.foot_contacts, DART's sphere-box test on
+# the same positions), and where DART's functions can be bound the foot forces from the feet's
+# impulses (loop.grf_from_impulses, read through BodyNode::getConstraintImpulse), the sources
+# of the loop without Python; False: flags and forces from DART's collision result and contact
+# list (the reference; tests).
 CONTACTS_FROM_GEOMETRY = True
 # The loop without Python where DART's functions can be bound and the feet's geometry is known
-# (npgdsl/body/native.py): many steps per compiled call, the motion of the Python loop bit for
-# bit and its foot forces to round-off; False: the Python loop.
+# (npgdsl/body/native.py): many steps per compiled call, the Python loop's run bit for bit
+# (every trace key; against the reference sources of CONTACTS_FROM_GEOMETRY = False the
+# foot forces agree to round-off); False: the Python loop.
 NATIVE_LOOP = True
 
 
@@ -178,49 +185,11 @@ class _Feet:
 
 
 def _foot_tables(bw: BodyWorld):
-    """The foot-chain tables of npgdsl/body/loop.py, (kin, kini), or None when a leg is not a
-    chain of joints about its parent's y axis from the trunk to the foot: then the contact
-    flags cannot come from the toe spheres' geometry (loop.foot_contacts) nor the foot forces
-    from the feet's impulses (loop.grf_from_impulses), and the Python loop walks DART's
-    contact list."""
+    """The foot-chain tables of npgdsl/body/loop.py, (kin, kini), or None when the compiled
+    contact geometry does not know the feet (loop.foot_tables says why)."""
     from . import loop as LP
 
-    nfeet = len(bw.feet)
-    kin = np.zeros(LP.G_N + nfeet * LP.KF_N)
-    kini = np.zeros(nfeet * LP.KI_N, dtype=np.int64)
-    P = bw.scenario.params
-    g = bw.scenario.body.ground
-    kin[0] = 0.0 if bw.root == "support" else 1.0
-    kin[1] = P.get("support_height", 0.0) if bw.root == "support" else 0.0
-    kin[2:5] = bw.pivot
-    kin[5:8] = (0.0, 0.0, -g.size[2] / 2.0)  # world.py: the ground box's top at z = 0
-    kin[8:11] = (g.size[0] / 2.0, g.size[1] / 2.0, g.size[2] / 2.0)
-    for k, (fs, bn) in enumerate(bw.feet):
-        leg = bw.scenario.body.legs[fs.leg]
-        by_child = {j.child: j for j in leg.joints}
-        chain, seg = [], fs.segment
-        while seg in by_child:
-            chain.append(by_child[seg])
-            seg = by_child[seg].parent
-        chain.reverse()
-        if seg != "trunk" or not 0 < len(chain) <= LP.MAXJ:
-            return None
-        for j in chain:
-            ax = np.asarray(j.axis, float)
-            if ax[0] != 0.0 or ax[2] != 0.0 or abs(ax[1]) != 1.0 or j.pitch != 0.0:
-                return None
-        if bn.getNumShapeNodes() != 2:  # the capsule and one toe sphere (no paw_width)
-            return None
-        bf, bi = LP.G_N + k * LP.KF_N, k * LP.KI_N
-        toe = _toe(bn)
-        kin[bf:bf + 3] = np.asarray(toe.getRelativeTranslation(), float)
-        kin[bf + 3] = toe.getShape().getRadius()
-        kini[bi] = len(chain)
-        for n, j in enumerate(chain):
-            kin[bf + 4 + 4 * n:bf + 7 + 4 * n] = j.offset
-            kin[bf + 7 + 4 * n] = j.axis[1]
-            kini[bi + 1 + n] = bw.dof[j.name]
-    return kin, kini
+    return LP.foot_tables(bw)[0]
 
 
 def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=None, D=None,
@@ -291,7 +260,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     contact0 = np.zeros(nf)
     body_sense(skel.getPositions(), skel.getVelocities(), contact0, np.zeros(nf), B, BI, BS, sig)
     body_init_fibres(B, BI, BS)
-    tables = _foot_tables(bw)
+    tables, geo_why = LP.foot_tables(bw)
     geo_ok = tables is not None
     kin, kini = tables if geo_ok else (np.zeros(0), np.zeros(0, np.int64))
     q0 = skel.getPositions()
@@ -306,10 +275,11 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     armed, want = buf.view("armed"), buf.view("want")
     use_geo = geo_ok and CONTACTS_FROM_GEOMETRY
     GEO = LP.CONTACT_FROM_GEOMETRY
-    no_imp = np.zeros(6 * nf)  # the Python loop's foot forces come from the contact list
+    imp = np.zeros(6 * nf)  # the Python loop's foot forces come from the contact list, or (imp_nat)
+    # from the feet's impulses read through DART's own function, as in the loop without Python
     getP, getV, setF, wstep = skel.getPositions, skel.getVelocities, skel.setForces, world.step
     lastres = world.getLastCollisionResult
-    cmask, forces = feet.mask, feet.forces
+    cmask, forces, read_imp = feet.mask, feet.forces, LP.read_impulses
     status, message, bad = "ok", None, -1
     i = 0
     t_step = 0.0
@@ -320,13 +290,16 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     nat = _native_world(bw) if drive is not None else None
     # why the Python loop runs (None: the loop without Python runs, or was not asked for)
     loop_why = (None if nat is not None or not NATIVE_LOOP else
-                "the feet's geometry is not the toe spheres the compiled loop knows" if not geo_ok else
+                f"the compiled contact geometry does not know the feet ({geo_why})" if not geo_ok else
                 "the step function has no compiled driver (a kernel generated before it, or plain Python)"
                 if drive is None else bw.extra.get("native_why") or "DART's functions could not be bound")
     n_py = min(n, 1) if nat is not None else n  # step 0: no collision detection has run yet
+    imp_nat = _native_world(bw) if use_geo and nat is None else None  # the Python loop's impulses
 
     # compile (or load from Numba's cache) before the clock starts: the wall time is the loop's
-    _warm(step_fn, (0, 0, q0, q0, no_imp, F, FI, R, RX))
+    _warm(step_fn, (0, 0, q0, q0, imp, F, FI, R, RX))
+    if imp_nat is not None:
+        _warm(read_imp, (imp_nat.NP, imp))
     if nat is not None:
         _warm(drive, (1, 1, bool(grf_every_step), bool(timing), F, FI, R, RX, nat.NP, nat.NF))
     rearms = 0
@@ -367,13 +340,18 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 next_ev = ev.next(i + 1)
             q = getP()
             dq = getV()
-            if grf_every_step or i % stride == 0:  # flags and foot forces from DART's contact list
+            if imp_nat is not None and i:  # the sources of the loop without Python (read in Python)
+                m = GEO
+                if grf_every_step or i % stride == 0:
+                    read_imp(imp_nat.NP, imp)
+                    m |= LP.GRF_FROM_IMPULSES
+            elif grf_every_step or i % stride == 0:  # flags and foot forces from DART's contact list
                 m = forces(lastres(), grf)
             else:
                 # flags from the toe spheres at the last step's start (loop.foot_contacts), or
                 # DART's last collision result (and always on the first step: no detection yet)
                 m = GEO if use_geo and i else cmask(lastres())
-            bad = step_fn(i, m, q, dq, no_imp, F, FI, R, RX)
+            bad = step_fn(i, m, q, dq, imp, F, FI, R, RX)
             if bad != -1:
                 if bad == -2:
                     rearm()
