@@ -37,7 +37,9 @@ def test_points_match_dart(scenario):
             assert pts[f"{leg.name}.{jt.short}.x"][0] == pytest.approx(pos[0], abs=1e-9)
             assert pts[f"{leg.name}.{jt.short}.z"][0] == pytest.approx(pos[2], abs=1e-9)
         last = skel.getBodyNode(leg.joints[-1].child)
-        toe = last.getWorldTransform().multiply(np.array([0.0, 0.0, -leg.segments[-1].length]))
+        foot = next(sg for sg in leg.segments if sg.name == last.getName())  # the link is listed after it
+        assert foot.length > 0.02  # not the 5 mm link
+        toe = last.getWorldTransform().multiply(np.array([0.0, 0.0, -foot.length]))
         assert pts[f"{leg.name}.toe.x"][0] == pytest.approx(toe[0], abs=1e-9)
         assert pts[f"{leg.name}.toe.z"][0] == pytest.approx(toe[2], abs=1e-9)
 
@@ -74,6 +76,8 @@ def test_the_cat_s_abduction_chains_match_dart_in_3d():
             for i, c in enumerate("xyz"):
                 assert pts[f"{leg.name}.{jt.short}.{c}"][0] == pytest.approx(pos[i], abs=1e-9)
         last = skel.getBodyNode(leg.joints[-1].child)
-        toe = last.getWorldTransform().multiply(np.array([0.0, 0.0, -leg.segments[-1].length]))
+        foot = next(sg for sg in leg.segments if sg.name == last.getName())  # the link is listed after it
+        assert foot.length > 0.02  # not the 5 mm link
+        toe = last.getWorldTransform().multiply(np.array([0.0, 0.0, -foot.length]))
         for i, c in enumerate("xyz"):
             assert pts[f"{leg.name}.toe.{c}"][0] == pytest.approx(toe[i], abs=1e-9)

@@ -50,8 +50,10 @@ def runs(tmp_path_factory):
     assert hind.status == "ok"
     # one-sided excitations: the free cat rolls over sideways (as tests/test_body_loop.py)
     free = run_open_loop("free", {"LH.VL": 0.3, "LF.T": 0.3, "*.Sol": 0.2, "RH.AB": 0.1}, duration=0.6)
+    # the whole cat (abduction joints, two-sphere paws), pushed sideways by its abductors
+    cat = run_open_loop("cat", {"*.ABD": 0.4, "LH.ADD": 0.05, "*.Sol": 0.2}, duration=0.5)
     return {"dir": d, "hindlegs": write_trace(d / "hindlegs.npz", hind), "free": write_trace(d / "free.npz", free),
-            "free_result": free}
+            "free_result": free, "cat": write_trace(d / "cat.npz", cat)}
 
 
 def _npgc(*args):
@@ -86,7 +88,8 @@ def _world_points(data, leg):
     L = next(l for l in data["legs"] if l["name"] == leg)
     out = []
     for k in range(len(L["points"])):
-        local = np.stack([np.array(L["x"][k]), np.full(len(t), L["y"][k]), np.array(L["z"][k])], axis=1)
+        y = np.array(L["y"][k]) if isinstance(L["y"][k], list) else np.full(len(t), L["y"][k])
+        local = np.stack([np.array(L["x"][k]), y, np.array(L["z"][k])], axis=1)
         out.append(t + _rotate(q, local))
     return np.stack(out, axis=1)
 
@@ -112,19 +115,26 @@ def test_support_poses_are_the_traces_stick_points(runs):
     assert L["contact"] == (tr["LH.contact"] > 0.5).astype(int).tolist() and 0 < sum(L["contact"]) < len(L["contact"])
 
 
-def test_free_poses_match_dart_in_3d(runs):
-    """The free cat rolls over (about 2 rad): the page's toes, from the recorded trunk pose
-    and the trunk-frame legs, are where DART puts the feet for the recorded state."""
+@pytest.mark.parametrize("name", ["free", "cat"])
+def test_free_poses_match_dart_in_3d(runs, name):
+    """The free cat rolls over (about 2 rad), the whole cat (abduction joints) spreads its
+    legs: the page's toes, from the recorded trunk pose and the trunk-frame legs, are where
+    DART puts the feet for the recorded state."""
     from npgdsl.body import sim as S
     from npgdsl.body.scenario import load_scenario
     from npgdsl.body.world import build_world
     from npgdsl.io.trace import read_npz
     from npgdsl.viewer import view_data
 
-    tr = read_npz(runs["free"])
-    assert np.max(np.abs(tr["trunk.roll"])) > 0.5
+    tr = read_npz(runs[name])
+    if name == "free":
+        assert np.max(np.abs(tr["trunk.roll"])) > 0.5
+    else:  # the legs move sideways: the page's y changes frame by frame
+        assert np.ptp(tr["LH.abduction.angle"]) > 0.05
+        L = next(l for l in view_data(tr, rate=1000).data["legs"] if l["name"] == "LH")
+        assert isinstance(L["y"][-1], list) and np.ptp(L["y"][-1]) > 0.005
     vd = view_data(tr, rate=1000)
-    bw = build_world(load_scenario("free"))
+    bw = build_world(load_scenario(name))
     skel = bw.skel
     rows = np.linspace(0, len(tr.time) - 1, 12).astype(int)
     worst = 0.0
@@ -139,7 +149,11 @@ def test_free_poses_match_dart_in_3d(runs):
             q[d] = tr[f"{name}.angle"][i]
         skel.setPositions(q)
         for f, bn in bw.feet:
-            toe = np.asarray(S._toe(bn).getWorldTransform().translation())  # the toe sphere's centre
+            if name == "free":
+                toe = np.asarray(S._toe(bn).getWorldTransform().translation())  # the toe sphere's centre
+            else:  # a paw of two spheres, either side of the foot's end: the end itself
+                foot = next(sg for sg in bw.scenario.body.legs[f.leg].segments if sg.name == bn.getName())
+                toe = np.asarray(bn.getWorldTransform().multiply(np.array([0.0, 0.0, -foot.length])))
             page = _world_points(vd.data, f.leg)[i, -1]
             worst = max(worst, float(np.max(np.abs(page - toe))))
     assert worst < 3e-4, worst  # the page's data is rounded to 0.01 mm, quaternions to 1e-6

@@ -80,9 +80,38 @@ def _chain3(trace: Mapping[str, np.ndarray], leg, n: int):
             c, s = np.cos(jt.pitch), np.sin(jt.pitch)
             R = R @ np.array([[c, 0.0, s], [0.0, 1.0, 0.0], [-s, 0.0, c]])
         R = R @ _rotations(jt.axis, np.asarray(trace[key], dtype=float))
-    if leg.segments:
-        out.append(("toe", p + R @ np.array([0.0, 0.0, -leg.segments[-1].length])))
+    foot = foot_segment(leg)
+    if foot is not None:
+        out.append(("toe", p + R @ np.array([0.0, 0.0, -foot.length])))
     return out
+
+
+def foot_segment(leg):
+    """The segment the leg's last joint moves (the foot), whose far end is the toe: found by
+    name (a body file may list a girdle link after the foot), else the last segment."""
+    if not leg.segments:
+        return None
+    last = leg.joints[-1].child if leg.joints else None
+    return next((sg for sg in leg.segments if sg.name == last), leg.segments[-1])
+
+
+def leg_segments(leg) -> list:
+    """The segments in the order of the chain: the one each joint moves, joint by joint."""
+    by_name = {sg.name: sg for sg in leg.segments}
+    chain = [by_name[jt.child] for jt in leg.joints if jt.child in by_name]
+    return chain if len(chain) == len(leg.segments) else list(leg.segments)
+
+
+def leg_points_3d(trace: Mapping[str, np.ndarray], leg, n: int):
+    """Every joint and the toe of ``leg`` in the trunk's frame, in 3D as DART builds the chain
+    (any joint axis, pitched joint frames): [(point name, n x 3)], or None when the trace
+    lacks one of the leg's angles. What ``npgc view`` draws for a leg that is not planar."""
+    return _chain3(trace, leg, n)
+
+
+def is_planar(leg) -> bool:
+    """Every joint of ``leg`` about +y in an unpitched frame: a leg of the sagittal plane."""
+    return _planar(leg)
 
 
 def trunk_rotations(trace: Mapping[str, np.ndarray]) -> np.ndarray:

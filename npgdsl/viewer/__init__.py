@@ -15,7 +15,8 @@ on the free root. Segment lengths, radii, the trunk box and the support come fro
 body file and scenario the run recorded (``body_file``, ``scenario_file``,
 ``body_values`` of the trace's metadata).
 
-Codes: V001 a trace that is not a body run (or whose body cannot be found), V002 a
+Codes: V001 a trace that is not a body run (or whose body cannot be found, or that lacks a
+leg's joint angle), V002 a
 ``--signals`` glob that matches nothing, V003 a free-body trace without the 3D pose
 (written before ``trunk.y`` and the quaternion were recorded).
 """
@@ -100,7 +101,7 @@ def view_data(trace, where: str = "trace", signals: Sequence[str] | None = None,
               rate: float = DEFAULT_RATE) -> ViewData:
     """The page's data from a :class:`~npgdsl.io.trace.Trace`: trunk pose, leg points in the
     trunk frame, contacts, the chosen signals, every ``1/rate`` s of simulated time."""
-    from ..body.kinematics import stick_points
+    from ..body.kinematics import is_planar, leg_points_3d, leg_segments, stick_points
 
     meta = trace.meta
     if "trunk.x" not in trace or "trunk.pitch" not in trace:
@@ -127,29 +128,34 @@ def view_data(trace, where: str = "trace", signals: Sequence[str] | None = None,
     local = {"trunk.x": zeros, "trunk.z": zeros, "trunk.pitch": zeros}
     for leg in legs:
         for jt in leg.joints:
-            if tuple(jt.axis) != (0.0, 1.0, 0.0):
-                raise UserError("V001", f"{where}: joint {jt.name} turns about {tuple(jt.axis)}",
-                                "the view (as npgdsl.body.kinematics) draws legs whose joints turn about +y")
             k = f"{jt.name}.angle"
             if k not in trace:
                 raise UserError("V001", f"{where}: the trace has no {k} (leg {leg.name} of scenario '{sc.name}')")
             local[k] = np.asarray(trace[k], dtype=float)
-    pts = stick_points(local, legs)
+    pts = stick_points(local, [leg for leg in legs if is_planar(leg)])
     legs_out = []
     for leg in legs:
         names = [jt.short for jt in leg.joints] + ["toe"]
-        ys = np.cumsum([jt.offset[1] for jt in leg.joints]).tolist()
-        ys.append(ys[-1])
+        if is_planar(leg):  # the sagittal chain; each point's y is the joints' fixed offsets
+            ys = np.cumsum([jt.offset[1] for jt in leg.joints]).tolist()
+            ys.append(ys[-1])
+            xs = [_r(pts[f"{leg.name}.{p}.x"][idx]) for p in names]
+            zs = [_r(pts[f"{leg.name}.{p}.z"][idx]) for p in names]
+        else:  # a 3D chain (abduction joints, pitched girdle frames): y changes frame by frame
+            chain = dict(leg_points_3d(local, leg, n))
+            xs = [_r(chain[p][idx, 0]) for p in names]
+            ys = [_r(chain[p][idx, 1]) for p in names]
+            zs = [_r(chain[p][idx, 2]) for p in names]
         foot = next((f for f in leg.feet), None)
         ck = f"{leg.name}.contact"
         legs_out.append({
             "name": leg.name,
             "points": names,
             "y": ys,
-            "x": [_r(pts[f"{leg.name}.{p}.x"][idx]) for p in names],
-            "z": [_r(pts[f"{leg.name}.{p}.z"][idx]) for p in names],
-            "radius": [s.radius for s in leg.segments],
-            "length": [s.length for s in leg.segments],
+            "x": xs,
+            "z": zs,
+            "radius": [s.radius for s in leg_segments(leg)],
+            "length": [s.length for s in leg_segments(leg)],
             "foot": foot.name if foot else None,
             "contact": (col(ck) > 0.5).astype(int).tolist() if ck in trace else None,
         })

@@ -118,14 +118,16 @@ function pose(i) {
   trunk.quaternion.set(P.qx[i], P.qy[i], P.qz[i], P.qw[i]).normalize();
   trunk.updateMatrixWorld(true);
   for (const { L, segs, paw, mark } of legs) {
+    // a point's y: fixed for a sagittal leg, frame by frame for a 3D one (abduction joints)
+    const y = (k) => (Array.isArray(L.y[k]) ? L.y[k][i] : L.y[k]);
     segs.forEach((m, k) => {
-      a.set(L.x[k][i], L.y[k], L.z[k][i]);
-      b.set(L.x[k + 1][i], L.y[k + 1], L.z[k + 1][i]);
+      a.set(L.x[k][i], y(k), L.z[k][i]);
+      b.set(L.x[k + 1][i], y(k + 1), L.z[k + 1][i]);
       m.position.addVectors(a, b).multiplyScalar(0.5);
       m.quaternion.setFromUnitVectors(Y, b.sub(a).normalize());
     });
     const e = L.points.length - 1;
-    paw.position.set(L.x[e][i], L.y[e], L.z[e][i]);
+    paw.position.set(L.x[e][i], y(e), L.z[e][i]);
     const on = L.contact ? L.contact[i] === 1 : false;
     paw.material.color.setHex(on ? CONTACT : AIR);
     w.copy(paw.position);
