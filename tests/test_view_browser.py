@@ -68,7 +68,8 @@ def pages(runs):
     assert _npgc("view", runs["hindlegs"], "-o", d / "hindlegs.html", "--signals", "LH.mn.*",
                  "--signals", "LH.IP.activation,LH.contact") == 0
     assert _npgc("view", runs["free"], "-o", d / "free.html") == 0
-    return {"hindlegs": d / "hindlegs.html", "free": d / "free.html"}
+    assert _npgc("view", runs["cat"], "-o", d / "cat.html") == 0
+    return {"hindlegs": d / "hindlegs.html", "free": d / "free.html", "cat": d / "cat.html"}
 
 
 # ------------------------------------------------------------------ the poses (no browser)
@@ -368,12 +369,14 @@ def test_hindlegs_page_in_chromium(browser, pages):
         c.close()
 
 
-def test_free_page_in_chromium(browser, pages):
-    c = _open(browser, pages["free"])
+@pytest.mark.parametrize("name", ["free", "cat"])
+def test_free_page_in_chromium(browser, pages, name):
+    c = _open(browser, pages[name])
     try:
         assert _problems(c) == []
         # no circuit, no motor neurons: the first leg's activations by default
-        assert c.eval("npgcView.signals") == [f"LH.{m}.activation" for m in ("IP", "AB", "PB", "VL", "Gas", "Sol", "TA")]
+        muscles = ("IP", "AB", "PB", "VL", "Gas", "Sol", "TA") + (("ABD", "ADD") if name == "cat" else ())
+        assert sorted(c.eval("npgcView.signals")) == sorted(f"LH.{m}.activation" for m in muscles)
         n = c.eval("npgcView.frames")
         a = _pixels(c)
         c.eval(f"npgcView.setFrame({n - 1})")
