@@ -1,4 +1,5 @@
-"""Golden tests of the two walking experiments (issue 4).
+"""Golden tests of the walking experiments: the half bodies (issue 4), a drive step (issue 11)
+and the whole cat (issue 10).
 
 Regenerate the stored traces with ``.venv/bin/python tests/golden/regenerate_walk.py`` (only after
 a change meant to alter the walking dynamics; say why in the commit).
@@ -17,6 +18,8 @@ docs/walking.md, "Golden tests"):
   its second touchdown), so its trace is compared only over the first 0.3 s, where round-off stays
   at its own size, with tight tolerances (1e-4 of the hind ones); over the whole run only its gait
   metrics, within 10 %, above their measured spread under such perturbations;
+* the whole cat is not contracting either: its trace is compared over its first second with the
+  fore gait's tight tolerances, its gait metrics over seconds 1.5-4 within 3 %;
 * ``test_tolerances_absorb_round_off`` perturbs a start angle by 1e-9 rad (a stand-in for another
   CPU's round-off) and must still match; ``test_tolerances_catch_a_real_change`` changes every
   maximal force by 2 % and must not match, so the tolerances cannot hide a real change.
@@ -97,17 +100,8 @@ def _run_with(name, sets):
     """REGEN.run with scenario parameters changed (SI floats)."""
     import dataclasses
 
-    from npgdsl.body.bind import body_checker
-    from npgdsl.body.scenario import load_scenario
-    from npgdsl.body.sim import run_circuit
-    from npgdsl.frontend import check_files
-
-    circuit, scenario, duration, _ = REGEN.CASES[name]
-    sc = load_scenario(scenario)
-    sc = dataclasses.replace(sc, params={**sc.params, **dict(sets)})
-    res = check_files([str(ROOT / circuit)], body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
-    r, _ = run_circuit(res.models[0], sc, duration=duration, neurons=("LH.npg", "RH.npg", "LF.npg", "RF.npg"))
-    return REGEN.keep(r.trace)
+    sc = REGEN.scenario(name)
+    return REGEN.run(name, dataclasses.replace(sc, params={**sc.params, **dict(sets)}))
 
 
 @pytest.mark.parametrize("name", NAMES)

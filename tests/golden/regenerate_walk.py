@@ -25,6 +25,9 @@ CASES = {
     "forelegs_walk": ("circuits/forelegs.circuit", "forelegs", 4.0, 1.5),
     # issue 11: the PFCM drive steps 1 -> 2 at 2 s (a scenario event); metrics after the change
     "hindlegs_drive_step": ("circuits/hindlegs.circuit", "examples/scenarios/hindlegs_drive_step.yaml", 4.4, 2.6),
+    # issue 10: the whole cat (cat_walk.circuit with its coordination and roll rules, the
+    # scenario's start state and tuned values, circuits/bodies/cat_roll.yaml); metrics after 1.5 s
+    "cat_walk": ("circuits/cat_walk.circuit", "cat", 4.0, 1.5),
 }
 # How each case is compared (tests/test_gait_golden.py): the window of the trace comparison (s),
 # the scale of the trace tolerances, and the relative tolerance of the gait metrics. The values
@@ -43,25 +46,41 @@ COMPARE = {
     # are 5x the hindlegs_walk ones (still catching a 2 % change of every Fmax); the metrics are
     # those after the step (seconds 2.6-4.4, on the way to 0.74 m/s), hence its own speed band
     "hindlegs_drive_step": {"window": (0.0, 4.4), "scale": 0.5, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
+    # the whole cat is not contracting either: a 1e-9 rad change of LF's start angle stays below
+    # 4e-7 rad (activations 3.4e-7) in the first second, 1.5e-6 at 2 s, and flips contacts by 3 s;
+    # so the trace compares tightly over the first second (a 2 % change of every Fmax moves angles by
+    # 0.08 rad there); the metrics over seconds 1.5-4 (the 1e-9 change moves them by <= 1.2 %,
+    # the duty factor the most; the 2 % Fmax change by 0.8-1.6 %)
+    "cat_walk": {"window": (0.0, 1.0), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
 }
 # the signals kept (prefix match on the trace keys)
-KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
+KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "trunk.roll", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
         ".npg.extensor.H", ".npg.flexor.H")
 METRICS = ("speed_mean", "cycle_period", "duty_factor", "phase_left_right")
 
 
-def run(name: str) -> dict[str, np.ndarray]:
+def scenario(name: str):
+    """The case's scenario (a file of the repository, or a built-in name)."""
+    from npgdsl.body.scenario import load_scenario
+
+    sc = CASES[name][1]
+    return load_scenario(str(ROOT / sc) if sc.endswith(".yaml") else sc)
+
+
+def run(name: str, sc=None) -> dict[str, np.ndarray]:
+    """The case's run through the product path (``sc``: its scenario, changed by a test)."""
     from npgdsl.body.bind import body_checker
     from npgdsl.body.sim import run_circuit
     from npgdsl.frontend import check_files
 
-    circuit, scenario, duration, _ = CASES[name]
-    res = check_files([str(ROOT / circuit)], body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+    circuit, _, duration, _ = CASES[name]
+    sc = scenario(name) if sc is None else sc
+    res = check_files([str(ROOT / circuit)], body_checker=body_checker(sc.body, sc.legs))
     if not res.ok:
         raise SystemExit(f"{circuit} does not check")
-    if scenario.endswith(".yaml"):
-        scenario = str(ROOT / scenario)
-    r, _ = run_circuit(res.models[0], scenario, duration=duration, neurons=("LH.npg", "RH.npg", "LF.npg", "RF.npg"))
+    model = res.models[0]
+    r, _ = run_circuit(model, sc, overrides=sc.circuit_overrides(model), duration=duration,
+                       neurons=("LH.npg", "RH.npg", "LF.npg", "RF.npg"))
     if r.status != "ok":
         raise SystemExit(f"{name}: {r.message}")
     return keep(r.trace)
