@@ -1,8 +1,10 @@
 #!/usr/bin/env python
 """Issue 4's acceptance measurement: the long runs, the dt/2 runs and the robustness battery of
-both walking experiments, with the repository's own files (no candidate), printed as tables.
+both walking experiments, with the repository's own files (no candidate), printed as tables;
+and issue 10's of the whole cat (``cat``: tools/acceptance_cat.py).
 
-    .venv/bin/python tools/acceptance.py                 # both experiments, everything (~2-4 min on 2 cores)
+    .venv/bin/python tools/acceptance.py                 # the half bodies, everything (~2-4 min on 2 cores)
+    .venv/bin/python tools/acceptance.py cat             # the whole cat: 22 runs of 30 s, 16 pushes (~4-6 min)
     .venv/bin/python tools/acceptance.py hindlegs --json out.json
     .venv/bin/python tools/acceptance.py --no-ranges     # skip the range scans
 
@@ -24,6 +26,7 @@ import time
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+import acceptance_cat  # noqa: E402
 import gaitlib  # noqa: E402
 
 DUR = 12.0
@@ -165,36 +168,52 @@ def report(exp: str, rs: dict) -> tuple[str, bool]:
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("experiments", nargs="*", default=["hindlegs", "forelegs"])
+    ap.add_argument("experiments", nargs="*", default=["hindlegs", "forelegs"],
+                    help="hindlegs, forelegs, cat (default: the half bodies)")
     ap.add_argument("--no-ranges", action="store_true")
     ap.add_argument("--workers", type=int, default=2)
     ap.add_argument("--json", help="write every run's metrics to this file")
     ap.add_argument("--from-json", help="print the tables of an earlier --json file, run nothing")
     a = ap.parse_args(argv)
+    halves = [e for e in a.experiments if e != "cat"]
     if a.from_json:
         results = json.loads(Path(a.from_json).read_text())
         ok_all = True
         for exp in a.experiments:
-            order = [n for n, _ in conditions(exp, not a.no_ranges)]
-            text, ok = report(exp, {n: results[exp][n] for n in order if n in results[exp]})
+            if exp == "cat":
+                text, ok = acceptance_cat.report(results["cat"])
+            else:
+                order = [n for n, _ in conditions(exp, not a.no_ranges)]
+                text, ok = report(exp, {n: results[exp][n] for n in order if n in results[exp]})
             ok_all &= ok
             print(text)
         return 0 if ok_all else 1
     jobs = []
-    for exp in a.experiments:
+    for exp in halves:
         for name, p in conditions(exp, not a.no_ranges):
             jobs.append((exp, name, p, name == "nominal"))
-    results = {exp: {} for exp in a.experiments}
+    results: dict = {exp: {} for exp in halves}
     t0 = time.time()
+
+    def log(what, j):
+        verdict = "walks" if j.get("walks") else j.get("fails") if "fails" in j else (
+            f"falls at {j['fall_time']:.2f} s" if j.get("fell") and j.get("fall_time") else "no fall" if not j.get("fell")
+            else j.get("error") or "falls")
+        print(f"[{time.time() - t0:.0f} s] {what}: {verdict}", file=sys.stderr, flush=True)
+
     with mp.get_context("fork").Pool(a.workers) as pool:
         for i, (exp, name, j) in enumerate(pool.imap_unordered(_task, jobs), 1):
             results[exp][name] = j
-            print(f"[{i}/{len(jobs)} {time.time() - t0:.0f} s] {exp} {name}: {'walks' if j.get('walks') else j.get('fails')}",
-                  file=sys.stderr, flush=True)
+            log(f"{i}/{len(jobs)} {exp} {name}", j)
+        if "cat" in a.experiments:
+            results["cat"] = acceptance_cat.run_all(pool, log)
     all_ok = True
     for exp in a.experiments:
-        order = [n for n, _ in conditions(exp, not a.no_ranges)]
-        text, ok = report(exp, {n: results[exp][n] for n in order})
+        if exp == "cat":
+            text, ok = acceptance_cat.report(results["cat"])
+        else:
+            order = [n for n, _ in conditions(exp, not a.no_ranges)]
+            text, ok = report(exp, {n: results[exp][n] for n in order})
         all_ok &= ok
         print(text)
     if a.json:

@@ -29,8 +29,9 @@ from typing import Any, Mapping
 
 
 ROOT = Path(__file__).resolve().parents[1]
-CIRCUITS = {"hindlegs": "circuits/hindlegs.circuit", "forelegs": "circuits/forelegs.circuit"}
-LEGS = {"hindlegs": ("LH", "RH"), "forelegs": ("LF", "RF")}
+CIRCUITS = {"hindlegs": "circuits/hindlegs.circuit", "forelegs": "circuits/forelegs.circuit",
+            "cat": "circuits/cat_walk.circuit"}
+LEGS = {"hindlegs": ("LH", "RH"), "forelegs": ("LF", "RF"), "cat": ("LH", "RH", "LF", "RF")}
 JOINTS = {"hindlegs": ("hip", "knee", "ankle"), "forelegs": ("shoulder", "elbow", "wrist")}
 LEG_TYPE = {"hindlegs": "hind", "forelegs": "fore"}
 NEURON_PREFIXES = ("LH.npg.", "RH.npg.", "LF.npg.", "RF.npg.")
@@ -112,7 +113,7 @@ class Runner:
         self.name = scenario
         self.base = load_scenario(scenario_path or scenario)
         self.body_src = load_located(self.base.body.path, "B001")
-        res = check_files([str(ROOT / CIRCUITS[scenario])], body_checker=body_checker(self.base.body))
+        res = check_files([str(ROOT / CIRCUITS[scenario])], body_checker=body_checker(self.base.body, self.base.legs))
         if not res.ok:
             raise SystemExit(f"{CIRCUITS[scenario]} does not check")
         self.model = res.models[0]
@@ -143,15 +144,23 @@ class Runner:
                 raise ValueError(op)
         return dataclasses.replace(self.base, body=self.body(cand), params=params)
 
-    def run(self, cand: Mapping[str, Any], perturb=None, duration: float = 12.0, neurons=NEURON_PREFIXES):
-        """(SimResult, scenario) of one run."""
+    def run(self, cand: Mapping[str, Any], perturb=None, duration: float = 12.0, neurons=NEURON_PREFIXES,
+            events=()):
+        """(SimResult, scenario) of one run (``events``: npgdsl.events.Event, e.g. a push). The
+        circuit values of the scenario's ``set_files`` apply, the candidate's ``circ:`` over them."""
         from npgdsl.body.sim import run_circuit
 
         sc = self.scenario(cand, perturb)
-        circ = {k[5:]: float(v) for k, v in cand.items() if k.startswith("circ:")}
+        circ = {**sc.circuit_overrides(self.model), **{k[5:]: float(v) for k, v in cand.items() if k.startswith("circ:")}}
         res, _ = run_circuit(self.model, sc, None, circ or None, compiled=self.compiled, duration=duration,
-                             neurons=neurons)
+                             neurons=neurons, events=events)
         return res, sc
+
+    def mass(self) -> float:
+        """The whole body's mass (kg), as DART has it."""
+        from npgdsl.body.world import build_world
+
+        return float(build_world(self.base).skel.getMass())
 
 
 # --------------------------------------------------------------------------
