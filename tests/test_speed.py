@@ -15,9 +15,10 @@ ROOT = Path(__file__).resolve().parents[1]
 PFCM_CIRCUIT = """
 import "std/pfcm.circuit"
 circuit Drives {
-    up   = PFCM(drive = 2.5, k = 0.8, tau = 0.2 s)    # P -> 1 + 0.8 * 1.5 = 2.2
-    down = PFCM(drive = 0.2, k = 2.0, tau = 0.1 s)    # 1 + 2 * (-0.8) < 0: P clamps at 0
-    ref  = PFCM(drive = 1.0)                          # the reference drive: P exactly 1
+    up   = PFCM(drive = 2.5, k = 5.0, k_high = 0.8, tau = 0.2 s)   # above drive0: P -> 1 + 0.8 * 1.5 = 2.2 (k unused)
+    down = PFCM(drive = 0.2, k = 2.0, k_high = 7.0, tau = 0.1 s)   # below: 1 + 2 * (-0.8) < 0, P clamps at 0 (k_high unused)
+    mid  = PFCM(drive = 0.6, k = 0.5, k_high = 9.0, k_support = -1.0, k_touchdown = 0.25, tau = 0.3 s)
+    ref  = PFCM(drive = 1.0, k = 3.0, k_high = 3.0)                # the reference drive: P, S, T exactly 1, R 0
 }
 """
 
@@ -30,16 +31,27 @@ def test_pfcm_follows_its_equations(tmp_path):
     dt = 0.5e-3
     tr = simulate(r.models[0], 1.0, dt=dt)
     t = np.asarray(tr["time"])
-    # tau dy/dt = k (D - D0) - y, y(0) = 0, D constant from the first step: y = A (1 - exp(-t/tau))
-    for name, drive, k, tau in (("up", 2.5, 0.8, 0.2), ("down", 0.2, 2.0, 0.1), ("ref", 1.0, 1.0, 0.5)):
-        a = k * (drive - 1.0)
-        want = np.maximum(0.0, 1.0 + a * (1.0 - np.exp(-t / tau)))
-        got = np.asarray(tr[f"{name}.P"])
-        np.testing.assert_allclose(got, want, rtol=0, atol=1e-9, err_msg=name)
+    # tau dy/dt = k min(0, D - D0) + k_high max(0, D - D0) - y, y(0) = 0, D constant from the first
+    # step: y = A (1 - exp(-t/tau)); a gain is max(0, 1 + y), the excess R is y with A = max(0, D - D0)
+    cases = (("up", 2.5, {"P": 0.8, "S": 0.0, "T": 0.0}, 0.2),
+             ("down", 0.2, {"P": 2.0, "S": 0.0, "T": 0.0}, 0.1),
+             ("mid", 0.6, {"P": 0.5, "S": -1.0, "T": 0.25}, 0.3),
+             ("ref", 1.0, {"P": 3.0, "S": 0.0, "T": 0.0}, 0.5))
+    for name, drive, slopes, tau in cases:
+        lag = 1.0 - np.exp(-t / tau)
+        for gain, k in slopes.items():
+            want = np.maximum(0.0, 1.0 + k * (drive - 1.0) * lag)
+            np.testing.assert_allclose(np.asarray(tr[f"{name}.{gain}"]), want, rtol=0, atol=1e-9,
+                                       err_msg=f"{name}.{gain}")
+        np.testing.assert_allclose(np.asarray(tr[f"{name}.R"]), max(0.0, drive - 1.0) * lag, rtol=0, atol=1e-9,
+                                   err_msg=f"{name}.R")
         np.testing.assert_array_equal(np.asarray(tr[f"{name}.D"]), drive)
-    assert np.all(np.asarray(tr["ref.P"]) == 1.0)  # bit-exact at the reference drive
-    assert np.asarray(tr["up.P"])[-1] == pytest.approx(2.2 - 1.2 * np.exp(-5), abs=1e-9)  # 1 + k (D - D0) at 5 tau; steady state 1 + k (D - D0)
+    for gain in "PST":  # bit-exact at the reference drive
+        assert np.all(np.asarray(tr[f"ref.{gain}"]) == 1.0)
+    assert np.all(np.asarray(tr["ref.R"]) == 0.0) and np.all(np.asarray(tr["down.R"]) == 0.0)
+    assert np.asarray(tr["up.P"])[-1] == pytest.approx(2.2 - 1.2 * np.exp(-5), abs=1e-9)  # steady state 1 + k_high (D - D0)
     assert np.asarray(tr["down.P"])[-1] == 0.0  # rectified
+    assert np.asarray(tr["mid.S"])[-1] == pytest.approx(1.4 - 0.4 * np.exp(-1 / 0.3), abs=1e-9)  # a negative slope raises S below D0
 
 
 def _speed(circuit, scenario, sets, overrides):
@@ -57,7 +69,7 @@ def _speed(circuit, scenario, sets, overrides):
 
 
 @pytest.mark.parametrize("circuit,scenario,param,drives,fixed", [
-    ("circuits/hindlegs.circuit", "hindlegs", "hind_drive", (0.2, 1.0, 2.0), ()),
+    ("circuits/hindlegs.circuit", "hindlegs", "hind_drive", (0.2, 1.0, 3.0), ()),
     # the push at each drive by the paper's rule (docs/speed.md: 1.8 N*s/m x the speed it reaches)
     ("circuits/forelegs.circuit", "forelegs", "fore_drive", (0.3, 1.0, 2.0), ()),
 ])
