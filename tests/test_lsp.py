@@ -402,7 +402,8 @@ def test_document_symbols(lsp):
     uri, _ = lsp.open(path)
     syms = lsp.symbols(uri)
     top = {s.name: s for s in syms}
-    assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "hind_drive", "hind_k_support", "hind_k_touchdown", "HindLeg", "HindLegs"]
+    assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "hind_drive", "hind_k_support", "hind_k_touchdown",
+                         "hind_k_high", "hind_k_support_high", "hind_k_touchdown_high", "hind_retract", "HindLeg", "HindLegs"]
     assert top["fb_tau"].kind == T.SymbolKind.Constant
     leg = top["HindLeg"]
     assert leg.kind == T.SymbolKind.Module and top["HindLegs"].kind == T.SymbolKind.Namespace

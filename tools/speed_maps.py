@@ -97,6 +97,29 @@ def rerun_by_rule(est: pd.DataFrame, iterations: int = 3) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def hind_npg(drives) -> pd.DataFrame:
+    """The hind legs' NPG phases (LH, seconds 2-12) at each drive: a run of hindlegs each."""
+    from npgdsl.analysis import analyze
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.sim import run_circuit
+    from npgdsl.frontend import check_files
+    from npgdsl.run import compile_model
+
+    res = check_files([str(ROOT / "circuits/hindlegs.circuit")],
+                      body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+    if not res.ok:
+        raise SystemExit("circuits/hindlegs.circuit does not check")
+    comp = compile_model(res.models[0])
+    rows = []
+    for d in drives:
+        r, _ = run_circuit(res.models[0], "hindlegs", overrides={"hind_drive": d}, compiled=comp,
+                           neurons=("LH.npg", "RH.npg"))
+        npg = analyze(r.trace, settle=2.0).npg.get("LH.npg")
+        rows.append({"hind_drive": d, "npg_extensor": getattr(npg, "extensor_duration", np.nan),
+                     "npg_flexor": getattr(npg, "flexor_duration", np.nan)})
+    return pd.DataFrame(rows)
+
+
 def table(df: pd.DataFrame, drive: str, extra=()) -> str:
     head = [drive, *extra, "speed (m/s)", "period (s)", "stance (s)", "swing (s)", "duty", "period CV", "L-R phase",
             "steady"]
@@ -150,6 +173,10 @@ def main():
     print("## hindlegs\n")
     print(table(h, "hind_drive"))
     plot(h, "hind_drive", "hindlegs: speed and timing against the PFCM drive (steady walks)", img / "speed_hindlegs.png")
+    hn = hind_npg(h[h["steady"]]["hind_drive"].tolist()).merge(h[["hind_drive", "speed_mean"]], on="hind_drive")
+    print("\n| hind_drive | speed (m/s) | NPG extensor (s) | NPG flexor (s) |\n|---|---|---|---|")
+    for _, r in hn.iterrows():
+        print(f"| {r['hind_drive']:g} | {r['speed_mean']:.3f} | {r['npg_extensor']:.3f} | {r['npg_flexor']:.3f} |")
     fd = load(Path(a.fore))
     f = fore_by_rule(fd).sort_values("fore_drive")
     print("\n## forelegs, push = hind reaction force at the speed (interpolated on the grid)\n")

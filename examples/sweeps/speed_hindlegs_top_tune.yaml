@@ -1,6 +1,5 @@
 # The hind legs' PFCM above the reference drive (issue 11, docs/speed.md): the slopes of P, S and T
-# above drive 1, the weight of the retraction (AB before touchdown, on the drive's excess) and the PEP's
-# shift (the excess inhibiting PF_E), searched
+# above drive 1 and the weight of the retraction (AB before touchdown, on the drive's excess), searched
 # for the fastest steady walk at high drive. Below drive 1 nothing of these acts (docs/speed.md).
 #   npgc tune examples/sweeps/speed_hindlegs_top_tune.yaml -j 1 --out runs/tune-hind-top
 tune: hind-top
@@ -12,7 +11,6 @@ parameters:
   hind_k_support_high:   {low: -0.3, high: 0.5, start: 0.0}
   hind_k_touchdown_high: {low: -0.5, high: 0.5, start: 0.0}
   hind_retract:          {low: 0.0, high: 0.1, start: 0.02}
-  hind_k_pep:            {low: 0.0, high: 0.6, start: 0.3}
 objective:
   terms:
     - {expr: "-speed_mean", weight: 1}                               # fast ...
@@ -26,7 +24,7 @@ battery:
   - {name: d25, set: {hind_drive: 2.5}}
   - {name: d3,  set: {hind_drive: 3.0}}
   - {name: d35, set: {hind_drive: 3.5}}
-population: 12
+population: 10
 generations: 12
 seed: 1
 sigma: 0.3
