@@ -25,6 +25,8 @@ CASES = {
     "forelegs_walk": ("circuits/forelegs.circuit", "forelegs", 4.0, 1.5),
     # issue 11: the PFCM drive steps 1 -> 2 at 2 s (a scenario event); metrics after the change
     "hindlegs_drive_step": ("circuits/hindlegs.circuit", "examples/scenarios/hindlegs_drive_step.yaml", 4.4, 2.6),
+    # issue 11: the PFCM drive ramps linearly 1 -> 2 over 1.5-3.5 s (a scenario event); metrics after it
+    "hindlegs_drive_ramp": ("circuits/hindlegs.circuit", "examples/scenarios/hindlegs_drive_ramp.yaml", 4.4, 2.6),
     # issue 10: the whole cat (cat_walk.circuit with its coordination and roll rules, the
     # scenario's start state and tuned values, circuits/bodies/cat_roll.yaml); metrics after 1.5 s
     "cat_walk": ("circuits/cat_walk.circuit", "cat", 4.0, 1.5),
@@ -46,6 +48,9 @@ COMPARE = {
     # are 5x the hindlegs_walk ones (still catching a 2 % change of every Fmax); the metrics are
     # those after the step (seconds 2.6-4.4, on the way to 0.74 m/s), hence its own speed band
     "hindlegs_drive_step": {"window": (0.0, 4.4), "scale": 0.5, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
+    # the drive ramp contracts as the walk does (a 1e-9 rad start change stays below 1e-8 rad over the
+    # whole run; a 2 % change of every Fmax moves angles 0.13 rad): the whole run, hindlegs_walk's scale
+    "hindlegs_drive_ramp": {"window": (0.0, 4.4), "scale": 0.1, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
     # the whole cat is not contracting either: a 1e-9 rad change of LF's start angle stays below
     # 4e-7 rad (activations 3.4e-7) in the first second, 1.5e-6 at 2 s, and flips contacts by 3 s;
     # so the trace compares tightly over the first second (a 2 % change of every Fmax moves angles by
