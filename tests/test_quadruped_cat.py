@@ -81,3 +81,45 @@ def test_the_free_scenario_still_runs():
     assert res.ok
     out, _ = run_circuit(res.models[0], sc, duration=0.2, neurons=())
     assert out.status == "ok" and "trunk.roll" in out.trace
+
+
+def test_unloading_trigger_neurons(cat_run):
+    """RollLeg's `unloaded` (the lift-off-on-unloading rule's input, `coord_lift`): the paw has
+    carried more than 1.5 x coord_unload_force in this extensor phase (`bore`) and now carries
+    less than coord_unload_force (`light`); 0 in the flexor phase."""
+    out, comp, sc = cat_run
+    tr = out.trace
+    vals = comp.arrays(sc.circuit_overrides(comp.model))[0]
+    f0 = vals["coord_unload_force"]
+    for leg in LEGS:
+        e = tr[f"{leg}.npg.extensor.H"] >= 0.5
+        bore, light, unl = tr[f"lat.{leg}.bore"], tr[f"lat.{leg}.light"], tr[f"lat.{leg}.unloaded"]
+        assert np.allclose(unl, bore * light)
+        # bore only in the extensor phase (one step of the synchronous update allowed), and it is set
+        assert np.all(bore[1:][~e[:-1] & ~e[1:]] == 0.0), leg
+        assert bore.max() == 1.0, leg
+        # light: positive only below the load threshold (its 5 ms sensor lag aside: 0 well above it)
+        assert np.all(light[tr[f"{leg}.grf"] > 1.5 * f0 + 5.0] < 0.2), leg
+        assert light.max() > 0.5, leg
+
+
+def test_catch_neurons():
+    """RollLeg's `catch` (coord_catch_*): the trunk falling toward the leg's side (roll beyond
+    coord_catch_roll) x the flexor phase; 0 for the other side's legs."""
+    sc = load_scenario("cat")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    (m,) = res.models
+    ov = {**sc.circuit_overrides(m), "coord_catch_kp": 40.0, "coord_catch_roll": 0.01}
+    out, _ = run_circuit(m, sc, duration=1.5, overrides=ov, neurons=("lat.", "LH.npg.", "RH.npg.", "LF.npg.", "RF.npg."))
+    tr = out.trace
+    roll = tr["trunk.roll"]
+    seen = 0
+    for leg, side in (("LH", 1), ("RH", -1), ("LF", 1), ("RF", -1)):
+        f = tr[f"{leg}.npg.flexor.H"]
+        fin, c = tr[f"lat.{leg}.fall_in"], tr[f"lat.{leg}.catch"]
+        assert np.allclose(c, fin * f)
+        # falling away from this side (roll of the other sign beyond 2 deg, sensor lag aside): no catch
+        away = side * roll > math.radians(2)
+        assert np.all(fin[away] < 0.05), leg
+        seen += int((c > 0.5).any())
+    assert seen >= 1  # the rule acted on some swing leg in this run

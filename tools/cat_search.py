@@ -50,6 +50,16 @@ SPACE = {
     "coord_land_force": (0.5, 10.0, "N", 1.0),
     "coord_unload": (0.0, 2.0, "", 1.0),
     "coord_unload_force": (1.0, 15.0, "N", 1.0),
+    "coord_lift": (0.0, 3.0, "", 1.0),
+    "coord_unload_t1": (0.0, 1.0, "", 1.0),
+    "coord_catch": (0.2, 5.0, "", 1.0),
+    "coord_catch_kp": (0.0, 60.0, "", 1.0),
+    "coord_catch_kv": (0.0, 1.0, "s", 1.0),
+    "coord_catch_roll": (0.0, 0.15, "", 1.0),
+    "coord_diag": (0.0, 1.0, "", 1.0),
+    "coord_hind_hold": (0.0, 1.0, "", 1.0),
+    "coord_wta": (0.0, 3.0, "", 1.0),
+    "roll_width": (-0.1, 0.3, "", 1.0),
     "pitch_k_fore": (0.0, 2.0, "", 1.0),
     "pitch_k_hind": (0.0, 2.0, "", 1.0),
     "pitch_kp": (1.0, 30.0, "", 1.0),
@@ -125,12 +135,25 @@ def main(argv=None) -> int:
     ap.add_argument("--battery", nargs="*", default=[],
                     help="extra runs per candidate, each a comma-separated list of scenario --set values "
                          "(e.g. start_speed=0.55m/s); the score is the mean over the nominal run and these")
+    ap.add_argument("--fresh", type=json.loads, default=None,
+                    help="JSON {name: value} of where values absent from --start begin (default: the middle of "
+                         "their range; with --fresh, every absent value at its given value or its range's low end)")
+    ap.add_argument("--params", nargs="*", default=None,
+                    help="search only these SPACE names; the others keep the scenario's values (its set_files)")
     a = ap.parse_args(argv)
     out = Path(a.out)
     out.mkdir(parents=True, exist_ok=True)
     R = Runner(a.scenario)
-    names = list(SPACE)
+    names = list(a.params) if a.params else list(SPACE)
+    bad = [n for n in names if n not in SPACE]
+    if bad:
+        raise SystemExit(f"not in the search space: {', '.join(bad)}")
     x0 = [0.5] * len(names)
+    if a.fresh:
+        # values the start file does not set begin where the circuit leaves them (the rule off)
+        for i, n in enumerate(names):
+            lo, hi = SPACE[n][:2]
+            x0[i] = min(1.0, max(0.0, (a.fresh.get(n, lo) - lo) / (hi - lo)))
     if a.start:
         st = _start_values(a.start)
         for i, n in enumerate(names):

@@ -1,0 +1,84 @@
+#!/usr/bin/env python
+"""The whole cat's battery (issue 10; docs/quadruped.md): the ``cat`` scenario as its files say,
+plus optional overrides, run at nominal, dt/2, start speed 0.55 and 0.65 m/s; prints each
+condition's time to fall (tools/cat_search.py's criterion) and speed.
+
+    nice -n 10 env PYTHONPATH=. .venv/bin/python tools/cat_battery.py [--duration 30] [--set name=value ...]
+
+``--set`` values are circuit params (``coord_lift=1``) or scenario parameters
+(``start_speed=0.6m/s``); ``--set-file`` adds a ``set:`` overrides file (as cat_best.yaml).
+"""
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent
+sys.path.insert(0, str(ROOT))
+sys.path.insert(0, str(ROOT.parent))
+
+import cat_search as C  # noqa: E402
+from npgdsl.body.scenario import load_scenario  # noqa: E402
+from npgdsl.body.sim import run_circuit  # noqa: E402
+
+BATTERY = {"nominal": [], "dt_half": ["dt=0.25ms"], "v0.55": ["start_speed=0.55m/s"],
+           "v0.65": ["start_speed=0.65m/s"]}
+
+
+def _value(v: str):
+    try:
+        return float(v)
+    except ValueError:
+        return v
+
+
+def run_battery(R: C.Runner, sets: dict, duration: float, conditions=tuple(BATTERY)) -> dict:
+    res = {}
+    for name in conditions:
+        scen = list(BATTERY[name]) + [f"{k}={v}" for k, v in sets.items() if k in R.base.params or k.startswith("body.")]
+        circ = {k: v for k, v in sets.items() if not (k in R.base.params or k.startswith("body."))}
+        sc = load_scenario(R.scenario, scen)
+        ov = {**sc.circuit_overrides(R.model), **circ}
+        out, R.compiled = run_circuit(R.model, sc, overrides=ov, compiled=R.compiled, duration=duration)
+        tr = out.trace
+        tf = C.fall_time(tr)
+        t = tr["time"]
+        t1 = tf if tf is not None else float(t[-1])
+        sel = (t >= 1.0) & (t <= t1)
+        v = float((tr["trunk.x"][sel][-1] - tr["trunk.x"][sel][0]) / (t[sel][-1] - t[sel][0])) if sel.sum() > 10 else 0.0
+        res[name] = {"fall": tf, "speed": round(v, 4)}
+    return res
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--duration", type=float, default=30.0)
+    ap.add_argument("--set", nargs="*", default=[])
+    ap.add_argument("--set-file", action="append", default=[])
+    ap.add_argument("--only", nargs="*", default=list(BATTERY), choices=list(BATTERY))
+    ap.add_argument("--json")
+    a = ap.parse_args(argv)
+    sets = {}
+    import yaml
+
+    for f in a.set_file:
+        for k, v in (yaml.safe_load(Path(f).read_text()).get("set") or {}).items():
+            sets[k] = v
+    for s in a.set:
+        k, v = s.split("=", 1)
+        sets[k] = _value(v)
+    R = C.Runner()
+    res = run_battery(R, sets, a.duration, a.only)
+    falls = [r["fall"] if r["fall"] is not None else a.duration for r in res.values()]
+    print(json.dumps(res), f"worst {min(falls):.2f} sum {sum(falls):.2f}", flush=True)
+    if a.json:
+        Path(a.json).write_text(json.dumps({"sets": sets, "result": res}, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
