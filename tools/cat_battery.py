@@ -6,7 +6,10 @@ condition's time to fall (tools/cat_search.py's criterion) and speed.
     nice -n 10 env PYTHONPATH=. .venv/bin/python tools/cat_battery.py [--duration 30] [--set name=value ...]
 
 ``--set`` values are circuit params (``coord_lift=1``) or scenario parameters
-(``start_speed=0.6m/s``); ``--set-file`` adds a ``set:`` overrides file (as cat_best.yaml).
+(``start_speed=0.6m/s``); ``--set-file`` adds ``set:`` overrides files (as cat_best.yaml) over the
+scenario's own, in order, then ``--set``. A start state from ``tools/cat_start.py --out X.yaml``:
+``--set-file X.yaml --set-file circuits/tuning/cat_best.yaml`` (the start file also writes the
+girdle pitches, which cat_best.yaml sets).
 """
 from __future__ import annotations
 
@@ -36,11 +39,21 @@ def _value(v: str):
         return v
 
 
+def _si(R: C.Runner, name: str, v):
+    """A circuit value as SI: a number as it is, a text with its unit (``"0.2 s"``) parsed as
+    ``--set`` parses it."""
+    if isinstance(v, (int, float)):
+        return float(v)
+    from npgdsl.lang.symbols import parse_override, symbol_table
+
+    return parse_override(symbol_table(R.model), f"{name}={v}")[1]
+
+
 def run_battery(R: C.Runner, sets: dict, duration: float, conditions=tuple(BATTERY)) -> dict:
     res = {}
     for name in conditions:
         scen = list(BATTERY[name]) + [f"{k}={v}" for k, v in sets.items() if k in R.base.params or k.startswith("body.")]
-        circ = {k: v for k, v in sets.items() if not (k in R.base.params or k.startswith("body."))}
+        circ = {k: _si(R, k, v) for k, v in sets.items() if not (k in R.base.params or k.startswith("body."))}
         sc = load_scenario(R.scenario, scen)
         ov = {**sc.circuit_overrides(R.model), **circ}
         out, R.compiled = run_circuit(R.model, sc, overrides=ov, compiled=R.compiled, duration=duration)
