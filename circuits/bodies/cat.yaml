@@ -16,7 +16,9 @@ body: cat
 ground:
   friction: 1.0        # [WF] (0.8 also walked there); DART combines friction by min()
   restitution: 0.0     # [WF]
-  size: [20 m, 20 m, 0.1 m]   # [est] a welded box, far larger than any run's travel (dartpy-notes §5)
+  # [est] a welded box (dartpy-notes §5), x within +-30 m: 30 s of the whole cat at 0.6-0.65 m/s is
+  # 18-20 m of travel, and the 20 m box before it ended where the cat was at 17.6 s (docs/quadruped.md #21)
+  size: [60 m, 20 m, 0.1 m]
 
 trunk:
   size: [0.28 m, 0.10 m, 0.08 m]   # [WF]/[FF] box 0.28 x 0.10 x 0.08 m; hip-shoulder 0.25-0.30 m [BM §5a]

@@ -5,11 +5,6 @@
 base: cat.yaml
 body: cat_roll
 
-ground:
-  # not in the paper [est]: 30 s at 0.6-0.65 m/s is 18-20 m of travel; cat.yaml's 20 m box (x within
-  # +-10 m) ends at x = 10 m, where the whole cat walked off it at 17.6 s (docs/quadruped.md, #21)
-  size: [60 m, 20 m, 0.1 m]
-
 girdles:
   hip:      {pitch: 0 deg}      # not in the paper: the hip joints' frame pitch (quadruped-feasibility.md: -3.1 deg was needed there); tuned per scenario
   shoulder: {pitch: 0 deg}      # not in the paper: as the hip
