@@ -135,6 +135,31 @@ def test_collapse_synthetic():
     assert s.girdles["hip"].leg_length == pytest.approx(0.27) and s.collapsed is True
 
 
+def test_a_foot_past_the_ground_edge_is_said():
+    """A walk that reaches the end of the ground box (the run's ground_extent): the time a toe
+    passes it, a note, and a fall after it is blamed on the edge."""
+    meta = {"leg_lengths": {"LH": 0.27, "RH": 0.27, "LF": 0.245, "RF": 0.245},
+            "ground_extent": [[-10.0, 10.0], [-10.0, 10.0]]}
+    tr = quad_trace(GAITS["walk"][0])
+    t = tr["time"]
+    for leg in ("LH", "RH", "LF", "RF"):
+        tr[f"{leg}.toe.x"] = 0.6 * t + (0.3 if leg.endswith("F") else 0.0)
+        tr[f"{leg}.toe.y"] = np.full_like(t, 0.05 if leg.startswith("L") else -0.05)
+    inside = analyze(tr, settle=2.0, meta=meta)
+    assert inside.left_ground_time is None and not any("edge" in n for n in inside.notes)
+    tr["LF.toe.x"] = 1.5 * t  # 10 m at 6.67 s
+    s = analyze(tr, settle=2.0, meta=meta)
+    assert s.left_ground_time == pytest.approx(10 / 1.5, abs=0.01)
+    assert any("edge of the ground" in n for n in s.notes)
+    tr["hip.z"] = np.where(t > 7.0, 0.02, 0.22)  # and then the hips drop
+    s = analyze(tr, settle=2.0, meta=meta)
+    assert s.fell and s.fall_reason.startswith("left the ground at 6.67 s, then hip collapsed")
+    tr["LF.toe.x"] = np.full_like(t, 0.3)
+    tr["LF.toe.y"] = np.where(t > 5.0, 10.5, 0.05)  # sideways off it
+    assert analyze(tr, settle=2.0, meta=meta).left_ground_time == pytest.approx(5.0, abs=0.01)
+    assert analyze(tr, settle=2.0, meta={**meta, "ground_extent": None}).left_ground_time is None
+
+
 @pytest.fixture(scope="module")
 def hind():
     from npgdsl.body.bind import body_checker
@@ -162,6 +187,7 @@ def test_hindlegs_on_a_lowered_support_collapses(hind):
     s = analyze(nom.trace, settle=2.0, meta=nom.meta)
     assert s.fell is False and s.collapsed is False
     assert s.girdles["hip"].standing > 0.2
+    assert nom.meta["ground_extent"] == [[-30.0, 30.0], [-10.0, 10.0]] and s.left_ground_time is None
 
 
 def test_footfall_diagram(tmp_path):

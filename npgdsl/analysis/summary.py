@@ -194,6 +194,8 @@ class GaitSummary(_Out):
     collapse_time: float | None = None
     fall_reason: str | None = Field(None, description="trunk height, not finite, or <girdle> collapsed")
     girdles: dict[str, Girdle] = Field(default_factory=dict)
+    left_ground_time: float | None = Field(None, description="when a foot first passed the edge of the ground "
+                                                           "box (the run's ground_extent), s")
     phase_reference: str | None = Field(None, description="the leg the phases are relative to (LH)")
     phases: dict[str, LegPhase] = Field(default_factory=dict)
     footfall_order: str | None = None
@@ -545,6 +547,15 @@ def analyze(
         elif out.get("fell") is None:
             out["fell"] = False
 
+    # the ground's edge (the body file's ground box, in the run's metadata)
+    t_off = _left_ground(trace, tw, w, md.get("ground_extent"))
+    if t_off is not None:
+        out["left_ground_time"] = t_off
+        notes.append(f"a foot passed the edge of the ground at {t_off:.2f} s (the body file's ground.size): "
+                     "what follows is no walk on the ground")
+        if out.get("fell") and out.get("fall_time") is not None and out["fall_time"] >= t_off:
+            out["fall_reason"] = f"left the ground at {t_off:.2f} s, then {out.get('fall_reason')}"
+
     # legs
     legs: dict[str, LegGait] = {}
     for leg in LEGS:
@@ -614,6 +625,23 @@ def leg_lengths(trace: Mapping[str, Any], meta: Mapping[str, Any] | None = None)
                        for kx, kz in keys]
                 out[leg] = float(sum(np.linalg.norm(b - a) for a, b in zip(pts, pts[1:])))
     return out
+
+
+def _left_ground(trace, tw, w, extent) -> float | None:
+    """The first time in the window when a toe (``<leg>.toe.x`` / ``.y``) is beyond the
+    ground's ``extent`` ([[x lo, x hi], [y lo, y hi]]), or None."""
+    if not extent:
+        return None
+    first = None
+    for axis, (lo, hi) in zip("xy", extent):
+        for k in trace.keys():
+            if k.endswith(f".toe.{axis}"):
+                v = np.asarray(trace[k], dtype=float)[w]
+                off = (v < lo) | (v > hi)
+                if off.any():
+                    t = float(tw[np.argmax(off)])
+                    first = t if first is None else min(first, t)
+    return first
 
 
 def _girdles(trace, meta, w, tw, t0) -> dict[str, Girdle]:

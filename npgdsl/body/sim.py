@@ -416,7 +416,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             "status": status, "message": message or "", "wall_s": wall,
             "loop": "native" if nat is not None else "python", "limit_rearms": rearms,
             **({"loop_fallback": loop_why} if loop_why else {}),
-            "leg_lengths": {leg.name: float(sum(sg.length for sg in leg.segments)) for leg in bw.legs}}
+            "leg_lengths": {leg.name: float(sum(sg.length for sg in leg.segments)) for leg in bw.legs},
+            # the ground box's top face (x and y ranges, m): a foot beyond it walks on nothing
+            "ground_extent": [[-sc.body.ground.size[0] / 2, sc.body.ground.size[0] / 2],
+                              [-sc.body.ground.size[1] / 2, sc.body.ground.size[1] / 2]]}
     if ev is not None:
         meta["events"] = ev.describe()
     if timing:
