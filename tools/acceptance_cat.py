@@ -32,6 +32,7 @@ EXP = "cat"
 LEGS = gaitlib.LEGS[EXP]
 DUR = 30.0
 SETTLE = 5.0  # s: the issue's window is seconds 5-30
+FALL_SETTLE = 1.0  # s: falls are looked for from here on (the start state is a walk already)
 PUSH_DUR = 12.0
 PUSH_AFTER = 6.0  # s: the first push moment is LH's first touchdown after this
 PUSHES = {"left +0.1": (0.0, 0.1), "right -0.1": (0.0, -0.1), "forward +0.15": (0.15, 0.0), "back -0.15": (-0.15, 0.0)}
@@ -76,15 +77,20 @@ def _until(trace, t_end: float) -> dict:
 
 
 def measure(res) -> dict:
-    """The acceptance measures of one run over seconds 5 to its end; for a run that falls
-    after 8 s, the gait's measures over seconds 5 to 1 s before the fall (``window``)."""
+    """The acceptance measures of one run over seconds 5 to its end; for a run that falls (at
+    any time after 1 s), the gait's measures over seconds 5 to 1 s before the fall
+    (``window``), none if that is shorter than 3 s."""
     from npgdsl.analysis import analyze
 
-    whole = analyze(res.trace, settle=SETTLE)
-    s, window = whole, (SETTLE, float(res.trace["time"][-1]))
-    if whole.fell and whole.fall_time is not None and whole.fall_time - 1.0 >= SETTLE + 3.0:
+    whole = analyze(res.trace, settle=FALL_SETTLE)  # a fall at any time after the first second
+    s, window = analyze(res.trace, settle=SETTLE), (SETTLE, float(res.trace["time"][-1]))
+    if whole.fell and whole.fall_time is not None:
         window = (SETTLE, whole.fall_time - 1.0)
-        s = analyze(_until(res.trace, window[1]), settle=SETTLE)
+        s = analyze(_until(res.trace, window[1]), settle=SETTLE) if window[1] >= SETTLE + 3.0 else None
+    if s is None:  # it fell before 8 s: no gait to measure
+        return {"status": res.status, "fell": True, "fall_time": whole.fall_time, "fall_reason": whole.fall_reason,
+                "window": None, "speed": None, "phases": {}, "period": {}, "cv": {}, "duty": {},
+                "rtf": res.realtime_factor, "lh_touchdowns": []}
     legs = {leg: s.legs[leg] for leg in LEGS if leg in s.legs}
     ph = {leg: (p.mean, p.strength) for leg, p in s.phases.items()}
     lf, rf = ph.get("LF", (None, None))[0], ph.get("RF", (None, None))[0]
@@ -197,9 +203,10 @@ def _f(v, f=".3f"):
 def report(res: dict) -> tuple[str, bool]:
     runs, pushes = res["runs"], res.get("pushes", {})
     nom, half = runs["nominal"], runs.get("dt/2", {})
-    w = nom.get("window") or (SETTLE, DUR)
-    L = ["## cat", "", f"The `cat` scenario, 30 s, measured over seconds {w[0]:g}-{w[1]:.1f} (npgdsl.analysis"
-         + ("; the run falls: its gait up to 1 s before the fall" if nom.get("fell") else "") + ").", ""]
+    w = nom.get("window")
+    L = ["## cat", "", (f"The `cat` scenario, 30 s, measured over seconds {w[0]:g}-{w[1]:.1f} (npgdsl.analysis"
+                        + ("; the run falls: its gait up to 1 s before the fall" if nom.get("fell") else "") + ")."
+                        if w else "The `cat` scenario, 30 s: it falls before 8 s, no gait to measure."), ""]
     ok = True
 
     def row(name, val, target, good):
