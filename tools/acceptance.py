@@ -85,25 +85,14 @@ def conditions(exp: str, ranges: bool) -> list[tuple[str, dict]]:
     return conds
 
 
-def fmt(v, f=".3f"):
-    if v is None:
-        return "-"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, (tuple, list)):
-        return " .. ".join(fmt(x, ".0f") for x in v)
-    return f"{v:{f}}"
+fmt = gaitlib.fmt
 
 
 def report(exp: str, rs: dict) -> tuple[str, bool]:
     nom, half = rs["nominal"], rs.get("dt/2", {})
     L = [f"## {exp}", ""]
-    ok = True
-
-    def row(name, val, target, good):
-        nonlocal ok
-        ok &= bool(good)
-        L.append(f"| {name} | {val} | {target} | {'pass' if good else '**FAIL**'} |")
+    verdicts = gaitlib.Verdicts(L)
+    row = verdicts.row
 
     L += ["| metric | measured | target | |", "|---|---|---|---|"]
     sp = nom.get("speed")
@@ -163,7 +152,7 @@ def report(exp: str, rs: dict) -> tuple[str, bool]:
     L.append("")
     L.append(f"{nw} of {len(rs)} conditions walk.")
     L.append("")
-    return "\n".join(L), ok
+    return "\n".join(L), verdicts.ok
 
 
 def main(argv=None):

@@ -191,13 +191,7 @@ def run_all(pool, log) -> dict:
 
 
 def _f(v, f=".3f"):
-    if v is None:
-        return "-"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, (tuple, list)):
-        return " .. ".join(_f(x, ".1f") for x in v)
-    return f"{v:{f}}"
+    return gaitlib.fmt(v, f, ".1f")
 
 
 def report(res: dict) -> tuple[str, bool]:
@@ -207,12 +201,8 @@ def report(res: dict) -> tuple[str, bool]:
     L = ["## cat", "", (f"The `cat` scenario, 30 s, measured over seconds {w[0]:g}-{w[1]:.1f} (npgdsl.analysis"
                         + ("; the run falls: its gait up to 1 s before the fall" if nom.get("fell") else "") + ")."
                         if w else "The `cat` scenario, 30 s: it falls before 8 s, no gait to measure."), ""]
-    ok = True
-
-    def row(name, val, target, good):
-        nonlocal ok
-        ok &= bool(good)
-        L.append(f"| {name} | {val} | {target} | {'pass' if good else '**FAIL**'} |")
+    verdicts = gaitlib.Verdicts(L)
+    row = verdicts.row
 
     L += ["| measure | measured | target | |", "|---|---|---|---|"]
     sp = nom.get("speed")
@@ -290,4 +280,4 @@ def report(res: dict) -> tuple[str, bool]:
         L += ["", "| robustness | measured | target | |", "|---|---|---|---|"]
         row("conditions that walk (not tuned on)", f"{nw} of {len(rob)}", ">= 80 %", nw >= 0.8 * len(rob))
         L.append("")
-    return "\n".join(L), ok
+    return "\n".join(L), verdicts.ok

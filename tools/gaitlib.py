@@ -163,6 +163,30 @@ class Runner:
         return float(build_world(self.base).skel.getMass())
 
 
+class Verdicts:
+    """A report's markdown lines and its verdict: ``row`` adds a measure with pass/FAIL, and
+    ``ok`` stays True while every row passes."""
+
+    def __init__(self, lines: list[str]):
+        self.lines = lines
+        self.ok = True
+
+    def row(self, name, val, target, good) -> None:
+        self.ok &= bool(good)
+        self.lines.append(f"| {name} | {val} | {target} | {'pass' if good else '**FAIL**'} |")
+
+
+def fmt(v, f=".3f", each=".0f") -> str:
+    """A table cell: '-' for None, yes/no, ``a .. b`` for a range (each end in ``each``)."""
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, (tuple, list)):
+        return " .. ".join(fmt(x, each) for x in v)
+    return f"{v:{f}}"
+
+
 # --------------------------------------------------------------------------
 # Judging a gait: npgdsl.analysis.walks (one place)
 # --------------------------------------------------------------------------
