@@ -96,10 +96,10 @@ def write_npz(path: str | os.PathLike, trace: Trace, meta: Mapping | None = None
 
 
 # Members are deflated by ISA-L's igzip (the ``isal`` package, a dependency) at its level 1:
-# a 12 s hindlegs trace (253 columns, 24 MB) deflates in 0.03-0.05 s, 6-7x faster than zlib's
-# fastest (level 1, run-length strategy: 0.28 s on one core), into a file 7 % smaller (11.7 MB
-# against 12.6; benchmarks/bench_trace_write.py). Without isal (a platform it has no wheel for)
-# zlib writes it as before. Any deflate stream is read by numpy.load alike.
+# writing a 12 s hindlegs trace (258 arrays, 25 MB of samples) takes 77 ms against 227 ms with
+# zlib at its fastest (level 1, run-length strategy; one core), 0.34 of the time, into a file 7 %
+# smaller (11.7 MB against 12.6; benchmarks/bench_trace_write.py). Without isal (a platform it
+# has no wheel for) zlib writes it as before. Any deflate stream is read by numpy.load alike.
 ZIP_LEVEL = 1  # isal's level (0-3); zlib's when it deflates (not in the paper)
 ZIP_STRATEGY = zlib.Z_RLE  # zlib's strategy when it deflates: float64 samples repeat in runs
 
