@@ -166,17 +166,7 @@ def main(argv=None):
     a = ap.parse_args(argv)
     halves = [e for e in a.experiments if e != "cat"]
     if a.from_json:
-        results = json.loads(Path(a.from_json).read_text())
-        ok_all = True
-        for exp in a.experiments:
-            if exp == "cat":
-                text, ok = acceptance_cat.report(results["cat"])
-            else:
-                order = [n for n, _ in conditions(exp, not a.no_ranges)]
-                text, ok = report(exp, {n: results[exp][n] for n in order if n in results[exp]})
-            ok_all &= ok
-            print(text)
-        return 0 if ok_all else 1
+        return 0 if _print_reports(a.experiments, json.loads(Path(a.from_json).read_text()), not a.no_ranges) else 1
     jobs = []
     for exp in halves:
         for name, p in conditions(exp, not a.no_ranges):
@@ -196,18 +186,24 @@ def main(argv=None):
             log(f"{i}/{len(jobs)} {exp} {name}", j)
         if "cat" in a.experiments:
             results["cat"] = acceptance_cat.run_all(pool, log)
-    all_ok = True
-    for exp in a.experiments:
-        if exp == "cat":
-            text, ok = acceptance_cat.report(results["cat"])
-        else:
-            order = [n for n, _ in conditions(exp, not a.no_ranges)]
-            text, ok = report(exp, {n: results[exp][n] for n in order})
-        all_ok &= ok
-        print(text)
+    all_ok = _print_reports(a.experiments, results, not a.no_ranges)
     if a.json:
         Path(a.json).write_text(json.dumps(results, default=str))
     return 0 if all_ok else 1
+
+
+def _print_reports(experiments, results: dict, ranges: bool) -> bool:
+    """Print each experiment's tables; True if every acceptance criterion holds."""
+    all_ok = True
+    for exp in experiments:
+        if exp == "cat":
+            text, ok = acceptance_cat.report(results["cat"])
+        else:
+            order = [n for n, _ in conditions(exp, ranges)]
+            text, ok = report(exp, {n: results[exp][n] for n in order if n in results[exp]})
+        all_ok &= ok
+        print(text)
+    return all_ok
 
 
 if __name__ == "__main__":
