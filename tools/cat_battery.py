@@ -3,7 +3,7 @@
 plus optional overrides, run at nominal, dt/2, start speed 0.55 and 0.65 m/s; prints each
 condition's time to fall (tools/cat_search.py's criterion) and speed.
 
-    nice -n 10 env PYTHONPATH=. .venv/bin/python tools/cat_battery.py [--duration 30] [--set name=value ...]
+    nice -n 10 env PYTHONPATH=. .venv/bin/python tools/cat_battery.py [--scenario cat] [--duration 30] [--set name=value ...]
 
 ``--set`` values are circuit params (``coord_lift=1``) or scenario parameters
 (``start_speed=0.6m/s``); ``--set-file`` adds ``set:`` overrides files (as cat_best.yaml) over the
@@ -69,6 +69,7 @@ def run_battery(R: C.Runner, sets: dict, duration: float, conditions=tuple(BATTE
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--scenario", default="cat", help="a scenario name or .yaml file (default: cat)")
     ap.add_argument("--duration", type=float, default=30.0)
     ap.add_argument("--set", nargs="*", default=[])
     ap.add_argument("--set-file", action="append", default=[])
@@ -84,7 +85,7 @@ def main(argv=None) -> int:
     for s in a.set:
         k, v = s.split("=", 1)
         sets[k] = _value(v)
-    R = C.Runner()
+    R = C.Runner(a.scenario)
     res = run_battery(R, sets, a.duration, a.only)
     falls = [r["fall"] if r["fall"] is not None else a.duration for r in res.values()]
     print(json.dumps(res), f"worst {min(falls):.2f} sum {sum(falls):.2f}", flush=True)
