@@ -125,6 +125,8 @@ def test_collapse_synthetic():
     # sat down before the window: a standing height below 0.6 leg lengths
     s = analyze(quad_trace(GAITS["walk"][0], hip=0.135), settle=2.0, meta=meta)
     assert s.fell is True and s.collapsed is True and s.fall_time == 2.0
+    assert any(n.startswith("fallen already when the window begins at 2.00 s") for n in s.notes)
+    assert not any(n.startswith("fallen already") for n in ok.notes)
     # the leg lengths from the trace's stick points when the metadata has none
     tr = quad_trace(GAITS["walk"][0], hip=0.135)
     for leg in ("LH", "RH"):

@@ -547,6 +547,10 @@ def analyze(
         elif out.get("fell") is None:
             out["fell"] = False
 
+    if out.get("fell") and out.get("fall_time") is not None and len(tw) and out["fall_time"] <= float(tw[0]):
+        notes.append(f"fallen already when the window begins at {float(tw[0]):.2f} s ({out.get('fall_reason')}): "
+                     f"the fall is at or before then; a shorter settle (--settle) dates it")
+
     # the ground's edge (the body file's ground box, in the run's metadata)
     t_off = _left_ground(trace, tw, w, md.get("ground_extent"))
     if t_off is not None:
