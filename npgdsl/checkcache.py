@@ -25,6 +25,7 @@ a truncated or foreign entry -- is a miss: the passes run as they would without 
 from __future__ import annotations
 
 import hashlib
+import importlib.util
 import os
 import sys
 from collections.abc import Sequence
@@ -58,12 +59,13 @@ def _stat_tree(root: str, out: list) -> None:
 
 
 def _package_origin(name: str) -> str | None:
-    """The ``__init__.py`` of an installed package, found on ``sys.path`` without importing it."""
-    for entry in sys.path:
-        p = os.path.join(entry or ".", name, "__init__.py")
-        if os.path.isfile(p):
-            return p
-    return None
+    """The ``__init__.py`` of an installed package, found without importing it (as treecache
+    finds lark's)."""
+    try:
+        spec = importlib.util.find_spec(name)
+    except (ImportError, ValueError):
+        return None
+    return spec.origin if spec is not None else None
 
 
 def fingerprint() -> str:

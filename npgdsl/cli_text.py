@@ -26,13 +26,14 @@ from typing import Any
 __all__ = ["install", "installed", "TYPER_VERSION"]
 
 TYPER_VERSION = "0.29.3"
+_SCALARS = {t.__name__: t for t in (str, bool, int, float)}
 _installed = False
 
 
 def _text_kind(annotation: Any) -> str | None:
     """'str', 'bool', 'int' or 'float' for that type (or Optional of it), 'list' for list[str]
     (or Optional of it), else None."""
-    if annotation in (str, bool, int, float):
+    if annotation in _SCALARS.values():
         return annotation.__name__
     origin = typing.get_origin(annotation)
     args = typing.get_args(annotation)
@@ -74,7 +75,7 @@ def install() -> bool:
             if kind == "list":
                 if isinstance(value, (list, tuple)) and all(type(v) is str for v in value):
                     return list(value)
-            elif type(value).__name__ == kind and type(value) in (str, bool, int, float):
+            elif type(value) is _SCALARS.get(kind):
                 if kind in ("str", "bool"):
                     return value
                 lo, hi = self.parameter_info.min, self.parameter_info.max  # a number: its default

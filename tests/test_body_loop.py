@@ -16,6 +16,17 @@ from npgdsl.frontend import check_files
 ROOT = Path(__file__).resolve().parents[1]
 
 
+
+def _same_but_grf_round_off(ref, new):
+    """Every key bit for bit, but the feet's forces (to round-off: the contact list against
+    the constraint impulses)."""
+    for k in ref:
+        if k.endswith(".grf"):
+            scale = max(1.0, float(np.max(np.abs(ref[k]))))
+            assert np.max(np.abs(ref[k] - new[k])) < 1e-9 * scale, k
+        else:
+            assert np.array_equal(ref[k], new[k], equal_nan=True), k
+
 def test_buffers_pack_views_and_copy_back():
     X = np.arange(3.0)
     parts = {n: np.zeros(0) for n in LP.F_PARTS}
@@ -86,12 +97,7 @@ def test_free_root_contacts_and_forces_in_3d(monkeypatch):
     assert sum(ref[f"{leg}.contact"].sum() for leg in ("LH", "RH", "LF", "RF")) > 100  # it landed
     assert np.max(np.abs(ref["trunk.roll"])) > 0.5 and np.max(np.abs(ref["trunk.yaw"])) > 0.05  # 3D
     assert max(np.max(ref[f"{leg}.grf"]) for leg in ("LH", "RH", "LF", "RF")) > 10.0
-    for k in ref:
-        if k.endswith(".grf"):
-            scale = max(1.0, float(np.max(np.abs(ref[k]))))
-            assert np.max(np.abs(ref[k] - new[k])) < 1e-9 * scale, k
-        else:
-            assert np.array_equal(ref[k], new[k], equal_nan=True), k
+    _same_but_grf_round_off(ref, new)
 
 
 def test_trace_metadata_records_the_body_values():
@@ -165,12 +171,7 @@ def test_the_cat_s_contacts_and_forces_equal_dart_s_contact_list(monkeypatch):
     assert np.max(np.abs(ref["trunk.roll"])) > 0.3  # a roll, not a planar fall
     assert min(np.ptp(ref[f"{leg}.abduction.angle"]) for leg in legs) > 0.05  # every abduction moved
     assert max(np.max(ref[f"{leg}.grf"]) for leg in legs) > 10.0
-    for k in ref:
-        if k.endswith(".grf"):
-            scale = max(1.0, float(np.max(np.abs(ref[k]))))
-            assert np.max(np.abs(ref[k] - new[k])) < 1e-9 * scale, k
-        else:
-            assert np.array_equal(ref[k], new[k], equal_nan=True), k
+    _same_but_grf_round_off(ref, new)
 
 
 def test_the_walking_cat_runs_compiled_and_is_the_python_loop_s_bit_for_bit(monkeypatch):
