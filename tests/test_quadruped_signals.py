@@ -28,6 +28,7 @@ module Probe {{
     roll_rate = Rate(trunk(roll))
     pitch_rate = Rate(trunk(pitch))
     roll_rate2 = Sensory(trunk(roll_rate), -100/s, 0.001 s, 0, 0.1 ms)
+    lateral = Sensory(trunk(lateral_velocity), -10 m/s, 0.01 s/m, 0, 0.1 ms)
 }}
 circuit P {{
 {body}
@@ -72,6 +73,17 @@ def test_trunk_signals_follow_the_free_trunk(tmp_path):
     # (offset -100/s, gain 1 ms) reads 0.1 + rate/1000 after its 0.1 ms filter
     s2 = tr["probe.roll_rate2"]
     assert np.median(np.abs((s2 - 0.1) * 1000 - tr["probe.roll_rate"])[t > 0.01]) < 0.5
+    # trunk(lateral_velocity): the trunk's velocity along its own y axis (the world velocity of
+    # its origin, from the trace's positions, turned into the trunk's frame by its quaternion);
+    # the Sensory (offset -10 m/s, gain 0.01 s/m) reads 0.1 + v/100
+    w, x, y, z = (tr[f"trunk.q{c}"] for c in "wxyz")
+    vx, vy, vz = (np.gradient(tr[f"trunk.{c}"], t) for c in "xyz")
+    # the second column of the rotation matrix (the trunk's y axis in the world)
+    ey = np.stack([2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)])
+    want = ey[0] * vx + ey[1] * vy + ey[2] * vz
+    got = (tr["probe.lateral"] - 0.1) * 100
+    assert np.ptp(want) > 0.05  # the trunk moves sideways as it topples
+    assert np.median(np.abs(got - want)[t > 0.01]) < 0.01 * np.max(np.abs(want))
 
 
 def test_trunk_pitch_on_the_support_root(tmp_path):
@@ -79,6 +91,7 @@ def test_trunk_pitch_on_the_support_root(tmp_path):
     tr = _probe(tmp_path, "hindlegs.circuit", body, "hindlegs", 0.5)
     assert np.max(np.abs(tr["probe.pitch"] - tr["trunk.pitch"])) < 1e-12
     assert np.all(tr["probe.roll"] == 0.0)
+    assert np.allclose(tr["probe.lateral"][tr["time"] > 0.01], 0.1)  # no lateral motion on the support
     num = np.gradient(tr["trunk.pitch"], tr["time"])
     assert np.median(np.abs(tr["probe.pitch_rate"] - num)) < 0.02
 

@@ -17,6 +17,11 @@ values of the scenario's ``set_files`` applied), every measure from ``npgdsl.ana
   0.7 / 0.85 / 1.2 / 1.5, trunk mass x0.9 / x1.1, and two combinations. A condition *walks*
   when the 30 s run does not fall, its speed is 0.6 +- 0.06 m/s and every leg's period CV is
   below 5 %; the target is at least 80 % of them.
+* **basin**: 10 more nominal runs whose start speed differs from the scenario's by +-1 ... +-5
+  micrometres per second (a change no measure could see), and one at dt/4 (0.125 ms). A walk with
+  a basin survives them all; their spread of fall times is the honest measure of how far a
+  walk's "no fall" carries (one run is one sample), and dt/4 against dt/2 says where the step's
+  limit lies.
 """
 from __future__ import annotations
 
@@ -62,9 +67,17 @@ def robustness() -> list[tuple[str, dict]]:
     return c
 
 
+BASIN_UM_S = (1, -1, 2, -2, 3, -3, 4, -4, 5, -5)  # start speed changes of the basin runs, micrometres/s
+
+
+def basin() -> list[tuple[str, dict]]:
+    return [(f"v0{k:+d}um/s", {"start_speed": ("add", k * 1e-6)}) for k in BASIN_UM_S] + [("dt/4", {"dt": ("mul", 0.25)})]
+
+
 def conditions() -> list[tuple[str, dict]]:
-    """The 30 s runs: nominal, dt/2 and the robustness battery (the pushes come from nominal)."""
-    return [("nominal", {}), ("dt/2", {"dt": ("mul", 0.5)}), *robustness()]
+    """The 30 s runs: nominal, dt/2, the robustness battery and the basin runs (the pushes come
+    from nominal)."""
+    return [("nominal", {}), ("dt/2", {"dt": ("mul", 0.5)}), *robustness(), *basin()]
 
 
 def _until(trace, t_end: float) -> dict:
@@ -279,5 +292,19 @@ def report(res: dict) -> tuple[str, bool]:
         nw = sum(walks(m) for _, m in rob)
         L += ["", "| robustness | measured | target | |", "|---|---|---|---|"]
         row("conditions that walk (not tuned on)", f"{nw} of {len(rob)}", ">= 80 %", nw >= 0.8 * len(rob))
+        L.append("")
+    bas = [(n, runs[n]) for n, _ in basin() if n in runs and n != "dt/4"]
+    if bas:
+        falls = [m.get("fall_time") if m.get("fell") else None for _, m in bas]
+        ft = sorted(DUR if f is None else f for f in falls)
+        L += ["Basin (start speed changed by micrometres per second; 30 s each):", "",
+              "| run | falls |", "|---|---|"]
+        L += [f"| {n} | {_f(f, '.2f') if f is not None else 'no'} |" for (n, _), f in zip(bas, falls)]
+        q4 = runs.get("dt/4", {})
+        L += [f"| dt/4 (0.125 ms) | {_f(q4.get('fall_time'), '.2f') if q4.get('fell') else 'no'} |", ""]
+        nok = sum(f is None for f in falls)
+        L += ["| basin | measured | target | |", "|---|---|---|---|"]
+        row("runs without a fall", f"{nok} of {len(bas)} (fall times: median {ft[len(ft) // 2]:.2f} s, "
+            f"mean {sum(ft) / len(ft):.2f} s)", f"{len(bas)} of {len(bas)}", nok == len(bas))
         L.append("")
     return "\n".join(L), verdicts.ok

@@ -60,6 +60,9 @@ SPACE = {
     "coord_hind_hold": (0.0, 1.0, "", 1.0),
     "coord_wta": (0.0, 3.0, "", 1.0),
     "roll_width": (-0.1, 0.3, "", 1.0),
+    "roll_place": (0.0, 3.0, "", 1.0),
+    "roll_place_gain": (1.0, 10.0, "s/m", 1.0),
+    "coord_stay": (0.0, 3.0, "", 1.0),
     "pitch_k_fore": (0.0, 2.0, "", 1.0),
     "pitch_k_hind": (0.0, 2.0, "", 1.0),
     "pitch_kp": (1.0, 30.0, "", 1.0),
@@ -102,7 +105,7 @@ class Runner:
 
 
 def _si_unit(u: str) -> str:
-    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad", "N": "N"}[u]
+    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad", "N": "N", "s/m": "s/m"}[u]
 
 
 def score(out, duration: float) -> tuple[float, dict]:

@@ -28,10 +28,11 @@ QTY = {"length": MK.Q_LENGTH, "velocity": MK.Q_VELOCITY, "force": MK.Q_FORCE, "c
 
 def trunk_subject(subject: str, root: str) -> int:
     """The signal table's subject of a trunk signal: the subject's code (npgdsl.lang.trunksig) plus
-    4 for a free root (the rotation vector) rather than the support's pitch joint."""
-    from ..lang.trunksig import TRUNK_CODES
+    TRUNK_FREE for a free root (the FreeJoint's rotation vector and velocities) rather than the
+    support's pitch joint."""
+    from ..lang.trunksig import TRUNK_CODES, TRUNK_FREE
 
-    return TRUNK_CODES[subject] + (4 if root == "free" else 0)
+    return TRUNK_CODES[subject] + (TRUNK_FREE if root == "free" else 0)
 
 
 def body_leg_name(path: str, body: BodySpec) -> Optional[str]:

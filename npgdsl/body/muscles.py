@@ -118,9 +118,10 @@ KI_QTY = 1  # 0 length, 1 velocity, 2 force, 3 contact, 4 grf, 5 trunk
 KI_SUBJ = 2  # muscle index or foot index
 KI = 3
 Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF, Q_TRUNK = 0, 1, 2, 3, 4, 5
-# Q_TRUNK subjects (npgdsl.lang.trunksig.TRUNK_CODES): 0 roll, 1 pitch, 2 roll rate, 3 pitch rate;
-# + 4 on a free root (q[0:3] the rotation vector, dq[0:3] the body-frame angular velocity),
-# else the support root (q[1] the pitch joint, roll locked at 0)
+# Q_TRUNK subjects (npgdsl.lang.trunksig.TRUNK_CODES): 0 roll, 1 pitch, 2 roll rate, 3 pitch rate,
+# 4 lateral velocity; + 8 (TRUNK_FREE) on a free root (q[0:3] the rotation vector, dq[0:3] the
+# body-frame angular velocity, dq[3:6] the body-frame linear velocity), else the support root
+# (q[1] the pitch joint, roll locked at 0, no lateral motion)
 Q_CUT = -1  # a signal cut by a scenario event (npgdsl/events.py): value and rate 0
 
 # soft-limit table: LI (dof), LF (lower onset, upper onset, k, w, max torque)
@@ -361,22 +362,26 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
             _put(sig, k, 0.0, 0.0)
         elif qty == Q_GRF:
             _put(sig, k, grf[j], 0.0)
-        else:  # Q_TRUNK: an angle and its rate, or (j % 4 >= 2) the rate alone
-            v, r = trunk_angles(q, dq, j)
-            if j % 4 >= 2:
-                _put(sig, k, r, 0.0)
+        else:  # Q_TRUNK: an angle and its rate, a rate alone (subject 2, 3), the lateral velocity (4)
+            u = j % 8
+            if u == 4:
+                _put(sig, k, dq[4] if j >= 8 else 0.0, 0.0)
             else:
-                _put(sig, k, v, r)
+                v, r = trunk_angles(q, dq, j)
+                if u >= 2:
+                    _put(sig, k, r, 0.0)
+                else:
+                    _put(sig, k, v, r)
 
 
 @njit(cache=True, inline="always")
 def trunk_angles(q, dq, j):
     """The trunk's roll (j % 2 == 0) or pitch (j % 2 == 1) and its time derivative, from the
-    root's positions and velocities: j >= 4 a FreeJoint (rotation vector, body-frame angular
+    root's positions and velocities: j >= 8 a FreeJoint (rotation vector, body-frame angular
     velocity), else the support's pitch joint q[1] (roll locked). roll = atan2(R21, R22) and
     pitch = atan2(-R20, R00), as the trace's trunk.roll and trunk.pitch (sim._trace);
     dR/dt = R [w]x."""
-    if j < 4:
+    if j < 8:
         if j % 2 == 1:
             return q[1], dq[1]
         return 0.0, 0.0
