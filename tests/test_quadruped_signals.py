@@ -29,6 +29,7 @@ module Probe {{
     pitch_rate = Rate(trunk(pitch))
     roll_rate2 = Sensory(trunk(roll_rate), -100/s, 0.001 s, 0, 0.1 ms)
     lateral = Sensory(trunk(lateral_velocity), -10 m/s, 0.01 s/m, 0, 0.1 ms)
+    vertical = Sensory(trunk(vertical_velocity), -10 m/s, 0.01 s/m, 0, 0.1 ms)
 }}
 circuit P {{
 {body}
@@ -73,17 +74,16 @@ def test_trunk_signals_follow_the_free_trunk(tmp_path):
     # (offset -100/s, gain 1 ms) reads 0.1 + rate/1000 after its 0.1 ms filter
     s2 = tr["probe.roll_rate2"]
     assert np.median(np.abs((s2 - 0.1) * 1000 - tr["probe.roll_rate"])[t > 0.01]) < 0.5
-    # trunk(lateral_velocity): the trunk's velocity along its own y axis (the world velocity of
-    # its origin, from the trace's positions, turned into the trunk's frame by its quaternion);
-    # the Sensory (offset -10 m/s, gain 0.01 s/m) reads 0.1 + v/100
-    w, x, y, z = (tr[f"trunk.q{c}"] for c in "wxyz")
+    # trunk(lateral_velocity) and trunk(vertical_velocity): the trunk origin's velocity (from the
+    # trace's positions) across its heading (the trace's yaw) and up; the Sensory (offset
+    # -10 m/s, gain 0.01 s/m) reads 0.1 + v/100
     vx, vy, vz = (np.gradient(tr[f"trunk.{c}"], t) for c in "xyz")
-    # the second column of the rotation matrix (the trunk's y axis in the world)
-    ey = np.stack([2 * (x * y - w * z), 1 - 2 * (x * x + z * z), 2 * (y * z + w * x)])
-    want = ey[0] * vx + ey[1] * vy + ey[2] * vz
-    got = (tr["probe.lateral"] - 0.1) * 100
-    assert np.ptp(want) > 0.05  # the trunk moves sideways as it topples
-    assert np.median(np.abs(got - want)[t > 0.01]) < 0.01 * np.max(np.abs(want))
+    yaw = tr["trunk.yaw"]
+    assert np.max(np.abs(tr["trunk.vx"] - vx)[t > 0.01]) < 0.05  # the trace's forward velocity
+    for key, want in (("lateral", -np.sin(yaw) * vx + np.cos(yaw) * vy), ("vertical", vz)):
+        got = (tr[f"probe.{key}"] - 0.1) * 100
+        assert np.ptp(want) > 0.05, key  # the trunk moves sideways and down as it topples
+        assert np.median(np.abs(got - want)[t > 0.01]) < 0.01 * np.max(np.abs(want)), key
 
 
 def test_trunk_pitch_on_the_support_root(tmp_path):
@@ -91,7 +91,8 @@ def test_trunk_pitch_on_the_support_root(tmp_path):
     tr = _probe(tmp_path, "hindlegs.circuit", body, "hindlegs", 0.5)
     assert np.max(np.abs(tr["probe.pitch"] - tr["trunk.pitch"])) < 1e-12
     assert np.all(tr["probe.roll"] == 0.0)
-    assert np.allclose(tr["probe.lateral"][tr["time"] > 0.01], 0.1)  # no lateral motion on the support
+    for key in ("lateral", "vertical"):  # 0 on the support
+        assert np.allclose(tr[f"probe.{key}"][tr["time"] > 0.01], 0.1), key
     num = np.gradient(tr["trunk.pitch"], tr["time"])
     assert np.median(np.abs(tr["probe.pitch_rate"] - num)) < 0.02
 

@@ -119,9 +119,9 @@ KI_SUBJ = 2  # muscle index or foot index
 KI = 3
 Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF, Q_TRUNK = 0, 1, 2, 3, 4, 5
 # Q_TRUNK subjects (npgdsl.lang.trunksig.TRUNK_CODES): 0 roll, 1 pitch, 2 roll rate, 3 pitch rate,
-# 4 lateral velocity; + 8 (TRUNK_FREE) on a free root (q[0:3] the rotation vector, dq[0:3] the
-# body-frame angular velocity, dq[3:6] the body-frame linear velocity), else the support root
-# (q[1] the pitch joint, roll locked at 0, no lateral motion)
+# 4 lateral velocity, 5 vertical velocity; + 8 (TRUNK_FREE) on a free root (q[0:3] the rotation
+# vector, dq[0:3] the body-frame angular velocity, dq[3:6] the origin's velocity in the world
+# frame), else the support root (q[1] the pitch joint, roll locked at 0, no lateral motion)
 Q_CUT = -1  # a signal cut by a scenario event (npgdsl/events.py): value and rate 0
 
 # soft-limit table: LI (dof), LF (lower onset, upper onset, k, w, max torque)
@@ -362,16 +362,36 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
             _put(sig, k, 0.0, 0.0)
         elif qty == Q_GRF:
             _put(sig, k, grf[j], 0.0)
-        else:  # Q_TRUNK: an angle and its rate, a rate alone (subject 2, 3), the lateral velocity (4)
+        else:  # Q_TRUNK: an angle and its rate, a rate alone (subject 2, 3), a velocity (4 lateral, 5 vertical)
             u = j % 8
-            if u == 4:
-                _put(sig, k, dq[4] if j >= 8 else 0.0, 0.0)
+            if u >= 4:
+                _put(sig, k, trunk_velocity(q, dq, u) if j >= 8 else 0.0, 0.0)
             else:
                 v, r = trunk_angles(q, dq, j)
                 if u >= 2:
                     _put(sig, k, r, 0.0)
                 else:
                     _put(sig, k, v, r)
+
+
+@njit(cache=True, inline="always")
+def trunk_velocity(q, dq, u):
+    """A FreeJoint trunk's velocity (DART's dq[3:6]: its origin's velocity in the world frame):
+    u == 5 the vertical (world z, + up); u == 4 the lateral, across the heading (the world
+    velocity along the horizontal left axis of the trunk's yaw, + = to the left)."""
+    if u == 5:
+        return dq[5]
+    wx, wy, wz = q[0], q[1], q[2]
+    th = math.sqrt(wx * wx + wy * wy + wz * wz)
+    if th < 1e-12:
+        return dq[4]
+    kx, ky, kz = wx / th, wy / th, wz / th
+    c, s = math.cos(th), math.sin(th)
+    r00, r10 = c + kx * kx * (1.0 - c), ky * kx * (1.0 - c) + kz * s  # the forward axis in the world
+    n = math.sqrt(r00 * r00 + r10 * r10)
+    if n <= 0.0:
+        return dq[4]
+    return (-r10 * dq[3] + r00 * dq[4]) / n
 
 
 @njit(cache=True, inline="always")

@@ -491,7 +491,7 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
     else:
         Rm = _rodrigues(q[:, 0:3])
         xo, zo = q[:, 3], q[:, 5]
-        vx = np.einsum("nij,nj->ni", Rm, dq[:, 3:6])[:, 0]
+        vx = dq[:, 3]  # DART's FreeJoint: dq[3:6] is the origin's velocity in the world frame
         fwd = Rm[:, :, 0]
         pitch = np.arctan2(-fwd[:, 2], fwd[:, 0])
         tr["trunk.roll"] = np.arctan2(Rm[:, 2, 1], Rm[:, 2, 2])
