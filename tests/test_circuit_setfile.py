@@ -119,3 +119,16 @@ def test_weight_signs_are_judged_after_the_set_file(tmp_path, literal, file_valu
     else:
         assert [(d.code, d.span.line) for d in res.diagnostics] == [("E060", 13)]
         assert "positive weight (2)" in res.diagnostics[0].message
+
+
+@pytest.mark.parametrize("literal", ["0", "-0", "-0.0"])
+def test_a_zero_weight_on_an_inhibitory_input_says_zero(tmp_path, literal):
+    """A weight of 0 (or -0, a param's `-w` at w = 0) takes the positive channels; on a target
+    with only inhibitory inputs the error says so, and how to switch a pathway off instead."""
+    p = tmp_path / "signs.circuit"
+    p.write_text(SIGNS.replace("W", literal).replace('    set "w.yaml"\n', ""))
+    res = check_files([str(p)])
+    assert [(d.code, d.span.line) for d in res.diagnostics] == [("E060", 13)]
+    d = res.diagnostics[0]
+    assert "a zero weight cannot feed b (Inh)" in d.message and "zero counts as positive" in d.message
+    assert "Tonic(level)" in d.hint

@@ -35,6 +35,14 @@ def _channels(kind: M.KindDef, post: str, channel: str | None, w: float, span: M
     if sel is None:
         sign = "positive" if w >= 0 else "negative"
         acc = [n for n, m in modes.items() if m in (("all", "excitatory") if w >= 0 else ("all", "inhibitory"))]
+        if w == 0:  # -0 included: a zero weight takes the positive channels, which this target lacks
+            err("E060", f"a zero weight cannot feed {post} ({kind.name})" +
+                     (f" input '{channel}' ({modes[channel]})" if channel else "") +
+                     ": a weight's sign chooses its channel, and zero counts as positive", span,
+                     f"inputs that take positive weights: {', '.join(acc)}" if acc else
+                     f"{kind.name} takes only negative weights: give the weight a sign, or scale the "
+                     "signal by a VariableGain whose gain is a Tonic(level) that may be 0")
+            return None
         err("E060", f"a {sign} weight ({w:g}) cannot feed {post} ({kind.name})" +
                  (f" input '{channel}' ({modes[channel]})" if channel else ""), span,
                  f"inputs that take {sign} weights: {', '.join(acc)}" if acc else
