@@ -26,6 +26,7 @@ values of the scenario's ``set_files`` applied), every measure from ``npgdsl.ana
 from __future__ import annotations
 
 import math
+import statistics
 import sys
 import time
 from pathlib import Path
@@ -304,7 +305,7 @@ def report(res: dict) -> tuple[str, bool]:
         L += [f"| dt/4 (0.125 ms) | {_f(q4.get('fall_time'), '.2f') if q4.get('fell') else 'no'} |", ""]
         nok = sum(f is None for f in falls)
         L += ["| basin | measured | target | |", "|---|---|---|---|"]
-        row("runs without a fall", f"{nok} of {len(bas)} (fall times: median {ft[len(ft) // 2]:.2f} s, "
+        row("runs without a fall", f"{nok} of {len(bas)} (fall times, 30 s for no fall: median {statistics.median(ft):.2f} s, "
             f"mean {sum(ft) / len(ft):.2f} s)", f"{len(bas)} of {len(bas)}", nok == len(bas))
         L.append("")
     return "\n".join(L), verdicts.ok
