@@ -94,3 +94,76 @@ def test_a_synergy_drive_that_is_not_a_neuron_is_a_diagnostic(tmp_path):
     assert d.code == "E012" and "no member 'Q'" in d.message
     line = src.splitlines().index(next(x for x in src.splitlines() if "end drive pfcm.P {" in x)) + 1
     assert d.span.line == line
+
+
+TOP_CIRCUIT = """
+import "std/pfcm.circuit"
+import "std/neurons.circuit"
+circuit Top {
+    hi  = PFCM(drive = 4.5, drive_top = 3.0, tau = 0.2 s)   # X -> 1.5 (1 - exp(-t/0.2 s))
+    lo  = PFCM(drive = 2.5, drive_top = 3.0)                # below drive_top: X exactly 0
+    on  = Tonic(1)
+    off = Tonic(0)
+    # the hold: leg A in its flexor phase (unsupported) -> B's lift-off unit inhibited by w X
+    tA  = Interneuron(0.1, 1, 10 ms)
+    swing = DriveHold(extensor = off, flexor = on, touch = off, excess = hi.X, target = tA, w = 2.0)
+    # leg A in its extensor phase, not yet landed: still unsupported
+    tB  = Interneuron(0.1, 1, 10 ms)
+    early = DriveHold(extensor = on, flexor = off, touch = off, excess = hi.X, target = tB, w = 2.0)
+    # leg A landed in its extensor phase: supported, no hold
+    tC  = Interneuron(0.1, 1, 10 ms)
+    landed = DriveHold(extensor = on, flexor = off, touch = on, excess = hi.X, target = tC, w = 2.0)
+    # below drive_top: no hold although A swings
+    tD  = Interneuron(0.1, 1, 10 ms)
+    below = DriveHold(extensor = off, flexor = on, touch = off, excess = lo.X, target = tD, w = 2.0)
+    # a landing in a swing that has lasted 100 ms ends the swing: NF_F inhibited, T2_F excited, by w X
+    nf  = Interneuron(0.1, 1, 10 ms)         # stands for NF_F (a Sensory needs a body signal)
+    t2  = Interneuron(0.1, 1, 10 ms)
+    land = DriveLanding(flexor = on, touch = on, excess = hi.X, nf = nf, t2 = t2, delay = 100 ms, w = 3.0)
+    nf0 = Interneuron(0.1, 1, 10 ms)
+    t20 = Interneuron(0.1, 1, 10 ms)
+    land0 = DriveLanding(flexor = on, touch = on, excess = lo.X, nf = nf0, t2 = t20, delay = 100 ms, w = 3.0)
+}
+"""
+
+
+def test_the_top_terms_follow_their_equations(tmp_path):
+    """The PFCM's X (the drive's excess over drive_top), the hold (std/pfcm.circuit DriveHold) and the
+    landing rule (DriveLanding): each against its equation, and exactly 0 below drive_top. A unit reads
+    its inputs' outputs of the step before (hence the one-step shifts)."""
+    f = tmp_path / "top.circuit"
+    f.write_text(TOP_CIRCUIT)
+    r = check_files([str(f)])
+    assert r.ok, r.diagnostics
+    dt = 0.5e-3
+    tr = simulate(r.models[0], 0.5, dt=dt, record=["*", "*.xm", "*.xp"])
+    t = np.asarray(tr["time"])
+    x = 1.5 * (1.0 - np.exp(-t / 0.2))                       # tau dX/dt = max(0, D - D_top) - X
+    np.testing.assert_allclose(np.asarray(tr["hi.X"]), x, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(np.asarray(tr["hi.R"]), 3.5 * (1.0 - np.exp(-t / 0.2)), rtol=0, atol=1e-9)
+    assert np.all(np.asarray(tr["lo.X"]) == 0.0) and np.asarray(tr["lo.R"])[-1] > 0.9  # R acts from drive0 (1)
+    X = np.asarray(tr["hi.X"])
+    # unsupported = flexor or (extensor and not loaded); loaded latches the touch in the extensor phase
+    np.testing.assert_array_equal(np.asarray(tr["swing.unsupported"])[1:], 1.0)
+    np.testing.assert_array_equal(np.asarray(tr["early.unsupported"])[1:], 1.0)
+    np.testing.assert_array_equal(np.asarray(tr["landed.unsupported"])[2:], 0.0)
+    # hold = unsupported x X
+    for name in ("swing", "early", "landed", "below"):
+        u = np.asarray(tr[f"{name}.unsupported"])
+        ex = X if name != "below" else np.asarray(tr["lo.X"])
+        np.testing.assert_allclose(np.asarray(tr[f"{name}.hold"])[1:], u[:-1] * ex[:-1], rtol=0, atol=1e-12)
+    assert np.all(np.asarray(tr["below.hold"]) == 0.0)
+    # the target's inhibitory state: tau dxm/dt = w hold - xm, clamped at 1 (w 2, hold -> 1.4: saturates)
+    assert np.asarray(tr["tA.xm"])[-1] == 1.0 and np.asarray(tr["tB.xm"])[-1] == 1.0
+    assert np.all(np.asarray(tr["tC.xm"])[200:] < 1e-6)    # the landed case: the first step's hold decays
+    assert np.all(np.asarray(tr["tD.xm"]) == 0.0) and np.all(np.asarray(tr["tD.xp"]) == 0.0)
+    # landing: clock = 1 once the flexor phase has lasted 100 ms; landed = touch x clock; end = landed x X
+    clock = np.asarray(tr["land.clock"])
+    assert np.all(clock[t < 0.1 - dt] == 0.0) and np.all(clock[t > 0.1 + 2 * dt] == 1.0)
+    landed = np.asarray(tr["land.landed"])
+    np.testing.assert_array_equal(landed[1:], clock[:-1])
+    np.testing.assert_allclose(np.asarray(tr["land.end"])[1:], landed[:-1] * X[:-1], rtol=0, atol=1e-12)
+    assert np.all(np.asarray(tr["land0.end"]) == 0.0)
+    assert np.all(np.asarray(tr["t20.xp"]) == 0.0) and np.all(np.asarray(tr["nf0.xm"]) == 0.0)
+    # w = 3: T2_F excited (xp -> 3 end) and NF_F inhibited (xm -> 3 end, clamped at 1)
+    assert np.asarray(tr["t2.xp"])[-1] > 3.0 and np.asarray(tr["nf.xm"])[-1] == 1.0
