@@ -1,3 +1,3 @@
 # The PFCM drive of scenario hindlegs_fast (docs/speed.md): not in the paper.
 set:
-  hind_drive: 3.0     # measured 0.79 m/s (12 s, seconds 2-12; docs/speed.md)
+  hind_drive: 6.0     # measured 0.997 m/s (12 s, seconds 2-12; docs/speed.md)

@@ -1,7 +1,11 @@
+# The forelegs past fore_drive_top (issue 11, docs/speed.md "The top of the range"): the terms on the
+# PFCM's X (std/pfcm.circuit TopExcess), searched for the fastest steady walk at four drives, each
+# with a push near the paper's rule for the speed it should reach (1.8 N*s/m x 0.85 ... 1.0 m/s).
+#   npgc tune examples/sweeps/speed_forelegs_top_tune.yaml -j 1 --out runs/tune-fore-top
 tune: fore-top
 target: forelegs
-duration: 10 s
-settle: 3 s
+duration: 12 s
+settle: 2 s
 parameters:
   fore_swing_top:   {low: 0.0, high: 0.6, start: 0.1}
   fore_push_top:    {low: -0.2, high: 0.4, start: 0.05}
@@ -20,8 +24,10 @@ objective:
   aggregate: mean
   failed: 3
 battery:
-  - {name: d3, set: {fore_drive: 3.0, push: 1.62 N}}
-  - {name: d4, set: {fore_drive: 4.0, push: 1.75 N}}
+  - {name: d25, set: {fore_drive: 2.5, push: 1.53 N}}
+  - {name: d3,  set: {fore_drive: 3.0, push: 1.62 N}}
+  - {name: d35, set: {fore_drive: 3.5, push: 1.71 N}}
+  - {name: d4,  set: {fore_drive: 4.0, push: 1.80 N}}
 population: 12
 generations: 12
 seed: 1
