@@ -403,7 +403,10 @@ def test_document_symbols(lsp):
     syms = lsp.symbols(uri)
     top = {s.name: s for s in syms}
     assert list(top) == ["moss_gate", "fb_tau", "ip_drive", "hind_drive", "hind_k_support", "hind_k_touchdown",
-                         "hind_k_high", "hind_k_support_high", "hind_k_touchdown_high", "hind_retract", "HindLeg", "HindLegs"]
+                         "hind_k_high", "hind_k_support_high", "hind_k_touchdown_high", "hind_retract",
+                         "hind_drive_top", "hind_top_offset", "hind_hold", "hind_swing_ip", "hind_land",
+                         "hind_land_delay", "hind_push_top", "hind_retract_top", "hind_aep_top", "hind_touchdown_top",
+                         "hind_pb_top", "HindLeg", "HindLegs"]
     assert top["fb_tau"].kind == T.SymbolKind.Constant
     leg = top["HindLeg"]
     assert leg.kind == T.SymbolKind.Module and top["HindLegs"].kind == T.SymbolKind.Namespace

@@ -69,7 +69,8 @@ def _speed(circuit, scenario, sets, overrides):
 
 
 @pytest.mark.parametrize("circuit,scenario,param,drives,fixed", [
-    ("circuits/hindlegs.circuit", "hindlegs", "hind_drive", (0.2, 1.0, 3.0), ()),
+    # 6.0: past hind_drive_top, where the top terms act (docs/speed.md "The top of the range")
+    ("circuits/hindlegs.circuit", "hindlegs", "hind_drive", (0.2, 1.0, 3.0, 6.0), ()),
     # the push at each drive by the paper's rule (docs/speed.md: 1.8 N*s/m x the speed it reaches)
     ("circuits/forelegs.circuit", "forelegs", "fore_drive", (0.3, 1.0, 2.0), ()),
 ])
@@ -79,7 +80,7 @@ def test_speed_rises_with_the_drive(circuit, scenario, param, drives, fixed):
     for d in drives:
         sets = [*fixed] + ([f"push={pushes[d]}"] if pushes else [])
         v.append(_speed(circuit, scenario, sets, {param: d}))
-    assert v[0] + 0.03 < v[1] < v[2] - 0.03, f"{scenario}: speeds {v} at drives {drives}"
+    assert all(a + 0.03 < b for a, b in zip(v, v[1:])), f"{scenario}: speeds {v} at drives {drives}"
 
 
 def test_a_synergy_drive_that_is_not_a_neuron_is_a_diagnostic(tmp_path):

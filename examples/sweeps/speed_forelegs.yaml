@@ -9,7 +9,7 @@ target: forelegs
 duration: 12 s
 settle: 2 s
 parameters:
-  fore_drive: {grid: [0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5]}
-  push: {grid: [0.5 N, 0.75 N, 1.0 N, 1.25 N, 1.5 N, 1.75 N]}
+  fore_drive: {grid: [0.1, 0.2, 0.3, 0.45, 0.6, 0.8, 1.0, 1.25, 1.5, 1.75, 2.0, 2.25, 2.5, 2.75, 3.0]}
+  push: {grid: [0.5 N, 0.75 N, 1.0 N, 1.25 N, 1.5 N, 1.75 N, 2.0 N]}
 metrics: [speed_mean, fell, diverged, cycles, cycle_period, cycle_period_cv, stance_duration, swing_duration,
           duty_factor, phase_left_right]
