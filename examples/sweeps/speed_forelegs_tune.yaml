@@ -18,9 +18,10 @@ objective:
     - {expr: "max(0, abs(phase_left_right - 0.5) - 0.1)", weight: 5}
   aggregate: mean
   failed: 3
+# fore_drive_top: 100 keeps the third version's top terms off (X = 0), as when this search ran.
 battery:
-  - {name: drive2,   set: {fore_drive: 2.0, push: 1.35 N}}
-  - {name: drive2_5, set: {fore_drive: 2.5, push: 1.45 N}}
+  - {name: drive2,   set: {fore_drive: 2.0, push: 1.35 N, fore_drive_top: 100.0}}
+  - {name: drive2_5, set: {fore_drive: 2.5, push: 1.45 N, fore_drive_top: 100.0}}
 population: 8
 generations: 8
 seed: 1

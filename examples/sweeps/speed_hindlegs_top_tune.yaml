@@ -20,10 +20,11 @@ objective:
     - {expr: "max(0, abs(phase_left_right - 0.5) - 0.1)", weight: 5}
   aggregate: mean
   failed: 3
+# hind_drive_top: 100 keeps the third version's top terms off (X = 0), as when this search ran.
 battery:
-  - {name: d25, set: {hind_drive: 2.5}}
-  - {name: d3,  set: {hind_drive: 3.0}}
-  - {name: d35, set: {hind_drive: 3.5}}
+  - {name: d25, set: {hind_drive: 2.5, hind_drive_top: 100.0}}
+  - {name: d3,  set: {hind_drive: 3.0, hind_drive_top: 100.0}}
+  - {name: d35, set: {hind_drive: 3.5, hind_drive_top: 100.0}}
 population: 10
 generations: 12
 seed: 1

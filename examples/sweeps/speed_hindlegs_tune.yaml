@@ -19,10 +19,11 @@ objective:
     - {expr: "max(0, abs(phase_left_right - 0.5) - 0.1)", weight: 5}
   aggregate: mean
   failed: 3
+# hind_drive_top: 100 keeps the third version's top terms off (X = 0), as when this search ran.
 battery:
-  - {name: d01,  set: {hind_drive: 0.1}}
-  - {name: d03,  set: {hind_drive: 0.3}}
-  - {name: d225, set: {hind_drive: 2.25}}
+  - {name: d01,  set: {hind_drive: 0.1, hind_drive_top: 100.0}}
+  - {name: d03,  set: {hind_drive: 0.3, hind_drive_top: 100.0}}
+  - {name: d225, set: {hind_drive: 2.25, hind_drive_top: 100.0}}
 population: 8
 generations: 8
 seed: 1
