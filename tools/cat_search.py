@@ -63,6 +63,8 @@ SPACE = {
     "roll_place": (0.0, 3.0, "", 1.0),
     "roll_place_gain": (1.0, 10.0, "s/m", 1.0),
     "coord_stay": (0.0, 3.0, "", 1.0),
+    "land_soft_hind": (0.0, 0.15, "", 1.0),
+    "land_soft_fore": (0.0, 0.3, "", 1.0),
     "pitch_k_fore": (0.0, 2.0, "", 1.0),
     "pitch_k_hind": (0.0, 2.0, "", 1.0),
     "pitch_kp": (1.0, 30.0, "", 1.0),
