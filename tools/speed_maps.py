@@ -57,20 +57,26 @@ def fore_by_rule(df: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(rows)
 
 
+def _checked(name: str):
+    """circuits/<name>.circuit checked against the cat's body, and its compiled kernel."""
+    from npgdsl.body.bind import body_checker
+    from npgdsl.frontend import check_files
+    from npgdsl.run import compile_model
+
+    res = check_files([str(ROOT / f"circuits/{name}.circuit")],
+                      body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+    if not res.ok:
+        raise SystemExit(f"circuits/{name}.circuit does not check")
+    return res, compile_model(res.models[0])
+
+
 def rerun_by_rule(est: pd.DataFrame, iterations: int = 3) -> pd.DataFrame:
     """The forelegs run again at each drive, starting from the interpolated push, with the push set
     to HIND_DAMPING x the speed of the previous run (``iterations`` runs; the last one reported)."""
     from npgdsl.analysis import analyze
-    from npgdsl.body.bind import body_checker
     from npgdsl.body.sim import run_circuit
-    from npgdsl.frontend import check_files
-    from npgdsl.run import compile_model
 
-    res = check_files([str(ROOT / "circuits/forelegs.circuit")],
-                      body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
-    if not res.ok:
-        raise SystemExit("circuits/forelegs.circuit does not check")
-    comp = compile_model(res.models[0])
+    res, comp = _checked("forelegs")
     rows = []
     for _, e in est.iterrows():
         push = e["push"] if not pd.isna(e["push"]) else 1.0
@@ -100,16 +106,9 @@ def rerun_by_rule(est: pd.DataFrame, iterations: int = 3) -> pd.DataFrame:
 def hind_npg(drives) -> pd.DataFrame:
     """The hind legs' NPG phases (LH, seconds 2-12) at each drive: a run of hindlegs each."""
     from npgdsl.analysis import analyze
-    from npgdsl.body.bind import body_checker
     from npgdsl.body.sim import run_circuit
-    from npgdsl.frontend import check_files
-    from npgdsl.run import compile_model
 
-    res = check_files([str(ROOT / "circuits/hindlegs.circuit")],
-                      body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
-    if not res.ok:
-        raise SystemExit("circuits/hindlegs.circuit does not check")
-    comp = compile_model(res.models[0])
+    res, comp = _checked("hindlegs")
     rows = []
     for d in drives:
         r, _ = run_circuit(res.models[0], "hindlegs", overrides={"hind_drive": d}, compiled=comp,
