@@ -51,12 +51,13 @@ COMPARE = {
     # the drive ramp contracts as the walk does (a 1e-9 rad start change stays below 1e-8 rad over the
     # whole run; a 2 % change of every Fmax moves angles 0.13 rad): the whole run, hindlegs_walk's scale
     "hindlegs_drive_ramp": {"window": (0.0, 4.4), "scale": 0.1, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
-    # the whole cat is not contracting either: a 1e-9 rad change of LF's start angle stays below
-    # 4e-7 rad (activations 3.4e-7) in the first second, 1.5e-6 at 2 s, and flips contacts by 3 s;
-    # so the trace compares tightly over the first second (a 2 % change of every Fmax moves angles by
-    # 0.08 rad there); the metrics over seconds 1.5-4 (the 1e-9 change moves them by <= 1.2 %,
-    # the duty factor the most; the 2 % Fmax change by 0.8-1.6 %)
-    "cat_walk": {"window": (0.0, 1.0), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
+    # the whole cat is not contracting either: with the values of quadruped.md #45 a +1e-9 rad
+    # change of LF's start angle switches an event one step earlier at 0.88 s (angles then differ by
+    # 1e-2 rad), while -1e-9 rad stays below 1.5e-7 rad and 1e-10 rad below 1.5e-8 rad over the first
+    # second (2e-7 at 2 s; contacts flip by 3 s); so the round-off probe is 1e-10 rad ("probe"),
+    # the trace compares tightly over the first second (a 2 % change of every Fmax moves angles by
+    # 0.08 rad there), and the metrics over seconds 1.5-4 within 3 %
+    "cat_walk": {"window": (0.0, 1.0), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7), "probe": 1e-10},
 }
 # the signals kept (prefix match on the trace keys)
 KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "trunk.roll", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
