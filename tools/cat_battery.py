@@ -10,6 +10,12 @@ condition's time to fall (tools/cat_search.py's criterion) and speed.
 scenario's own, in order, then ``--set``. A start state from ``tools/cat_start.py --out X.yaml``:
 ``--set-file X.yaml --set-file circuits/tuning/cat_best.yaml`` (the start file also writes the
 girdle pitches, which cat_best.yaml sets).
+
+``--ensemble N`` runs N starts instead, whose start speed differs from the scenario's by 0, +1, -1,
++2, -2, ... micrometres/s (the "basin" of tools/acceptance.py cat; docs/quadruped.md #33), and
+prints the mean and median fall time and how many walk the whole run; ``--dt 0.25ms`` runs every
+condition at that step. The walk is chaotic (two starts 1 um/s apart part within seconds), so its
+fall time is a distribution, and an ensemble's mean is the figure that compares two sets of values.
 """
 from __future__ import annotations
 
@@ -67,6 +73,17 @@ def run_battery(R: C.Runner, sets: dict, duration: float, conditions=tuple(BATTE
     return res
 
 
+def ensemble(n: int, v0: float) -> list[str]:
+    """Add n start-speed conditions to BATTERY (v0 + 0, +1, -1, +2, ... um/s); their names."""
+    names = []
+    for i in range(n):
+        d = (i + 1) // 2 * (1 if i % 2 else -1)
+        name = f"v0{d:+d}um/s"
+        BATTERY[name] = [f"start_speed={v0 + d * 1e-6!r}m/s"]
+        names.append(name)
+    return names
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--scenario", default="cat", help="a scenario name or .yaml file (default: cat)")
@@ -74,6 +91,9 @@ def main(argv=None) -> int:
     ap.add_argument("--set", nargs="*", default=[])
     ap.add_argument("--set-file", action="append", default=[])
     ap.add_argument("--only", nargs="*", default=list(BATTERY), choices=list(BATTERY))
+    ap.add_argument("--ensemble", type=int, default=0, metavar="N",
+                    help="N starts whose start speed differs by 0, +-1, +-2, ... um/s, instead of the battery")
+    ap.add_argument("--dt", help="the step of every run (e.g. 0.25ms)")
     ap.add_argument("--json")
     a = ap.parse_args(argv)
     sets = {}
@@ -86,9 +106,19 @@ def main(argv=None) -> int:
         k, v = s.split("=", 1)
         sets[k] = _value(v)
     R = C.Runner(a.scenario)
-    res = run_battery(R, sets, a.duration, a.only)
+    only = list(a.only)
+    if a.ensemble:
+        only = ensemble(a.ensemble, load_scenario(a.scenario).params["start_speed"])
+    if a.dt:
+        for name in only:
+            BATTERY[name] = list(BATTERY[name]) + [f"dt={a.dt}"]
+    res = run_battery(R, sets, a.duration, only)
     falls = [r["fall"] if r["fall"] is not None else a.duration for r in res.values()]
     print(json.dumps(res), f"worst {min(falls):.2f} sum {sum(falls):.2f}", flush=True)
+    if a.ensemble:
+        walks = sum(r["fall"] is None for r in res.values())
+        print(f"ensemble of {len(falls)}{' at dt ' + a.dt if a.dt else ''}: fall time mean {np.mean(falls):.2f} s, "
+              f"median {np.median(falls):.2f} s; {walks} of {len(falls)} walk {a.duration:g} s", flush=True)
     if a.json:
         Path(a.json).write_text(json.dumps({"sets": sets, "result": res}, indent=1))
     return 0
