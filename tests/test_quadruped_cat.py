@@ -91,14 +91,28 @@ def _lagged_product(out, prod) -> bool:
     return float(np.mean(np.abs(out[1:] - mid) < 0.02)) > 0.98
 
 
-def test_unloading_trigger_neurons(cat_run):
+@pytest.fixture(scope="module")
+def cat_run_unload():
+    """The cat with coord_unload_force 4 N: with the tuned 6.1 N a fore paw need not carry 1.5 x
+    that in the first seconds, and the latch under test would never be set."""
+    sc = load_scenario("cat")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    (m,) = res.models
+    ov = {**sc.circuit_overrides(m), "coord_unload_force": 4.0}
+    out, comp = run_circuit(m, sc, duration=T, overrides=ov, neurons=("lat.",) + tuple(f"{l}.npg." for l in LEGS))
+    assert out.status == "ok", out.message
+    return out, comp, sc, ov
+
+
+def test_unloading_trigger_neurons(cat_run_unload):
     """RollLeg's `unloaded` (the lift-off-on-unloading rule's input, `coord_lift`): the paw has
     carried more than 1.5 x coord_unload_force in this extensor phase (`bore`) and now carries
     less than coord_unload_force (`light`); 0 in the flexor phase."""
-    out, comp, sc = cat_run
+    out, comp, sc, ov = cat_run_unload
     tr = out.trace
-    vals = comp.arrays(sc.circuit_overrides(comp.model))[0]
+    vals = comp.arrays(ov)[0]
     f0 = vals["coord_unload_force"]
+    assert f0 == 4.0
     for leg in LEGS:
         e = tr[f"{leg}.npg.extensor.H"] >= 0.5
         bore, light, unl = tr[f"lat.{leg}.bore"], tr[f"lat.{leg}.light"], tr[f"lat.{leg}.unloaded"]
