@@ -51,14 +51,13 @@ COMPARE = {
     # the drive ramp contracts as the walk does (a 1e-9 rad start change stays below 1e-8 rad over the
     # whole run; a 2 % change of every Fmax moves angles 0.13 rad): the whole run, hindlegs_walk's scale
     "hindlegs_drive_ramp": {"window": (0.0, 4.4), "scale": 0.1, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
-    # the whole cat is not contracting either: with the values of quadruped.md #48 an event near
-    # 0.75 s (LF's muscles part first, at 0.752 s) switches one step earlier under any change
-    # of LF's start angle from 1e-12 to 1e-9 rad, of either sign (before it the change stays below
-    # 1e-7 rad: 7.3e-9 rad at 0.7 s for 1e-10 rad; after it the angles differ by 4e-3 rad at 0.78 s);
-    # so the trace compares tightly over its first 0.7 s, not a whole second (a 2 % change of every
-    # Fmax is still caught there, test_tolerances_catch_a_real_change), and the metrics over
-    # seconds 1.5-4 within 3 %
-    "cat_walk": {"window": (0.0, 0.7), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7), "probe": 1e-10},
+    # the whole cat is not contracting either: with the values of quadruped.md #51 a 1e-9 rad change
+    # of LF's start angle (either sign) stays below 1.2e-8 rad over the first second and 3.6e-8 at
+    # 2 s, and switches contacts by 3 s (angles then differ by 1e-2 rad); so the trace compares
+    # tightly over the first second (a 2 % change of every Fmax is caught there,
+    # test_tolerances_catch_a_real_change), the metrics over seconds 1.5-4 within 3 %. (The values
+    # of #48 had an event at 0.75 s that any 1e-12 rad change switched: a 0.7 s window then.)
+    "cat_walk": {"window": (0.0, 1.0), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
 }
 # the signals kept (prefix match on the trace keys)
 KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "trunk.roll", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
