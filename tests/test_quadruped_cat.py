@@ -146,3 +146,39 @@ def test_catch_neurons():
         assert np.all(fin[away] < 0.05), leg
         seen += int((c > 0.5).any())
     assert seen >= 1  # the rule acted on some swing leg in this run
+
+
+def _run_hold(hold: float):
+    sc = load_scenario("cat")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    (m,) = res.models
+    ov = {**sc.circuit_overrides(m), "roll_place_hold": hold}
+    keep = tuple(f"lat.{l}." for l in LEGS) + tuple(f"s{l}." for l in LEGS) + tuple(f"{l}.npg." for l in LEGS)
+    out, comp = run_circuit(m, sc, duration=1.5, overrides=ov, neurons=keep)
+    assert out.status == "ok", out.message
+    return out.trace
+
+
+def test_placement_hold_gates_the_placement_by_the_unsupported_time():
+    """roll_place_hold (docs/quadruped.md #45): at 1 the placement pathways (roll-driven sw_*,
+    velocity-driven pl_*) are gated by the leg's `unsupported` (the flexor phase and the extensor
+    phase until the paw is loaded), at 0 by the flexor phase alone; so at 1 they act in the
+    extensor phase before touchdown, and at 0 they do not."""
+    for hold in (1.0, 0.0):
+        tr = _run_hold(hold)
+        acted_before_touchdown = 0
+        for leg in LEGS:
+            f = tr[f"{leg}.npg.flexor.H"]
+            uns = tr[f"s{leg}.unsupported"]
+            gate = f * (1.0 - hold) + uns * hold
+            for sig, gated in (("up", "sw_up"), ("down", "sw_dn"), ("to_l", "pl_l"), ("to_r", "pl_r")):
+                s, g = tr[f"lat.{leg}.{sig}"], tr[f"lat.{leg}.{gated}"]
+                assert _lagged_product(g, s * gate), (hold, leg, gated)
+            # the extensor phase before touchdown: flexor off, unsupported on (away from the switches)
+            pre = (f[1:] < 0.5) & (f[:-1] < 0.5) & (uns[1:] == 1.0) & (uns[:-1] == 1.0)
+            sw = tr[f"lat.{leg}.sw_up"][1:] + tr[f"lat.{leg}.sw_dn"][1:]
+            acted_before_touchdown += int(np.sum(sw[pre] > 1e-3))
+            if hold == 0.0:
+                assert np.all(sw[pre] == 0.0), leg
+        if hold == 1.0:
+            assert acted_before_touchdown > 20
