@@ -140,7 +140,7 @@ def test_tolerances_absorb_round_off(name):
     from npgdsl.body.scenario import load_scenario
 
     a0 = load_scenario(REGEN.CASES[name][1]).params[f"{leg}.{joint}"]
-    tiny = run(name, sets=((f"{leg}.{joint}", a0 + REGEN.COMPARE[name].get("probe", 1e-9)),))
+    tiny = run(name, sets=((f"{leg}.{joint}", a0 + 1e-9),))
     assert check(tiny, golden(name), name) is None
     assert math.isfinite(tiny["trunk.x"][-1])
 

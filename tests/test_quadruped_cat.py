@@ -18,16 +18,23 @@ LEGS = ("LH", "RH", "LF", "RF")
 T = 2.5  # s: issue 10's short-run check (2-3 s)
 
 
-@pytest.fixture(scope="module")
-def cat_run():
+def _run_cat(duration: float = T, **sets):
+    """The `cat` scenario as committed, with circuit values `sets` over its own; records the four
+    legs' controllers, their LegStates and their RollLegs. (out, compiled, scenario, overrides)."""
     sc = load_scenario("cat")
     res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
     assert res.ok, [d.headline() for d in res.diagnostics]
     (m,) = res.models
+    ov = {**sc.circuit_overrides(m), **sets}
     keep = tuple(f"{p}{l}." for l in LEGS for p in ("s", "")) + ("lat.",)
-    out, comp = run_circuit(m, sc, duration=T, overrides=sc.circuit_overrides(m), neurons=keep)
+    out, comp = run_circuit(m, sc, duration=duration, overrides=ov, neurons=keep)
     assert out.status == "ok", out.message
-    return out, comp, sc
+    return out, comp, sc, ov
+
+
+@pytest.fixture(scope="module")
+def cat_run():
+    return _run_cat()[:3]
 
 
 def test_the_cat_does_not_fall_in_its_first_seconds(cat_run):
@@ -95,13 +102,7 @@ def _lagged_product(out, prod) -> bool:
 def cat_run_unload():
     """The cat with coord_unload_force 4 N: with the tuned 6.1 N a fore paw need not carry 1.5 x
     that in the first seconds, and the latch under test would never be set."""
-    sc = load_scenario("cat")
-    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
-    (m,) = res.models
-    ov = {**sc.circuit_overrides(m), "coord_unload_force": 4.0}
-    out, comp = run_circuit(m, sc, duration=T, overrides=ov, neurons=("lat.",) + tuple(f"{l}.npg." for l in LEGS))
-    assert out.status == "ok", out.message
-    return out, comp, sc, ov
+    return _run_cat(coord_unload_force=4.0)
 
 
 def test_unloading_trigger_neurons(cat_run_unload):
@@ -148,24 +149,13 @@ def test_catch_neurons():
     assert seen >= 1  # the rule acted on some swing leg in this run
 
 
-def _run_hold(hold: float):
-    sc = load_scenario("cat")
-    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
-    (m,) = res.models
-    ov = {**sc.circuit_overrides(m), "roll_place_hold": hold}
-    keep = tuple(f"lat.{l}." for l in LEGS) + tuple(f"s{l}." for l in LEGS) + tuple(f"{l}.npg." for l in LEGS)
-    out, comp = run_circuit(m, sc, duration=1.5, overrides=ov, neurons=keep)
-    assert out.status == "ok", out.message
-    return out.trace
-
-
 def test_placement_hold_gates_the_placement_by_the_unsupported_time():
     """roll_place_hold (docs/quadruped.md #45): at 1 the placement pathways (roll-driven sw_*,
     velocity-driven pl_*) are gated by the leg's `unsupported` (the flexor phase and the extensor
     phase until the paw is loaded), at 0 by the flexor phase alone; so at 1 they act in the
     extensor phase before touchdown, and at 0 they do not."""
     for hold in (1.0, 0.0):
-        tr = _run_hold(hold)
+        tr = _run_cat(1.5, roll_place_hold=hold)[0].trace
         acted_before_touchdown = 0
         for leg in LEGS:
             f = tr[f"{leg}.npg.flexor.H"]

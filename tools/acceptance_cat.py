@@ -68,7 +68,13 @@ def robustness() -> list[tuple[str, dict]]:
     return c
 
 
-BASIN_UM_S = (1, -1, 2, -2, 3, -3, 4, -4, 5, -5)  # start speed changes of the basin runs, micrometres/s
+def basin_offsets(n: int) -> tuple[int, ...]:
+    """The first n start-speed changes, in micrometres/s: 0, +1, -1, +2, -2, ... (tools/cat_battery.py's
+    --ensemble uses the same sequence, its 0 the scenario's own start)."""
+    return tuple((i + 1) // 2 * (1 if i % 2 else -1) for i in range(n))
+
+
+BASIN_UM_S = basin_offsets(11)[1:]  # start speed changes of the basin runs: +-1 ... +-5 micrometres/s
 
 
 def basin() -> list[tuple[str, dict]]:

@@ -75,9 +75,10 @@ def run_battery(R: C.Runner, sets: dict, duration: float, conditions=tuple(BATTE
 
 def ensemble(n: int, v0: float) -> list[str]:
     """Add n start-speed conditions to BATTERY (v0 + 0, +1, -1, +2, ... um/s); their names."""
+    from acceptance_cat import basin_offsets
+
     names = []
-    for i in range(n):
-        d = (i + 1) // 2 * (1 if i % 2 else -1)
+    for d in basin_offsets(n):
         name = f"v0{d:+d}um/s"
         BATTERY[name] = [f"start_speed={v0 + d * 1e-6!r}m/s"]
         names.append(name)
