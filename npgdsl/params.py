@@ -33,6 +33,13 @@ PARAMS: dict[str, tuple[Dim, str]] = {
     "start_speed": (SPEED, "initial forward speed"),
     "start_pitch": (ANGLE, "initial trunk pitch (+ = front end lower)"),
     "start_height": (LENGTH, "free: initial height of the trunk centre (0 = stand on the lowest foot)"),
+    "start_roll": (ANGLE, "free: initial trunk roll (+ = left side up)"),
+    "start_yaw": (ANGLE, "free: initial heading (+ = turned left); the start speeds are along and across it"),
+    "start_lateral_speed": (SPEED, "free: initial speed across the heading (+ = to the left)"),
+    "start_vertical_speed": (SPEED, "free: initial vertical speed (+ = up)"),
+    "start_omega_x": (ANGULAR_SPEED, "free: initial angular velocity of the trunk about its own x axis (roll)"),
+    "start_omega_y": (ANGULAR_SPEED, "free: initial angular velocity of the trunk about its own y axis (pitch)"),
+    "start_omega_z": (ANGULAR_SPEED, "free: initial angular velocity of the trunk about its own z axis (yaw)"),
     "trunk_mass": (MASS, "trunk mass (a half body carries its share)"),
     "trunk_com": (LENGTH, "forward offset of the trunk COM from the box centre"),
     "friction": (DIMENSIONLESS, "friction coefficient of feet and ground"),
@@ -53,6 +60,8 @@ DOMAINS: dict[str, tuple[tuple[str, float], ...]] = {
     "fmax_scale": ((">=", 0.0),),
     "max_joint_speed": ((">", 0.0),),
     "activation_init": ((">=", 0.0), ("<=", 1.0)),
+    "*.activation": ((">=", 0.0), ("<=", 1.0)),
+    "*.foot_still": ((">=", 0.0), ("<=", 1.0)),
 }
 _HOLDS = {"<": lambda v, b: v < b, "<=": lambda v, b: v <= b, ">": lambda v, b: v > b, ">=": lambda v, b: v >= b}
 
@@ -63,13 +72,13 @@ def outside_domain(name: str, value: float) -> str | None:
 
     if not math.isfinite(value):
         return f"{value!r} is not a finite number"
-    for op, bound in DOMAINS.get(name, ()):
+    for op, bound in DOMAINS.get(name, DOMAINS.get("*." + name.rsplit(".", 1)[-1], ())):
         if not _HOLDS[op](value, bound):
             return f"must be {op} {bound:g} (SI), got {value:g}"
     return None
 
 
-LEG_PARAM_RE = re.compile(r"^(?P<leg>[A-Za-z0-9_]+)\.(?P<joint>[A-Za-z0-9_]+)(?:\.(?P<what>speed))?$")
+LEG_PARAM_RE = re.compile(r"^(?P<leg>[A-Za-z0-9_]+)\.(?P<joint>[A-Za-z0-9_]+)(?:\.(?P<what>speed|activation))?$")
 
 
 def run_parameter_kind(name: str, legs: Iterable[str]) -> str | None:
@@ -80,7 +89,7 @@ def run_parameter_kind(name: str, legs: Iterable[str]) -> str | None:
         return "a scenario parameter"
     m = LEG_PARAM_RE.match(name)
     if m and m.group("leg") in set(legs):
-        return "a scenario parameter (a start angle or speed)"
+        return "a scenario parameter (a start angle, speed or muscle activation)"
     return None
 
 
@@ -146,7 +155,8 @@ class Namespace:
             for leg in scenario.legs:
                 for j in scenario.body.legs[leg].joints:
                     names |= {f"{leg}.{j.short}", f"{leg}.{j.short}.speed"}
-                names.add(f"{leg}.foot_height")
+                names |= {f"{leg}.foot_height", f"{leg}.foot_still"}
+                names |= {f"{leg}.{m.short}.activation" for m in scenario.body.legs[leg].muscles}
             for n in sorted(names):
                 if n in self.params:
                     continue

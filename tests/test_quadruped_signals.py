@@ -168,3 +168,30 @@ def test_girdle_pitch_turns_the_legs_frame(tmp_path):
     assert R[0, 2] == pytest.approx(math.sin(math.radians(5)))
     assert sc.body.legs["LF"].joints[0].pitch == sc.body.girdles["shoulder"].pitch
     assert sc.body.legs["LF"].joints[1].pitch == 0.0  # only the girdle's own joints turn
+
+
+def test_trunk_pitch_does_not_depend_on_the_heading():
+    """trunk(pitch) and its rate on a trunk turned far from x (yaw 1.2 rad): the ZYX pitch
+    (the forward axis's elevation), not atan2(-R20, R00), which grows as 1/cos(yaw)."""
+    from npgdsl.body.muscles import trunk_angles
+    from npgdsl.body.world import _rotation_vector
+
+    w = np.array([0.3, -0.2, 0.1])  # body-frame angular velocity
+    for yaw in (0.0, 1.2, -2.5):
+        q = np.zeros(6)
+        q[0:3] = _rotation_vector(yaw, 0.2, 0.1)
+        dq = np.concatenate([w, np.zeros(3)])
+        p, dp = trunk_angles(q, dq, 9)
+        r, _ = trunk_angles(q, dq, 8)
+        assert abs(p - 0.2) < 1e-12 and abs(r - 0.1) < 1e-12
+        # the rate against a finite difference of the pitch along R(t + h) = R exp(h [w]x)
+        from npgdsl.body.sim import _rodrigues
+
+        h = 1e-6
+        R1 = _rodrigues(q[None, 0:3])[0] @ _rodrigues(h * w[None, :])[0]
+        a1 = (math.atan2(R1[2, 1], R1[2, 2]), math.atan2(-R1[2, 0], math.hypot(R1[2, 1], R1[2, 2])),
+              math.atan2(R1[1, 0], R1[0, 0]))
+        q1 = np.zeros(6)
+        q1[0:3] = _rotation_vector(a1[2], a1[1], a1[0])
+        assert abs((trunk_angles(q1, dq, 9)[0] - p) / h - dp) < 1e-5
+        assert abs((trunk_angles(q1, dq, 8)[0] - r) / h - trunk_angles(q, dq, 8)[1]) < 1e-5

@@ -110,7 +110,36 @@ def _si_unit(u: str) -> str:
     return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad", "N": "N", "s/m": "s/m"}[u]
 
 
-def score(out, duration: float) -> tuple[float, dict]:
+# the issue's lateral-sequence walk: each leg's touchdown phase in LH's cycle
+LATERAL = {"LF": 0.25, "RH": 0.5, "RF": 0.75}
+
+
+def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
+    """The mean circular distance (0-0.5) of each leg's touchdown phase in LH's cycle from
+    ``target`` over [t0, t1], times the vector strength (a drifting phase counts as 0.25
+    off); None when LH makes fewer than three touchdowns there."""
+    from npgdsl.analysis.gait import circ_stats, phases_in
+    from npgdsl.analysis.summary import leg_cycles
+
+    t = tr["time"]
+    sel = (t >= t0) & (t <= t1)
+    if sel.sum() < 10:
+        return None
+    tds = {leg: [c[0] for c in leg_cycles(t[sel], tr[f"{leg}.contact"][sel], t0)] for leg in ("LH", *target)}
+    if len(tds["LH"]) < 3:
+        return None
+    err = []
+    for leg, want in target.items():
+        m, r = circ_stats([p for _, p in phases_in(tds["LH"], tds[leg])])
+        if m is None:
+            err.append(0.5)
+            continue
+        d = abs((m - want + 0.5) % 1.0 - 0.5)
+        err.append(r * d + (1 - r) * 0.25)
+    return float(np.mean(err))
+
+
+def score(out, duration: float, gait: str | None = None) -> tuple[float, dict]:
     tr = out.trace
     tf = fall_time(tr)
     t_end = tf if tf is not None else float(tr["time"][-1])
@@ -120,7 +149,13 @@ def score(out, duration: float) -> tuple[float, dict]:
     sel = (t >= 1.0) & (t <= t_end)
     speed = float((x[sel][-1] - x[sel][0]) / (t[sel][-1] - t[sel][0])) if sel.sum() > 10 else 0.0
     s = 3.0 * (duration - t_end) + (0 if tf is None else 5.0) + abs(speed - 0.6) / 0.1
-    return s, {"fall": tf, "t_end": t_end, "speed": speed, "x": float(x[min(k, len(x) - 1)])}
+    info = {"fall": tf, "t_end": t_end, "speed": speed, "x": float(x[min(k, len(x) - 1)])}
+    if gait == "lateral":
+        # 20 per cycle of phase error (0.25 off, a trot's LF: 5), over the walk before any fall
+        e = gait_error(tr, 1.0, t_end)
+        info["gait_error"] = e
+        s += 20.0 * (0.5 if e is None else e)
+    return s, info
 
 
 def main(argv=None) -> int:
@@ -143,6 +178,9 @@ def main(argv=None) -> int:
     ap.add_argument("--fresh", type=json.loads, default=None,
                     help="JSON {name: value} of where values absent from --start begin (default: the middle of "
                          "their range; with --fresh, every absent value at its given value or its range's low end)")
+    ap.add_argument("--gait", choices=("lateral",), default=None,
+                    help="also score the touchdown phases against the lateral-sequence walk (LF 0.25, RH 0.5, "
+                         "RF 0.75 of LH's cycle)")
     ap.add_argument("--params", nargs="*", default=None,
                     help="search only these SPACE names; the others keep the scenario's values (its set_files)")
     a = ap.parse_args(argv)
@@ -181,7 +219,7 @@ def main(argv=None) -> int:
                     o = R.run(vals, min(2.0, a.duration), extra=ex)
                     if fall_time(o.trace) is None and a.duration > 2.0:
                         o = R.run(vals, a.duration, extra=ex)
-                    s1, i1 = score(o, a.duration)
+                    s1, i1 = score(o, a.duration, a.gait)
                     ss.append(s1)
                     infos.append(i1)
                 s = float(np.mean(ss) if a.agg == "mean" else np.max(ss))

@@ -40,6 +40,7 @@ from npgdsl.body.sim import run_circuit  # noqa: E402
 from npgdsl.frontend import check_files  # noqa: E402
 from npgdsl.errors import UserError  # noqa: E402
 
+STILL_LOAD = 0.5  # N: a paw carrying more than this at the snapshot starts at rest (stance)
 RIGS = {"hind": ("hindlegs", "circuits/hindlegs.circuit", "LH", ("LH", "RH")),
         "fore": ("forelegs", "circuits/forelegs.circuit", "LF", ("LF", "RF"))}
 
@@ -87,18 +88,120 @@ def snapshot(which: str, phase: float, settle: float, span: float):
     g = sc.body.legs[legs[0]].girdle
     trunk = {"girdle_z": float(tr[f"{g}.z"][-1]), "pitch": float(tr["trunk.pitch"][-1]),
              "vx": float(np.mean(probe.trace["trunk.vx"][probe.trace["time"] >= settle])),
-             "period": period, "t": n * dt}
+             "period": period, "t": n * dt,
+             "contact": {leg: bool(tr[f"{leg}.contact"][-1]) for leg in legs},
+             "grf": {leg: float(tr[f"{leg}.grf"][-1]) for leg in legs}}
     return sets, trunk
+
+
+def _rotation(rv) -> np.ndarray:
+    """The rotation matrix of a rotation vector (DART's FreeJoint positions 0-2)."""
+    th = float(np.linalg.norm(rv))
+    if th < 1e-15:
+        return np.eye(3)
+    k = np.asarray(rv, dtype=float) / th
+    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
+    return np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * (K @ K)
+
+
+def _value_line(k: str, v: float, unit: str = "") -> str:
+    return f'  "{k}": "{v!r} {unit}"' if unit else f'  "{k}": {v!r}'
+
+
+def walk_snapshot(scenario: str, phase: float, settle: float, out: str) -> dict:
+    """The whole cat's own walk as a start state: run ``scenario`` (the cat started from the
+    rigs), stop it at phase ``phase`` of LH's first full cycle after ``settle`` s (from lift-off,
+    ``LH.npg.flexor.H`` crossing 0.5), and write its whole state: every neuron's, every joint
+    angle and speed (the abduction joints too), every muscle's activation, the trunk's height,
+    roll, pitch and its six velocities in the frame of its heading (the heading itself is the
+    start's x axis: the ground is flat and level, so a turn about the vertical and a shift
+    along the ground change nothing). The toes are not held still: the joint speeds are the
+    walk's own."""
+
+    sc = load_scenario(scenario)
+    circ = sc.circuit
+    r = check_files([circ], body_checker=body_checker(sc.body, sc.legs))
+    if not r.ok:
+        raise UserError("E052", f"{circ} does not check")
+    model = r.models[0]
+    dt = sc.params["dt"]
+    over = sc.circuit_overrides(model)
+    probe, comp = run_circuit(model, sc, overrides=over, duration=settle + 3.0, neurons=("LH.npg.flexor.H",))
+    on = _onsets(probe.trace, "LH", settle)
+    if len(on) < 3:
+        raise UserError("B055", f"{scenario}: fewer than 3 lift-offs of LH after {settle} s; it does not walk")
+    period = float(np.median(np.diff(on)))
+    n = int(round((on[0] + (phase % 1.0) * period) / dt))
+    res, comp = run_circuit(model, sc, sets=[f"record_dt={dt}s"], overrides=over, compiled=comp,
+                            duration=n * dt, neurons=())
+    # the state after the last step (the trace's last sample is the one before it)
+    from npgdsl.body import muscles as MK
+    from npgdsl.body.world import build_world
+
+    X, q, dq, BS = res.final_x, res.final_q, res.final_dq, res.final_bs
+    bw = build_world(sc)
+    lines = []
+    for xi, sym in comp.layout.x0_symbols:
+        lines.append(_value_line(sym, float(X[xi]), "s" if sym.endswith(".t.init") else ""))
+    act = {m.name: float(BS[i * MK.MS + MK.MS_ACT]) for i, m in enumerate(bw.muscles)}  # muscles first in BS
+    for leg in sc.legs:
+        for j in sc.body.legs[leg].joints:
+            lines.append(_value_line(j.name, float(q[bw.dof[j.name]]), "rad"))
+            lines.append(_value_line(j.name + ".speed", float(dq[bw.dof[j.name]]), "rad/s"))
+        for m in sc.body.legs[leg].muscles:
+            lines.append(_value_line(f"{leg}.{m.short}.activation", act[f"{leg}.{m.short}"]))
+        lines.append(_value_line(f"{leg}.foot_still", 0.0))
+    Rm = _rotation(q[0:3])
+    # R = Rz(yaw) Ry(pitch) Rx(roll); the start turns the heading to x: Ry(pitch) Rx(roll)
+    roll, pitch, yaw = (math.atan2(Rm[2, 1], Rm[2, 2]), math.atan2(-Rm[2, 0], math.hypot(Rm[2, 1], Rm[2, 2])),
+                        math.atan2(Rm[1, 0], Rm[0, 0]))
+    c, s_ = math.cos(yaw), math.sin(yaw)
+    trunk = {"start_height": (float(q[5]), "m"), "start_pitch": (pitch, "rad"), "start_roll": (roll, "rad"),
+             "start_speed": (c * dq[3] + s_ * dq[4], "m/s"), "start_lateral_speed": (-s_ * dq[3] + c * dq[4], "m/s"),
+             "start_vertical_speed": (float(dq[5]), "m/s"), "start_omega_x": (float(dq[0]), "rad/s"),
+             "start_omega_y": (float(dq[1]), "rad/s"), "start_omega_z": (float(dq[2]), "rad/s")}
+    for k, (v, u) in trunk.items():
+        lines.append(_value_line(k, float(v), u))
+    lines.append(_value_line("solve_feet", 0.0))
+    contacts = "".join(leg if res.trace[f"{leg}.contact"][-1] > 0.5 else "." * len(leg) for leg in sc.legs)
+    head = [
+        "# The whole cat's start state (issue 10): its own walk, written by tools/cat_start.py "
+        f"--walk --a {phase} --settle {settle} --scenario {scenario}:",
+        f"# {scenario} stopped at {n * dt:.4f} s (LH period {period:.3f} s; roll {math.degrees(roll):+.2f} deg, "
+        f"pitch {math.degrees(pitch):+.2f} deg, speed {trunk['start_speed'][0]:.3f} m/s; paws down: {contacts}).",
+        "# Regenerate with the same command.",
+        "set:",
+    ]
+    Path(out).write_text("\n".join(head + lines) + "\n")
+    return {"t": n * dt, "period": period, "roll": roll, "pitch": pitch, "speed": trunk["start_speed"][0],
+            "contacts": contacts}
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--a", type=float, default=0.35, help="phase of LH's cycle (from lift-off) at the start")
     ap.add_argument("--off", type=float, default=0.5, help="LF's lag behind LH, in cycles")
-    ap.add_argument("--settle", type=float, default=4.0, help="seconds of each rig's walk before the snapshot")
+    ap.add_argument("--settle", type=float, default=None,
+                    help="seconds of walking before the snapshot (default: 4 for the rigs, 10 with --walk)")
     ap.add_argument("--body", default="bodies/cat_roll.yaml", help="the whole cat's body file (in circuits/)")
-    ap.add_argument("--out", default=str(ROOT / "circuits/tuning/cat_start.yaml"))
+    ap.add_argument("--out", default=None, help="default: circuits/tuning/cat_rig_start.yaml, with --walk "
+                                                 "circuits/tuning/cat_start.yaml")
+    ap.add_argument("--still", choices=("block", "contact"), default="block",
+                    help="rigs: which toes start at rest: the scenario's start: block (the committed file), or "
+                         "the legs whose paw is loaded in its rig at the snapshot (writes <leg>.foot_still)")
+    ap.add_argument("--walk", action="store_true",
+                    help="snapshot the whole cat's own walk (--scenario, started from the rigs) instead of the rigs")
+    ap.add_argument("--scenario", default="cat_rigs", help="with --walk: the scenario whose walk is snapshot")
     a = ap.parse_args(argv)
+    if a.settle is None:
+        a.settle = 10.0 if a.walk else 4.0
+    if a.out is None:
+        a.out = str(ROOT / "circuits/tuning" / ("cat_start.yaml" if a.walk else "cat_rig_start.yaml"))
+    if a.walk:
+        w = walk_snapshot(a.scenario, a.a, a.settle, a.out)
+        print(f"wrote {a.out}: {a.scenario} at {w['t']:.4f} s, roll {math.degrees(w['roll']):+.2f} deg, pitch "
+              f"{math.degrees(w['pitch']):+.2f} deg, speed {w['speed']:.3f} m/s, paws down {w['contacts']}")
+        return 0
     hs, ht = snapshot("hind", a.a, a.settle, 3.0)
     fs, ft = snapshot("fore", a.a - a.off, a.settle, 3.0)
     from npgdsl.body.schema import load_body
@@ -128,12 +231,17 @@ def main(argv=None) -> int:
     sets["start_height"] = h
     sets["start_speed"] = 0.5 * (ht["vx"] + ft["vx"])
     sets["solve_feet"] = 0.0
+    # the toes held at rest at the start: the legs whose paw carries load in its rig at the
+    # snapshot (the others swing, or graze the ground at zero force while lifting off)
+    for tr in (ht, ft) if a.still == "contact" else ():
+        for leg, c in tr["contact"].items():
+            sets[f"{leg}.foot_still"] = float(c and tr["grf"][leg] > STILL_LOAD)
     sets["body.girdles.hip.pitch"] = ht["pitch"] - p
     sets["body.girdles.shoulder.pitch"] = ft["pitch"] - p
     units = {"start_pitch": "rad", "start_height": "m", "start_speed": "m/s"}
     lines = [
         "# The whole cat's start state (issue 10), written by tools/cat_start.py "
-        f"--a {a.a} --off {a.off} --settle {a.settle}:",
+        f"--a {a.a} --off {a.off} --settle {a.settle}" + (" --still contact" if a.still == "contact" else "") + ":",
         f"# hindlegs stopped at {ht['t']:.4f} s (LH period {ht['period']:.3f} s), forelegs at {ft['t']:.4f} s "
         f"(LF period {ft['period']:.3f} s). Regenerate with the same command.",
         "set:",
@@ -145,7 +253,7 @@ def main(argv=None) -> int:
             lines.append(f'  "{k}": "{v!r} {units[k]}"')
         elif k.endswith(".speed") and k.count(".") == 2:
             lines.append(f'  "{k}": "{v!r} rad/s"')
-        elif k.count(".") == 1 and k not in ("solve_feet",):
+        elif k.count(".") == 1 and not k.endswith(".foot_still"):
             lines.append(f'  "{k}": "{v!r} rad"')
         else:
             unit = " s" if k.endswith(".t.init") else ""

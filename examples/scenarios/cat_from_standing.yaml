@@ -1,14 +1,14 @@
 # EXPERIMENT, NOT A WORKING START (issue 10, docs/quadruped.md "What was tried and failed" #32):
 # the whole cat from STANDING at rest on four loaded paws (each paw 1 mm above the ground, the
 # knees / elbows solved), the descending drives hind_drive and fore_drive stepped to 0.2 at 0 s
-# and ramped back to 1 between 0.5 s and 2 s. Everything else is the `cat` scenario's: its body,
-# circuit, cat_best.yaml values, and cat_start.yaml's neuron states (the NPGs' phases); start
-# height and pitch are cat_start.yaml's. Measured (30 s): falls (rolls over) at 0.95 s at dt 0.5 ms
+# and ramped back to 1 between 0.5 s and 2 s. Everything else is the `cat_rigs` scenario's (the
+# cat started from the half bodies): its body, circuit, cat_best.yaml values, and
+# cat_rig_start.yaml's neuron states (the NPGs' phases); start height and pitch are that file's. Measured (30 s): falls (rolls over) at 0.95 s at dt 0.5 ms
 # and 0.97 s at dt/2, against the committed start's 21.8 s and 4.26 s; #32 lists the variants.
 #   PYTHONPATH=. .venv/bin/python tools/cat_battery.py --scenario examples/scenarios/cat_from_standing.yaml
 #   npgc sim examples/scenarios/cat_from_standing.yaml
 scenario: cat_from_standing
-extends: cat
+extends: cat_rigs
 doc: the whole cat from standing on four paws, drives ramped up
 parameters:
   start_speed: 0 m/s

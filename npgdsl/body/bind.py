@@ -224,7 +224,7 @@ def bind(bw, model=None, output_index: Callable[[str], int] | None = None,
                 MK.MF_LRT: c.get("lrt", MK.TENDON["lrt"]), MK.MF_ACT0: a0}
         for k, v in vals.items():
             B[f + k] = v
-        BS[oms + i * MK.MS + MK.MS_ACT] = a0
+        BS[oms + i * MK.MS + MK.MS_ACT] = P.get(f"{m.name}.activation", a0)  # a start state's, or every muscle's
         BS[oms + i * MK.MS + MK.MS_X] = m.x_ref
     for s, (i, sp) in enumerate(spans):
         o = osi + s * MK.SI

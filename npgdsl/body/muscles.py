@@ -399,7 +399,8 @@ def trunk_angles(q, dq, j):
     """The trunk's roll (j % 2 == 0) or pitch (j % 2 == 1) and its time derivative, from the
     root's positions and velocities: j >= 8 a FreeJoint (rotation vector, body-frame angular
     velocity), else the support's pitch joint q[1] (roll locked). roll = atan2(R21, R22) and
-    pitch = atan2(-R20, R00), as the trace's trunk.roll and trunk.pitch (sim._trace);
+    pitch = atan2(-R20, hypot(R21, R22)) (R = Rz(yaw) Ry(pitch) Rx(roll): independent of the
+    heading), as the trace's trunk.roll and trunk.pitch (sim._trace);
     dR/dt = R [w]x."""
     if j < 8:
         if j % 2 == 1:
@@ -408,12 +409,11 @@ def trunk_angles(q, dq, j):
     wx, wy, wz = q[0], q[1], q[2]
     th = math.sqrt(wx * wx + wy * wy + wz * wz)
     if th < 1e-12:
-        r00, r01, r02, r20, r21, r22 = 1.0, 0.0, 0.0, 0.0, 0.0, 1.0
+        r20, r21, r22 = 0.0, 0.0, 1.0
     else:
         kx, ky, kz = wx / th, wy / th, wz / th
         c, s = math.cos(th), math.sin(th)
         v = 1.0 - c
-        r00, r01, r02 = c + kx * kx * v, kx * ky * v - kz * s, kx * kz * v + ky * s
         r20, r21, r22 = kz * kx * v - ky * s, kz * ky * v + kx * s, c + kz * kz * v
     ox, oy, oz = dq[0], dq[1], dq[2]
     if j % 2 == 0:
@@ -421,10 +421,10 @@ def trunk_angles(q, dq, j):
         d22 = r20 * oy - r21 * ox
         n = r21 * r21 + r22 * r22
         return math.atan2(r21, r22), ((r22 * d21 - r21 * d22) / n if n > 0.0 else 0.0)
+    # pitch = asin(-R20), whatever the heading: d pitch/dt = -dR20/dt / cos(pitch)
     d20 = r21 * oz - r22 * oy
-    d00 = r01 * oz - r02 * oy
-    n = r00 * r00 + r20 * r20
-    return math.atan2(-r20, r00), ((-r00 * d20 + r20 * d00) / n if n > 0.0 else 0.0)
+    c = math.sqrt(r21 * r21 + r22 * r22)
+    return math.atan2(-r20, c), (-d20 / c if c > 0.0 else 0.0)
 
 
 @njit(cache=True, _nrt=False)

@@ -126,7 +126,7 @@ class Scenario:
                 continue
             dim = dims.get(k) or _param_dim(k, self.body, self.legs)
             if dim is None:
-                names = set(params) | set(PARAMS)
+                names = set(params) | set(known_names(self.body, self.legs))
                 raise UserError("B054", f"{where} {k}".strip() + f": unknown scenario parameter of '{self.name}'",
                                 suggest(k, names))
             v = _convert(v, dim, f"{where} {k}".strip())
@@ -291,8 +291,7 @@ def load_scenario(name_or_path: str | Path, sets=None, _depth: int = 0) -> Scena
         if st.solve is not None and st.solve not in [j.short for j in body.legs[leg].joints]:
             raise src.error("B053", ("start", leg, "solve"), f"unknown joint '{st.solve}'",
                             suggest(st.solve, [j.short for j in body.legs[leg].joints]))
-    names = list(PARAMS) + [f"{l}.{j.short}" for l in sf.legs for j in body.legs[l].joints] + \
-        [f"{l}.foot_height" for l in sf.legs]
+    names = known_names(body, sf.legs)
     params, dims = _file_params(sf.parameters, {}, {}, body, sf.legs, src, names)
     for req in ("dt", "duration", "record_dt"):
         if req not in params:
@@ -334,6 +333,18 @@ def _apply_set_files(sc: Scenario, src: Located, p: Path, files: list[str]) -> S
     return dataclasses.replace(sc, set_files=tuple(paths), circuit_sets=circ)
 
 
+def known_names(body: BodySpec, legs) -> list[str]:
+    """Every scenario parameter name of a body with these legs (for did-you-mean): the run
+    parameters, and per leg its start angles and speeds, foot height, foot_still and each
+    muscle's start activation."""
+    out = list(PARAMS)
+    for leg in legs:
+        L = body.legs[leg]
+        out += [f"{leg}.{j.short}" for j in L.joints] + [f"{leg}.{j.short}.speed" for j in L.joints]
+        out += [f"{leg}.foot_height", f"{leg}.foot_still"] + [f"{leg}.{m.short}.activation" for m in L.muscles]
+    return out
+
+
 def _param_dim(k: str, body: BodySpec, legs) -> Dim | None:
     if k in PARAMS:
         return PARAMS[k][0]
@@ -343,7 +354,11 @@ def _param_dim(k: str, body: BodySpec, legs) -> Dim | None:
         j = m.group("joint")
         if j == "foot_height" and m.group("what") is None:
             return LENGTH
-        if j in [x.short for x in leg.joints]:
+        if j == "foot_still" and m.group("what") is None:
+            return DIMENSIONLESS
+        if m.group("what") == "activation":
+            return DIMENSIONLESS if j in [x.short for x in leg.muscles] else None
+        if j in [x.short for x in leg.joints] and m.group("what") != "activation":
             return ANGULAR_SPEED if m.group("what") == "speed" else ANGLE
     return None
 

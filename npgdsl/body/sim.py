@@ -120,6 +120,9 @@ class SimResult:
     wall: float  # s of wall time in the loop
     meta: dict = field(default_factory=dict)
     final_x: Optional[np.ndarray] = None  # run_circuit: the controller's X (outputs and states) after the last step
+    final_q: Optional[np.ndarray] = None  # run_circuit: the skeleton's positions after the last step
+    final_dq: Optional[np.ndarray] = None  # ... and its velocities (tools/cat_start.py --walk)
+    final_bs: Optional[np.ndarray] = None  # ... and the body's state array (muscle activations, fibres)
 
     @property
     def realtime_factor(self) -> float:
@@ -493,7 +496,7 @@ def _trace(bw: BodyWorld, binding: Binding, R: np.ndarray) -> dict:
         xo, zo = q[:, 3], q[:, 5]
         vx = dq[:, 3]  # DART's FreeJoint: dq[3:6] is the origin's velocity in the world frame
         fwd = Rm[:, :, 0]
-        pitch = np.arctan2(-fwd[:, 2], fwd[:, 0])
+        pitch = np.arctan2(-fwd[:, 2], np.hypot(fwd[:, 0], fwd[:, 1]))  # the ZYX pitch, whatever the heading
         tr["trunk.roll"] = np.arctan2(Rm[:, 2, 1], Rm[:, 2, 2])
         tr["trunk.yaw"] = np.arctan2(fwd[:, 1], fwd[:, 0])
         # the full 3D pose, for `npgc view`: lateral position and the trunk's orientation as
@@ -608,4 +611,6 @@ def run_bound(bw, sc: Scenario, model, c, overrides=None, duration: float | None
     res = simulate(bw, b, c.kernel.loop_step, X, P, I, D, sig, duration=duration, record_x=rec,
                    progress=progress, events=evs, timing=timing)
     res.final_x = X  # the controller's state at the end (tools/cat_start.py starts from it)
+    res.final_q, res.final_dq = np.array(bw.skel.getPositions()), np.array(bw.skel.getVelocities())
+    res.final_bs = np.array(b.BS)
     return res

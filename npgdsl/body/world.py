@@ -241,6 +241,22 @@ def _lowest(bn, L, r):
     return T.translation()[2] + T.rotation()[2, 2] * (-L) - r
 
 
+def _rotation_vector(yaw: float, pitch: float, roll: float) -> np.ndarray:
+    """The rotation vector (axis times angle) of R = Rz(yaw) Ry(pitch) Rx(roll)."""
+    cy, sy, cp, sp, cr, sr = math.cos(yaw), math.sin(yaw), math.cos(pitch), math.sin(pitch), math.cos(roll), math.sin(roll)
+    R = np.array([[cy * cp, cy * sp * sr - sy * cr, cy * sp * cr + sy * sr],
+                  [sy * cp, sy * sp * sr + cy * cr, sy * sp * cr - cy * sr],
+                  [-sp, cp * sr, cp * cr]])
+    c = max(-1.0, min(1.0, 0.5 * (np.trace(R) - 1.0)))
+    th = math.acos(c)
+    w = np.array([R[2, 1] - R[1, 2], R[0, 2] - R[2, 0], R[1, 0] - R[0, 1]])
+    if th < 1e-9:
+        return 0.5 * w
+    if math.pi - th < 1e-6:
+        raise UserError("B055", "the start orientation is a half turn (roll, pitch and yaw near 180 deg)")
+    return th / (2.0 * math.sin(th)) * w
+
+
 def set_start(bw: BodyWorld) -> None:
     """Put the skeleton in the scenario's start state: joint angles from the parameters,
     the solved joint of each leg adjusted so the foot's lowest point is at
@@ -256,9 +272,18 @@ def set_start(bw: BodyWorld) -> None:
         dq[0] = P.get("start_speed", 0.0)
     else:
         # FreeJoint q = [rotation vector, translation]; the trunk centre at start_height.
-        q[1] = pitch
+        # dq = [angular velocity in the trunk's frame, the origin's velocity in the world frame]
+        roll, yaw = P.get("start_roll", 0.0), P.get("start_yaw", 0.0)
+        if roll == 0.0 and yaw == 0.0:
+            q[1] = pitch
+        else:  # R = Rz(yaw) Ry(pitch) Rx(roll), the trace's trunk.roll/pitch/yaw (sim._trace)
+            q[0:3] = _rotation_vector(yaw, pitch, roll)
         q[5] = P.get("start_height", 0.25)
-        dq[3] = P.get("start_speed", 0.0)  # spatial velocity in the body frame: linear part
+        v, vl = P.get("start_speed", 0.0), P.get("start_lateral_speed", 0.0)
+        dq[3] = v * math.cos(yaw) - vl * math.sin(yaw)  # along and across the heading
+        dq[4] = v * math.sin(yaw) + vl * math.cos(yaw)
+        dq[5] = P.get("start_vertical_speed", 0.0)
+        dq[0:3] = [P.get("start_omega_x", 0.0), P.get("start_omega_y", 0.0), P.get("start_omega_z", 0.0)]
     for name, i in bw.dof.items():
         if name in P:
             q[i] = P[name]
@@ -309,9 +334,10 @@ def set_start(bw: BodyWorld) -> None:
     skel.setPositions(q)
     skel.setVelocities(dq)
     # stance toe at rest: least-squares leg joint speeds cancelling the toe's x/z velocity
+    # (the start block's foot_still, or the run parameter <leg>.foot_still, which wins)
     for k, (fs, bn) in enumerate(bw.feet):
         st = sc.start.get(fs.leg)
-        if st is None or not st.foot_still:
+        if not P.get(f"{fs.leg}.foot_still", float(st is not None and st.foot_still)):
             continue
         idx = [bw.dof[j.name] for j in bw.scenario.body.legs[fs.leg].joints]
         off = np.array([0.0, 0.0, -bw.foot_length[k]])

@@ -51,13 +51,14 @@ COMPARE = {
     # the drive ramp contracts as the walk does (a 1e-9 rad start change stays below 1e-8 rad over the
     # whole run; a 2 % change of every Fmax moves angles 0.13 rad): the whole run, hindlegs_walk's scale
     "hindlegs_drive_ramp": {"window": (0.0, 4.4), "scale": 0.1, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
-    # the whole cat is not contracting either: with the values of quadruped.md #51 a 1e-9 rad change
-    # of LF's start angle (either sign) stays below 1.2e-8 rad over the first second and 3.6e-8 at
-    # 2 s, and switches contacts by 3 s (angles then differ by 1e-2 rad); so the trace compares
-    # tightly over the first second (a 2 % change of every Fmax is caught there,
-    # test_tolerances_catch_a_real_change), the metrics over seconds 1.5-4 within 3 %. (The values
-    # of #48 had an event at 0.75 s that any 1e-12 rad change switched: a 0.7 s window then.)
-    "cat_walk": {"window": (0.0, 1.0), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
+    # the whole cat is not contracting either, and it starts from a moment of its own walk
+    # (quadruped.md #53): RH's paw, lifting off at 0.11-0.15 s, grazes the ground (the contact
+    # flag flickers at zero force) and a 1e-9 rad change of a start angle moves that flicker: it
+    # stays below 1e-7 until 0.14 s and reaches 1.6e-5 rad by 0.3 s, 5e-3 by 0.6 s. So the trace
+    # compares tightly over the first 0.15 s (seven 1e-9 changes of start values pass there, and a
+    # 0.3 % change of every Fmax is caught: measured), the metrics over seconds 1.5-4 within 3 %.
+    # (The start from the half bodies' walks had no such event in its first second: 1 s then.)
+    "cat_walk": {"window": (0.0, 0.15), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
 }
 # the signals kept (prefix match on the trace keys)
 KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "trunk.roll", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",

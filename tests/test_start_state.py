@@ -1,0 +1,109 @@
+"""A free body's whole start state as scenario parameters (issue 10, docs/body.md "Start"):
+the trunk's roll, yaw and six velocities, each muscle's activation, which toes start at rest;
+and tools/cat_start.py --walk, which writes a moment of the cat's own walk with them."""
+from __future__ import annotations
+
+import math
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from npgdsl.body.scenario import load_scenario
+from npgdsl.body.world import build_world
+from npgdsl.errors import UserError
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def _angles(R):
+    """The trace's roll, pitch and yaw (npgdsl.body.sim: R = Rz(yaw) Ry(pitch) Rx(roll))."""
+    return math.atan2(R[2, 1], R[2, 2]), math.atan2(-R[2, 0], math.hypot(R[2, 1], R[2, 2])), math.atan2(R[1, 0], R[0, 0])
+
+
+def test_the_trunk_starts_at_the_given_roll_pitch_yaw_and_velocities():
+    sets = ["start_roll=0.12rad", "start_pitch=-0.2rad", "start_yaw=0.7rad", "start_speed=0.5m/s",
+            "start_lateral_speed=-0.1m/s", "start_vertical_speed=0.05m/s", "start_omega_x=0.3rad/s",
+            "start_omega_y=-0.2rad/s", "start_omega_z=0.1rad/s"]
+    bw = build_world(load_scenario("free", sets + ["solve_feet=0"]))
+    R = bw.trunk.getWorldTransform().rotation()
+    assert np.allclose(_angles(R), (0.12, -0.2, 0.7), atol=1e-12)
+    dq = bw.skel.getVelocities()
+    # the speeds are along and across the heading; DART's dq[3:6] is the world-frame velocity
+    c, s = math.cos(0.7), math.sin(0.7)
+    assert np.allclose(dq[3:6], [0.5 * c + 0.1 * s, 0.5 * s - 0.1 * c, 0.05], atol=1e-15)
+    assert np.allclose(dq[0:3], [0.3, -0.2, 0.1], atol=0)
+
+
+def test_a_pitch_alone_is_the_old_start_bit_for_bit():
+    """Without roll and yaw the rotation vector is (0, pitch, 0) as before (bit-identical runs)."""
+    bw = build_world(load_scenario("free", ["start_pitch=-0.1rad"]))
+    q = bw.skel.getPositions()
+    assert list(q[0:3]) == [0.0, -0.1, 0.0]
+
+
+def test_each_muscle_can_start_at_its_own_activation():
+    from npgdsl.body.bind import bind
+    from npgdsl.body import muscles as MK
+
+    sc = load_scenario("free", ["LH.VL.activation=0.4", "activation_init=0.1"])
+    bw = build_world(sc)
+    b = bind(bw)
+    names = [m.name for m in bw.muscles]
+    act = {n: b.BS[int(b.BI[MK.H_OMS]) + i * MK.MS + MK.MS_ACT] for i, n in enumerate(names)}
+    assert act["LH.VL"] == 0.4
+    assert all(v == 0.1 for n, v in act.items() if n != "LH.VL")
+
+
+def test_a_wrong_start_activation_is_refused_with_a_suggestion():
+    with pytest.raises(UserError) as e:
+        load_scenario("free", ["LH.VLL.activation=0.4"])
+    assert e.value.code == "B054" and "LH.VL.activation" in (e.value.hint or "")
+    with pytest.raises(UserError) as e:
+        load_scenario("free", ["LH.VL.activation=1.5"])
+    assert e.value.code == "B054" and "<= 1" in e.value.message
+
+
+def _toe_speed(bw, leg):
+    k = next(i for i, (fs, _) in enumerate(bw.feet) if fs.leg == leg)
+    bn = bw.feet[k][1]
+    return np.asarray(bn.getLinearVelocity(np.array([0.0, 0.0, -bw.foot_length[k]])))
+
+
+def test_foot_still_as_a_parameter_overrides_the_start_block():
+    """cat_rigs' start block holds LH's and RF's toes still; <leg>.foot_still turns that off
+    and on per leg."""
+    base = build_world(load_scenario("cat_rigs"))
+    assert np.abs(_toe_speed(base, "LH")[[0, 2]]).max() < 1e-9
+    assert np.abs(_toe_speed(base, "RH")[[0, 2]]).max() > 0.05
+    bw = build_world(load_scenario("cat_rigs", ["LH.foot_still=0", "RH.foot_still=1"]))
+    assert np.abs(_toe_speed(bw, "LH")[[0, 2]]).max() > 0.05
+    assert np.abs(_toe_speed(bw, "RH")[[0, 2]]).max() < 1e-9
+
+
+def test_the_walk_snapshot_continues_the_walk(tmp_path):
+    """tools/cat_start.py --walk: the cat started from a moment of cat_rigs' walk follows that
+    walk (the snapshot carries every state but the fibres' velocities and DART's contact
+    solver's warm start): 50 ms later its roll, pitch and height are the original's."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    import cat_start
+
+    from npgdsl.body.sim import run_circuit
+    from npgdsl.body.bind import body_checker
+    from npgdsl.frontend import check_files
+
+    out = tmp_path / "start.yaml"
+    w = cat_start.walk_snapshot("cat_rigs", 0.35, 2.0, str(out))
+    scen = tmp_path / "cat_snap.yaml"
+    scen.write_text(f"scenario: cat_snap\ndoc: from the snapshot\nextends: cat_rigs\nset_files:\n  - {out}\n")
+    sc0, sc1 = load_scenario("cat_rigs", ["record_dt=0.5ms"]), load_scenario(str(scen), ["record_dt=0.5ms"])
+    model = check_files([sc0.circuit], body_checker=body_checker(sc0.body, sc0.legs)).models[0]
+    a, comp = run_circuit(model, sc0, overrides=sc0.circuit_overrides(model), duration=w["t"] + 0.05, neurons=())
+    b, _ = run_circuit(model, sc1, overrides=sc1.circuit_overrides(model), compiled=comp, duration=0.05, neurons=())
+    for key, tol in (("trunk.roll", math.radians(0.1)), ("trunk.pitch", math.radians(0.1)), ("trunk.z", 5e-4)):
+        assert abs(a.trace[key][-1] - b.trace[key][-1]) < tol, key
+    # the start itself: the same trunk angles, to round-off
+    i = int(round(w["t"] / 0.0005))  # the sample after step n: the state the snapshot holds
+    assert abs(a.trace["trunk.roll"][i] - b.trace["trunk.roll"][0]) < 1e-12
+    assert abs(a.trace["trunk.pitch"][i] - b.trace["trunk.pitch"][0]) < 1e-12
