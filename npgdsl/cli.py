@@ -738,7 +738,7 @@ def _record_every(record_dt: Optional[float], dt: float) -> Optional[int]:
 
 def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: list[str], inputs: Optional[str],
               progress=None, event_texts=(), record=None, record_dt: Optional[float] = None,
-              record_inputs: bool = False):
+              record_inputs: bool = False, save_state: Optional[str] = None):
     """Run the target; returns (Trace with ``meta`` completed with steps and timings, status, message)."""
     from .events import parse_event_text
     from .io.trace import Trace
@@ -767,9 +767,17 @@ def _simulate(t: Target, duration: Optional[float], dt: Optional[float], sets: l
                                       "record_dt", f"--set record_dt={record_dt:g}s")
         if record_inputs:
             raise _user_error("E091", "--record-inputs records an --inputs CSV; a body scenario computes its signals")
-        res, _ = run_circuit(t.model, sc, overrides=overrides,
-                             duration=duration, progress=progress, events=events, record=record)
+        res, comp = run_circuit(t.model, sc, overrides=overrides,
+                                duration=duration, progress=progress, events=events, record=record)
         import numpy as np
+
+        if save_state is not None and res.status == "ok":  # a run that stopped has no state to start from
+            from .body.snapshot import end_state, write_state
+
+            t_end = res.steps * sc.params["dt"]
+            write_state(save_state, end_state(sc, comp.layout, res), ns,
+                        f"The state of {t.name} at t = {t_end:.6g} s, after its last step (npgc sim --save-state).\n"
+                        f"Start a run here: npgc sim {t.name} --set-file {save_state}")
 
         arrays = dict(res.trace)
         time_ = np.asarray(arrays.pop("time"))
@@ -865,6 +873,10 @@ def sim(
     integrator: Optional[str] = typer.Option(None, "--integrator", metavar="exp_euler|rk4",
                                              help="How the ODEs are stepped: exponential Euler (the default) or "
                                                   "fourth-order Runge-Kutta (docs/language.md, Integration)."),
+    save_state: Optional[str] = typer.Option(None, "--save-state", metavar="YAML",
+                                             help="With a body scenario: write the run's whole state at its end "
+                                                  "as an overrides file (a later run starts there with --set-file "
+                                                  "or a scenario's set_files; docs/scenarios.md)."),
 ) -> None:
     """Run a circuit (fictive, scripted with --inputs, or coupled with a body) and write its trace."""
     import math
@@ -912,11 +924,16 @@ def sim(
     from .io.atomic import check_writable  # issue 15: before the run, not after it
 
     check_writable(trace_path, "trace"), check_writable(summary_path, "summary")
+    if save_state is not None:
+        if tgt.scenario is None:
+            raise _user_error("E091", "--save-state saves a body run's state; this target has no body",
+                              "give a body scenario (npgc sim --list)")
+        check_writable(save_state, "state file")
     with _progress(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is not None) as bar, \
             _activity(f"simulating {tgt.name}", enabled=not as_json and tgt.scenario is None):
         trace, run_status, message = _simulate(tgt, duration, dt, list(sets or ()), inputs, progress=bar,
                                                event_texts=event_texts, record=record, record_dt=record_dt,
-                                               record_inputs=record_inputs)
+                                               record_inputs=record_inputs, save_state=save_state)
     meta = trace.meta
     trace_path = _write_trace(trace, trace_path)
 

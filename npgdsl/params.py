@@ -38,7 +38,7 @@ PARAMS: dict[str, tuple[Dim, str]] = {
     "start_lateral_speed": (SPEED, "free: initial speed across the heading (+ = to the left)"),
     "start_vertical_speed": (SPEED, "free: initial vertical speed (+ = up)"),
     "start_omega_x": (ANGULAR_SPEED, "free: initial angular velocity of the trunk about its own x axis (roll)"),
-    "start_omega_y": (ANGULAR_SPEED, "free: initial angular velocity of the trunk about its own y axis (pitch)"),
+    "start_omega_y": (ANGULAR_SPEED, "initial angular velocity of the trunk about its own y axis (pitch; a support rig: its pitch joint's speed)"),
     "start_omega_z": (ANGULAR_SPEED, "free: initial angular velocity of the trunk about its own z axis (yaw)"),
     "trunk_mass": (MASS, "trunk mass (a half body carries its share)"),
     "trunk_com": (LENGTH, "forward offset of the trunk COM from the box centre"),

@@ -107,3 +107,53 @@ def test_the_walk_snapshot_continues_the_walk(tmp_path):
     i = int(round(w["t"] / 0.0005))  # the sample after step n: the state the snapshot holds
     assert abs(a.trace["trunk.roll"][i] - b.trace["trunk.roll"][0]) < 1e-12
     assert abs(a.trace["trunk.pitch"][i] - b.trace["trunk.pitch"][0]) < 1e-12
+
+
+def _npgc(*args):
+    import subprocess
+
+    return subprocess.run([sys.executable, "-m", "npgdsl.cli", *map(str, args)], capture_output=True, text=True)
+
+
+def test_save_state_then_start_there_on_a_support_rig(tmp_path):
+    """npgc sim --save-state: hindlegs run 1 s, its state saved; a run from the file starts where
+    the first ended (the rig's pitch and speed, every joint, every neuron); the file reads back
+    exactly (every value repr-exact with its unit)."""
+    import numpy as np
+
+    st = tmp_path / "state.yaml"
+    r = _npgc("sim", "hindlegs", "-t", "1", "--save-state", st, "-o", tmp_path / "a.npz", "--set", "record_dt=0.5ms")
+    assert r.returncode == 0, r.stderr
+    text = st.read_text()
+    assert text.startswith("# The state of hindlegs at t = 1 s") and '"start_omega_y":' in text
+    assert '"LH.hip": "' in text and ' rad"' in text and '"LH.VL.activation":' in text
+    r = _npgc("sim", "hindlegs", "-t", "0.01", "--set-file", st, "-o", tmp_path / "b.npz", "--set", "record_dt=0.5ms")
+    assert r.returncode == 0, r.stderr
+    # the same run one step longer: its last sample is the state after the 1 s run's last step
+    r = _npgc("sim", "hindlegs", "-t", "1.0005", "-o", tmp_path / "c.npz", "--set", "record_dt=0.5ms")
+    assert r.returncode == 0, r.stderr
+    b, c = np.load(tmp_path / "b.npz"), np.load(tmp_path / "c.npz")
+    assert abs(c["time"][-1] - 1.0) < 1e-12
+    for k in ("trunk.pitch", "support.vx", "LH.hip.angle", "RH.knee.angle", "LH.ankle.speed",
+              "LH.npg.extensor.H", "RH.npg.flexor.H"):  # the body, and neurons with a state
+        assert abs(b[k][0] - c[k][-1]) < 1e-12, (k, b[k][0], c[k][-1])
+    # each muscle's activation state is the run's (the one its next step starts from); the
+    # circuit's summed inputs are not carried, so the motor neurons, whose output is a function
+    # of their inputs, start from zero input (npgdsl.body.snapshot)
+    from npgdsl.io.setfile import read_set_file
+
+    saved = {e.name: float(e.text().split()[0]) for e in read_set_file(st)}
+    assert saved["LH.VL.activation"] == c["LH.VL.activation"][-2]
+    assert b["LH.mn.VL"][0] == 0.0 and c["LH.mn.VL"][-1] > 0.1
+
+
+def test_save_state_is_refused_without_a_body_and_not_written_for_a_stopped_run(tmp_path):
+    st = tmp_path / "state.yaml"
+    r = _npgc("sim", str(ROOT / "circuits" / "hindlegs.circuit"), "-t", "0.1", "--save-state", st, "-o", tmp_path / "f.npz")
+    assert r.returncode != 0 and "E091" in r.stderr and "Traceback" not in r.stderr
+    assert not st.exists()
+    # a run that diverges (a joint-speed bound no walk can keep): no state file
+    r = _npgc("sim", "hindlegs", "-t", "0.2", "--set", "max_joint_speed=0.01rad/s", "--save-state", st,
+              "-o", tmp_path / "d.npz")
+    assert r.returncode != 0 and "E096" in r.stderr
+    assert not st.exists()

@@ -96,10 +96,13 @@ class Runner:
         self.compiled = None
 
     def run(self, values: dict, duration: float, neurons=(), extra=()):
+        # a battery entry may run another scenario of the same circuit: "scenario=cat_rigs"
+        other = [e.split("=", 1)[1] for e in extra if e.startswith("scenario=")]
+        extra = [e for e in extra if not e.startswith("scenario=")]
         scen = list(extra) + [f"{k}={v * SPACE[k][3]!r}{_si_unit(SPACE[k][2])}" for k, v in values.items()
                 if k in self.base.params or k.startswith("body.")]
         circ = {k: v * SPACE[k][3] for k, v in values.items() if not (k in self.base.params or k.startswith("body."))}
-        sc = load_scenario(self.scenario, scen)
+        sc = load_scenario(other[-1] if other else self.scenario, scen)
         circ = {**sc.circuit_overrides(self.model), **circ}
         out, self.compiled = run_circuit(self.model, sc, overrides=circ, compiled=self.compiled, duration=duration,
                                          neurons=neurons)
@@ -174,7 +177,8 @@ def main(argv=None) -> int:
     ap.add_argument("--start", help="a best.yaml or history line's values (JSON) to start from")
     ap.add_argument("--battery", nargs="*", default=[],
                     help="extra runs per candidate, each a comma-separated list of scenario --set values "
-                         "(e.g. start_speed=0.55m/s); the score is the mean over the nominal run and these")
+                         "(e.g. start_speed=0.55m/s, or scenario=cat_rigs for another scenario of the same "
+                         "circuit); the score is the mean over the nominal run and these")
     ap.add_argument("--fresh", type=json.loads, default=None,
                     help="JSON {name: value} of where values absent from --start begin (default: the middle of "
                          "their range; with --fresh, every absent value at its given value or its range's low end)")

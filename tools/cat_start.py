@@ -94,20 +94,6 @@ def snapshot(which: str, phase: float, settle: float, span: float):
     return sets, trunk
 
 
-def _rotation(rv) -> np.ndarray:
-    """The rotation matrix of a rotation vector (DART's FreeJoint positions 0-2)."""
-    th = float(np.linalg.norm(rv))
-    if th < 1e-15:
-        return np.eye(3)
-    k = np.asarray(rv, dtype=float) / th
-    K = np.array([[0, -k[2], k[1]], [k[2], 0, -k[0]], [-k[1], k[0], 0]])
-    return np.eye(3) + math.sin(th) * K + (1 - math.cos(th)) * (K @ K)
-
-
-def _value_line(k: str, v: float, unit: str = "") -> str:
-    return f'  "{k}": "{v!r} {unit}"' if unit else f'  "{k}": {v!r}'
-
-
 def walk_snapshot(scenario: str, phase: float, settle: float, out: str) -> dict:
     """The whole cat's own walk as a start state: run ``scenario`` (the cat started from the
     rigs), stop it at phase ``phase`` of LH's first full cycle after ``settle`` s (from lift-off,
@@ -116,7 +102,10 @@ def walk_snapshot(scenario: str, phase: float, settle: float, out: str) -> dict:
     roll, pitch and its six velocities in the frame of its heading (the heading itself is the
     start's x axis: the ground is flat and level, so a turn about the vertical and a shift
     along the ground change nothing). The toes are not held still: the joint speeds are the
-    walk's own."""
+    walk's own. The state is ``npgdsl.body.snapshot``'s (``npgc sim --save-state``); this
+    command chooses the moment."""
+    from npgdsl.body.snapshot import end_state, write_state
+    from npgdsl.params import Namespace
 
     sc = load_scenario(scenario)
     circ = sc.circuit
@@ -134,46 +123,16 @@ def walk_snapshot(scenario: str, phase: float, settle: float, out: str) -> dict:
     n = int(round((on[0] + (phase % 1.0) * period) / dt))
     res, comp = run_circuit(model, sc, sets=[f"record_dt={dt}s"], overrides=over, compiled=comp,
                             duration=n * dt, neurons=())
-    # the state after the last step (the trace's last sample is the one before it)
-    from npgdsl.body import muscles as MK
-    from npgdsl.body.world import build_world
-
-    X, q, dq, BS = res.final_x, res.final_q, res.final_dq, res.final_bs
-    bw = build_world(sc)
-    lines = []
-    for xi, sym in comp.layout.x0_symbols:
-        lines.append(_value_line(sym, float(X[xi]), "s" if sym.endswith(".t.init") else ""))
-    act = {m.name: float(BS[i * MK.MS + MK.MS_ACT]) for i, m in enumerate(bw.muscles)}  # muscles first in BS
-    for leg in sc.legs:
-        for j in sc.body.legs[leg].joints:
-            lines.append(_value_line(j.name, float(q[bw.dof[j.name]]), "rad"))
-            lines.append(_value_line(j.name + ".speed", float(dq[bw.dof[j.name]]), "rad/s"))
-        for m in sc.body.legs[leg].muscles:
-            lines.append(_value_line(f"{leg}.{m.short}.activation", act[f"{leg}.{m.short}"]))
-        lines.append(_value_line(f"{leg}.foot_still", 0.0))
-    Rm = _rotation(q[0:3])
-    # R = Rz(yaw) Ry(pitch) Rx(roll); the start turns the heading to x: Ry(pitch) Rx(roll)
-    roll, pitch, yaw = (math.atan2(Rm[2, 1], Rm[2, 2]), math.atan2(-Rm[2, 0], math.hypot(Rm[2, 1], Rm[2, 2])),
-                        math.atan2(Rm[1, 0], Rm[0, 0]))
-    c, s_ = math.cos(yaw), math.sin(yaw)
-    trunk = {"start_height": (float(q[5]), "m"), "start_pitch": (pitch, "rad"), "start_roll": (roll, "rad"),
-             "start_speed": (c * dq[3] + s_ * dq[4], "m/s"), "start_lateral_speed": (-s_ * dq[3] + c * dq[4], "m/s"),
-             "start_vertical_speed": (float(dq[5]), "m/s"), "start_omega_x": (float(dq[0]), "rad/s"),
-             "start_omega_y": (float(dq[1]), "rad/s"), "start_omega_z": (float(dq[2]), "rad/s")}
-    for k, (v, u) in trunk.items():
-        lines.append(_value_line(k, float(v), u))
-    lines.append(_value_line("solve_feet", 0.0))
+    values = end_state(sc, comp.layout, res)  # the whole state after the last step (npgc sim --save-state)
+    roll, pitch = values["start_roll"], values["start_pitch"]
     contacts = "".join(leg if res.trace[f"{leg}.contact"][-1] > 0.5 else "." * len(leg) for leg in sc.legs)
-    head = [
-        "# The whole cat's start state (issue 10): its own walk, written by tools/cat_start.py "
-        f"--walk --a {phase} --settle {settle} --scenario {scenario}:",
-        f"# {scenario} stopped at {n * dt:.4f} s (LH period {period:.3f} s; roll {math.degrees(roll):+.2f} deg, "
-        f"pitch {math.degrees(pitch):+.2f} deg, speed {trunk['start_speed'][0]:.3f} m/s; paws down: {contacts}).",
-        "# Regenerate with the same command.",
-        "set:",
-    ]
-    Path(out).write_text("\n".join(head + lines) + "\n")
-    return {"t": n * dt, "period": period, "roll": roll, "pitch": pitch, "speed": trunk["start_speed"][0],
+    head = (f"The whole cat's start state (issue 10): its own walk, written by tools/cat_start.py "
+            f"--walk --a {phase} --settle {settle} --scenario {scenario}:\n"
+            f"{scenario} stopped at {n * dt:.4f} s (LH period {period:.3f} s; roll {math.degrees(roll):+.2f} deg, "
+            f"pitch {math.degrees(pitch):+.2f} deg, speed {values['start_speed']:.3f} m/s; paws down: {contacts}).\n"
+            "Regenerate with the same command.")
+    write_state(out, values, Namespace(model, sc), head)
+    return {"t": n * dt, "period": period, "roll": roll, "pitch": pitch, "speed": values["start_speed"],
             "contacts": contacts}
 
 

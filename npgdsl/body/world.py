@@ -270,6 +270,7 @@ def set_start(bw: BodyWorld) -> None:
     if bw.root == "support":
         q[1] = pitch
         dq[0] = P.get("start_speed", 0.0)
+        dq[1] = P.get("start_omega_y", 0.0)  # the pitch joint's speed
     else:
         # FreeJoint q = [rotation vector, translation]; the trunk centre at start_height.
         # dq = [angular velocity in the trunk's frame, the origin's velocity in the world frame]
