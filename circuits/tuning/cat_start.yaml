@@ -497,8 +497,8 @@ set:
   "RF.ADD.activation": 0.535862844873275
   "RF.foot_still": 0.0
   "start_height": "0.24814446261620882 m"
-  "start_pitch": "-0.11117569971172998 rad"
   "start_roll": "-0.012835567941367228 rad"
+  "start_pitch": "-0.11117569971172998 rad"
   "start_speed": "0.6736352759668917 m/s"
   "start_lateral_speed": "-0.019045346549007327 m/s"
   "start_vertical_speed": "-0.13549048586916618 m/s"
