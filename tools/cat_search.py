@@ -98,14 +98,21 @@ class Runner:
     def run(self, values: dict, duration: float, neurons=(), extra=()):
         # a battery entry may run another scenario of the same circuit: "scenario=cat_rigs"
         other = [e.split("=", 1)[1] for e in extra if e.startswith("scenario=")]
-        extra = [e for e in extra if not e.startswith("scenario=")]
+        events = []
+        for e in extra:  # "impulse=T,Jx,Jy": a trunk impulse (N*s) at T s, as the acceptance's pushes
+            if e.startswith("impulse="):
+                from npgdsl.events import parse_event_text
+
+                t, jx, jy = (float(v) for v in e.split("=", 1)[1].split(","))
+                events.append(parse_event_text(f"impulse body=trunk t={t!r}s J={jx!r},{jy!r},0 N*s"))
+        extra = [e for e in extra if not e.startswith(("scenario=", "impulse=", "dur="))]
         scen = list(extra) + [f"{k}={v * SPACE[k][3]!r}{_si_unit(SPACE[k][2])}" for k, v in values.items()
                 if k in self.base.params or k.startswith("body.")]
         circ = {k: v * SPACE[k][3] for k, v in values.items() if not (k in self.base.params or k.startswith("body."))}
         sc = load_scenario(other[-1] if other else self.scenario, scen)
         circ = {**sc.circuit_overrides(self.model), **circ}
         out, self.compiled = run_circuit(self.model, sc, overrides=circ, compiled=self.compiled, duration=duration,
-                                         neurons=neurons)
+                                         neurons=neurons, events=events)
         return out
 
 
@@ -142,7 +149,7 @@ def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
     return float(np.mean(err))
 
 
-def score(out, duration: float, gait: str | None = None) -> tuple[float, dict]:
+def score(out, duration: float, gait: str | None = None, push_at: float | None = None) -> tuple[float, dict]:
     tr = out.trace
     tf = fall_time(tr)
     t_end = tf if tf is not None else float(tr["time"][-1])
@@ -153,6 +160,14 @@ def score(out, duration: float, gait: str | None = None) -> tuple[float, dict]:
     speed = float((x[sel][-1] - x[sel][0]) / (t[sel][-1] - t[sel][0])) if sel.sum() > 10 else 0.0
     s = 3.0 * (duration - t_end) + (0 if tf is None else 5.0) + abs(speed - 0.6) / 0.1
     info = {"fall": tf, "t_end": t_end, "speed": speed, "x": float(x[min(k, len(x) - 1)])}
+    if push_at is not None and tf is None:
+        # a push survived: half a point per stride it takes to return (npgdsl.analysis.recovery:
+        # phases within 0.05, speed within 5 %), 5 if it does not return in the run
+        from npgdsl.analysis.recovery import recovery
+
+        n = recovery(tr, push_at, settle=2.0).get("strides")
+        info["recovery"] = n
+        s += 5.0 if n is None else 0.5 * n
     if gait == "lateral":
         # 20 per cycle of phase error (0.25 off, a trot's LF: 5), over the walk before any fall
         e = gait_error(tr, 1.0, t_end)
@@ -178,7 +193,8 @@ def main(argv=None) -> int:
     ap.add_argument("--battery", nargs="*", default=[],
                     help="extra runs per candidate, each a comma-separated list of scenario --set values "
                          "(e.g. start_speed=0.55m/s, or scenario=cat_rigs for another scenario of the same "
-                         "circuit); the score is the mean over the nominal run and these")
+                         "circuit, or 'impulse=T,Jx,Jy;dur=12': a trunk push, scored by its recovery too); the "
+                         "score is the mean over the nominal run and these")
     ap.add_argument("--fresh", type=json.loads, default=None,
                     help="JSON {name: value} of where values absent from --start begin (default: the middle of "
                          "their range; with --fresh, every absent value at its given value or its range's low end)")
@@ -218,12 +234,14 @@ def main(argv=None) -> int:
             try:
                 ss, infos = [], []
                 for extra in [""] + list(a.battery):
-                    ex = [e for e in extra.split(",") if e]
+                    ex = _entries(extra)
+                    dur = next((float(e[4:]) for e in ex if e.startswith("dur=")), a.duration)
+                    push = next((float(e.split("=", 1)[1].split(",")[0]) for e in ex if e.startswith("impulse=")), None)
                     # a short run first: most candidates fall in it, and the long run is not needed
-                    o = R.run(vals, min(2.0, a.duration), extra=ex)
-                    if fall_time(o.trace) is None and a.duration > 2.0:
-                        o = R.run(vals, a.duration, extra=ex)
-                    s1, i1 = score(o, a.duration, a.gait)
+                    o = R.run(vals, min(2.0, dur), extra=ex)
+                    if fall_time(o.trace) is None and dur > 2.0:
+                        o = R.run(vals, dur, extra=ex)
+                    s1, i1 = score(o, dur, a.gait, push)
                     ss.append(s1)
                     infos.append(i1)
                 s = float(np.mean(ss) if a.agg == "mean" else np.max(ss))
@@ -243,6 +261,14 @@ def main(argv=None) -> int:
         print(f"gen {g}: best {min(F):.3f} median {float(np.median(F)):.3f}; so far {best['score']:.3f} "
               f"(fall {best.get('fall')}, speed {best.get('speed', 0):.3f})", flush=True)
     return 0
+
+
+def _entries(extra: str) -> list[str]:
+    """A battery entry's parts: comma-separated NAME=VALUE, except that impulse=T,Jx,Jy keeps
+    its commas (separate parts with ';' then: "impulse=5.0,0.45,0;dur=12")."""
+    if ";" in extra or extra.startswith("impulse="):
+        return [e for e in extra.split(";") if e]
+    return [e for e in extra.split(",") if e]
 
 
 def _start_values(src: str) -> dict:

@@ -1,16 +1,23 @@
 #!/usr/bin/env python
-"""The whole cat's start state, made from the project's own walking half bodies (issue 10).
+"""The whole cat's start states (issue 10): from the project's own walking half bodies, or from
+the whole cat's own walk.
 
-    PYTHONPATH=. .venv/bin/python tools/cat_start.py                       # a = 0.35, off = 0.5
-    PYTHONPATH=. .venv/bin/python tools/cat_start.py --a 0.1 --off 0.25 --out circuits/tuning/cat_start.yaml
+    PYTHONPATH=. .venv/bin/python tools/cat_start.py                # cat_rigs' start: a = 0.35, off = 0.5
+    PYTHONPATH=. .venv/bin/python tools/cat_start.py --a 0.1 --off 0.25 --out /tmp/ls.yaml
+    PYTHONPATH=. .venv/bin/python tools/cat_start.py --walk         # cat's start: cat_rigs' walk at a moment
+
+``--walk`` runs ``cat_rigs`` (the cat started from the rigs, below), stops it at phase ``--a`` of
+LH's first cycle after ``--settle`` s (10) and writes its whole state to
+``circuits/tuning/cat_start.yaml`` (``npgdsl.body.snapshot``, what ``npgc sim --save-state``
+writes), which the ``cat`` scenario reads. Without ``--walk``:
 
 Runs ``hindlegs`` and ``forelegs`` (their scenario files and circuits, through the product path
 ``run_circuit``), finds LH's and LF's flexor onsets (lift-off: ``<leg>.npg.flexor.H`` crossing
 0.5) after ``--settle`` seconds, and stops each rig at a chosen phase: the hind rig at phase
 ``a`` of LH's cycle, the fore rig with LF lagging LH by ``off`` of a cycle (off = 0.25 is a
 lateral-sequence phasing, 0.5 a diagonal one; quadruped-feasibility.md "Start state"). It
-writes an overrides file (``set:``, as ``npgc tune`` writes them) that the ``cat`` scenario
-reads through ``set_files:``:
+writes an overrides file (``set:``, as ``npgc tune`` writes them) that the ``cat_rigs``
+scenario reads through ``set_files:`` (``circuits/tuning/cat_rig_start.yaml``):
 
 * every state of the four leg controllers' neurons at that moment (``<neuron>.<state>.init``),
 * every sagittal joint angle and speed of the four legs (``<leg>.<joint>``, ``.speed``),
