@@ -157,3 +157,21 @@ def test_save_state_is_refused_without_a_body_and_not_written_for_a_stopped_run(
               "-o", tmp_path / "d.npz")
     assert r.returncode != 0 and "E096" in r.stderr
     assert not st.exists()
+
+
+def test_the_committed_walk_start_is_what_its_command_writes(tmp_path):
+    """circuits/tuning/cat_start.yaml is `tools/cat_start.py --walk`'s output for the files as
+    committed (cat_rigs, its start and tuned values): a change of those that is not followed by
+    regenerating the start fails here."""
+    sys.path.insert(0, str(ROOT / "tools"))
+    import cat_start
+    from npgdsl.io.setfile import read_set_file
+
+    out = tmp_path / "start.yaml"
+    cat_start.walk_snapshot("cat_rigs", 0.35, 10.0, str(out))
+    got = {e.name: e.text() for e in read_set_file(out)}
+    want = {e.name: e.text() for e in read_set_file(ROOT / "circuits" / "tuning" / "cat_start.yaml")}
+    assert set(got) == set(want)
+    diff = [k for k in want if got[k] != want[k]]
+    assert not diff, (f"{len(diff)} values differ (first: {diff[0]}: {got[diff[0]]} against {want[diff[0]]}); "
+                      "regenerate: PYTHONPATH=. .venv/bin/python tools/cat_start.py --walk")
