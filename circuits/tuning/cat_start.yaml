@@ -1,5 +1,5 @@
 # The whole cat's start state (issue 10): its own walk, written by tools/cat_start.py --walk --a 0.35 --settle 10.0 --scenario cat_rigs:
-# cat_rigs stopped at 10.8630 s (LH period 0.780 s; roll -0.74 deg, pitch -6.37 deg, speed 0.674 m/s; paws down: ..RHLF..).
+# cat_rigs stopped at 10.8745 s (LH period 0.801 s; roll -0.53 deg, pitch -6.51 deg, speed 0.689 m/s; paws down: ..RHLF..).
 # Regenerate with the same command.
 set:
   "LH.npg.extensor.H.xp.init": 0.0
@@ -7,14 +7,14 @@ set:
   "LH.npg.extensor.T1.xp.init": 0.0
   "LH.npg.extensor.T2.xp.init": 0.0
   "LH.npg.extensor.IP.xp.init": 2.709999999999999
-  "LH.npg.flexor.H.xp.init": 3.9115439622689148
-  "LH.npg.flexor.Q.xp.init": 3.9115439622616517
-  "LH.npg.flexor.T1.xp.init": 2.400054632665339
+  "LH.npg.flexor.H.xp.init": 3.911543962362263
+  "LH.npg.flexor.Q.xp.init": 3.9115439623588255
+  "LH.npg.flexor.T1.xp.init": 2.4906585530985144
   "LH.npg.flexor.T2.xp.init": 0.0
   "LH.npg.flexor.IP.xp.init": 0.0
-  "RH.npg.extensor.H.xp.init": 3.911543962458248
-  "RH.npg.extensor.Q.xp.init": 3.911543962458232
-  "RH.npg.extensor.T1.xp.init": 2.2518992221314456
+  "RH.npg.extensor.H.xp.init": 3.9115439624588135
+  "RH.npg.extensor.Q.xp.init": 3.9115439624588104
+  "RH.npg.extensor.T1.xp.init": 2.273328857090747
   "RH.npg.extensor.T2.xp.init": 0.0
   "RH.npg.extensor.IP.xp.init": 0.0
   "RH.npg.flexor.H.xp.init": 0.0
@@ -24,7 +24,7 @@ set:
   "RH.npg.flexor.IP.xp.init": 2.709999999999999
   "LF.npg.extensor.H.xp.init": 3.9115439624590036
   "LF.npg.extensor.Q.xp.init": 3.9115439624590036
-  "LF.npg.extensor.T1.xp.init": 1.6091272132279724
+  "LF.npg.extensor.T1.xp.init": 1.6515098797115388
   "LF.npg.extensor.T2.xp.init": 0.0
   "LF.npg.extensor.IP.xp.init": 0.0
   "LF.npg.flexor.H.xp.init": 0.0
@@ -32,56 +32,56 @@ set:
   "LF.npg.flexor.T1.xp.init": 0.0
   "LF.npg.flexor.T2.xp.init": 0.0
   "LF.npg.flexor.IP.xp.init": 2.709999999999999
-  "RF.npg.extensor.H.xp.init": 3.85830551134578
-  "RF.npg.extensor.Q.xp.init": 3.810602409878118
-  "RF.npg.extensor.T1.xp.init": 0.3460644213450486
+  "RF.npg.extensor.H.xp.init": 3.8698372925734645
+  "RF.npg.extensor.Q.xp.init": 3.836645026414418
+  "RF.npg.extensor.T1.xp.init": 0.3684291179575608
   "RF.npg.extensor.T2.xp.init": 0.0
   "RF.npg.extensor.IP.xp.init": 0.0
   "RF.npg.flexor.H.xp.init": 0.0
   "RF.npg.flexor.Q.xp.init": 0.0
   "RF.npg.flexor.T1.xp.init": 0.0
   "RF.npg.flexor.T2.xp.init": 0.0
-  "RF.npg.flexor.IP.xp.init": 2.7099547383908593
+  "RF.npg.flexor.IP.xp.init": 2.7099775237500756
   "LH.npg.extensor.H.xm.init": 1.0
-  "LH.npg.extensor.Q.xm.init": 4.693691006110576e-12
+  "LH.npg.extensor.Q.xm.init": 2.227199678935717e-12
   "LH.npg.extensor.T1.xm.init": 1.0
   "LH.npg.extensor.T2.xm.init": 1.0
-  "LH.npg.extensor.IP.xm.init": 7.233037179165395e-25
-  "LH.npg.flexor.H.xm.init": 4.3503901913900654e-13
-  "LH.npg.flexor.Q.xm.init": 1.219452353047073e-31
-  "LH.npg.flexor.T1.xm.init": 0.0033697574032221
+  "LH.npg.extensor.IP.xm.init": 1.6409352876714963e-25
+  "LH.npg.flexor.H.xm.init": 2.0544871033969084e-13
+  "LH.npg.flexor.Q.xm.init": 1.6868050913369166e-32
+  "LH.npg.flexor.T1.xm.init": 0.0029002135117129836
   "LH.npg.flexor.T2.xm.init": 1.0
   "LH.npg.flexor.IP.xm.init": 1.0
-  "RH.npg.extensor.H.xm.init": 9.660599030968742e-16
-  "RH.npg.extensor.Q.xm.init": 1.2294577902122146e-28
-  "RH.npg.extensor.T1.xm.init": 0.03150762358233601
+  "RH.npg.extensor.H.xm.init": 2.1334817529458414e-16
+  "RH.npg.extensor.Q.xm.init": 2.4875536951586812e-29
+  "RH.npg.extensor.T1.xm.init": 0.027091090571638526
   "RH.npg.extensor.T2.xm.init": 1.0
   "RH.npg.extensor.IP.xm.init": 1.0
   "RH.npg.flexor.H.xm.init": 1.0
-  "RH.npg.flexor.Q.xm.init": 1.0643860268487342e-14
+  "RH.npg.flexor.Q.xm.init": 2.3561361591603932e-15
   "RH.npg.flexor.T1.xm.init": 1.0
   "RH.npg.flexor.T2.xm.init": 1.0
-  "RH.npg.flexor.IP.xm.init": 3.92251595489083e-30
-  "LF.npg.extensor.H.xm.init": 5.68483134778969e-20
-  "LF.npg.extensor.Q.xm.init": 2.3068884255080915e-28
-  "LF.npg.extensor.T1.xm.init": 0.011896173096348535
+  "RH.npg.flexor.IP.xm.init": 1.917000321478118e-31
+  "LF.npg.extensor.H.xm.init": 1.4639685477788865e-20
+  "LF.npg.extensor.Q.xm.init": 6.325519288902843e-29
+  "LF.npg.extensor.T1.xm.init": 0.010387079429674402
   "LF.npg.extensor.T2.xm.init": 1.0
   "LF.npg.extensor.IP.xm.init": 1.0
   "LF.npg.flexor.H.xm.init": 1.0
-  "LF.npg.flexor.Q.xm.init": 5.893374136931291e-19
+  "LF.npg.flexor.Q.xm.init": 1.5196169842704074e-19
   "LF.npg.flexor.T1.xm.init": 1.0
   "LF.npg.flexor.T2.xm.init": 1.0
-  "LF.npg.flexor.IP.xm.init": 1.2841395949326118e-38
-  "RF.npg.extensor.H.xm.init": 0.0029725935940893167
-  "RF.npg.extensor.Q.xm.init": 9.272722796152435e-12
-  "RF.npg.extensor.T1.xm.init": 0.558795037029527
-  "RF.npg.extensor.T2.xm.init": 0.10306996256698685
+  "LF.npg.flexor.IP.xm.init": 8.512184847904544e-40
+  "RF.npg.extensor.H.xm.init": 0.002081863040763781
+  "RF.npg.extensor.Q.xm.init": 7.0197138592191694e-12
+  "RF.npg.extensor.T1.xm.init": 0.5392423682625526
+  "RF.npg.extensor.T2.xm.init": 0.10150463333790215
   "RF.npg.extensor.IP.xm.init": 1.0
   "RF.npg.flexor.H.xm.init": 1.0
-  "RF.npg.flexor.Q.xm.init": 0.0308436719152349
+  "RF.npg.flexor.Q.xm.init": 0.021440344973492783
   "RF.npg.flexor.T1.xm.init": 1.0
   "RF.npg.flexor.T2.xm.init": 1.0
-  "RF.npg.flexor.IP.xm.init": 3.511119738828231e-05
+  "RF.npg.flexor.IP.xm.init": 1.718483632065235e-05
   "LH.pfcm.P.y.init": 0.0
   "LH.pfcm.S.y.init": 0.0
   "LH.pfcm.T.y.init": 0.0
@@ -102,12 +102,12 @@ set:
   "RH.pfcm.X.y.init": 0.0
   "LF.pfcm.X.y.init": 0.0
   "RF.pfcm.X.y.init": 0.0
-  "LH.land.clock.t.init": "0.2730000000000002 s"
+  "LH.land.clock.t.init": "0.2805000000000002 s"
   "RH.land.clock.t.init": "0.0 s"
   "LF.land.clock.t.init": "0.0 s"
   "RF.land.clock.t.init": "0.0 s"
-  "sLH.swing_long.t.init": "0.2730000000000002 s"
-  "sLH.swing_land.t.init": "0.2730000000000002 s"
+  "sLH.swing_long.t.init": "0.2805000000000002 s"
+  "sLH.swing_land.t.init": "0.2805000000000002 s"
   "sRH.swing_long.t.init": "0.0 s"
   "sRH.swing_land.t.init": "0.0 s"
   "sLF.swing_long.t.init": "0.0 s"
@@ -122,108 +122,108 @@ set:
   "lat.RH.bore.on.init": 1.0
   "lat.LF.bore.on.init": 1.0
   "lat.RF.bore.on.init": 0.0
-  "lat.LH.load.xp.init": -3.1423538126400725
+  "lat.LH.load.xp.init": -3.0745736233086403
   "lat.LH.hold.xp.init": -0.9999999999999994
   "lat.LH.light.xp.init": 0.9999999999999994
   "lat.LH.fall_in.xp.init": 0.0
-  "lat.LH.up.xp.init": -0.04285994153732472
-  "lat.LH.down.xp.init": 0.04285994153732472
-  "lat.LH.to_l.xp.init": -0.0926277226601083
-  "lat.LH.to_r.xp.init": 0.0926277226601083
-  "lat.LH.s_abd.xp.init": -0.09380815006909526
-  "lat.LH.s_add.xp.init": 0.09380815006909557
-  "lat.RH.load.xp.init": 7.660544783549423
-  "lat.RH.hold.xp.init": 0.8706606112310922
-  "lat.RH.light.xp.init": -0.8706606112310922
+  "lat.LH.up.xp.init": -0.03311150454328788
+  "lat.LH.down.xp.init": 0.03311150454328788
+  "lat.LH.to_l.xp.init": -0.025135384223218617
+  "lat.LH.to_r.xp.init": 0.025135384223218617
+  "lat.LH.s_abd.xp.init": -0.0479533253030426
+  "lat.LH.s_add.xp.init": 0.04795332530304274
+  "lat.RH.load.xp.init": 7.291091504572687
+  "lat.RH.hold.xp.init": 0.8275977729569612
+  "lat.RH.light.xp.init": -0.8275977729569612
   "lat.RH.fall_in.xp.init": 0.0
-  "lat.RH.up.xp.init": -0.04285994153732472
-  "lat.RH.down.xp.init": 0.04285994153732472
-  "lat.RH.to_l.xp.init": -0.0926277226601083
-  "lat.RH.to_r.xp.init": 0.0926277226601083
-  "lat.RH.s_abd.xp.init": 0.07506583484169731
-  "lat.RH.s_add.xp.init": -0.07506583484169699
-  "lat.LF.load.xp.init": 9.305138776175395
-  "lat.LF.hold.xp.init": 1.155443179176129
-  "lat.LF.light.xp.init": -1.155443179176129
+  "lat.RH.up.xp.init": -0.03311150454328788
+  "lat.RH.down.xp.init": 0.03311150454328788
+  "lat.RH.to_l.xp.init": -0.025135384223218617
+  "lat.RH.to_r.xp.init": 0.025135384223218617
+  "lat.RH.s_abd.xp.init": 0.05836703680743081
+  "lat.RH.s_add.xp.init": -0.058367036807431154
+  "lat.LF.load.xp.init": 8.932590426498106
+  "lat.LF.hold.xp.init": 1.1170147796816725
+  "lat.LF.light.xp.init": -1.1170147796816725
   "lat.LF.fall_in.xp.init": 0.0
-  "lat.LF.up.xp.init": -0.04285994153732472
-  "lat.LF.down.xp.init": 0.04285994153732472
-  "lat.LF.to_l.xp.init": -0.0926277226601083
-  "lat.LF.to_r.xp.init": 0.0926277226601083
-  "lat.LF.s_abd.xp.init": 0.13895981760729623
-  "lat.LF.s_add.xp.init": -0.13895981760729645
-  "lat.RF.load.xp.init": -3.1423538126400725
+  "lat.LF.up.xp.init": -0.03311150454328788
+  "lat.LF.down.xp.init": 0.03311150454328788
+  "lat.LF.to_l.xp.init": -0.025135384223218617
+  "lat.LF.to_r.xp.init": 0.025135384223218617
+  "lat.LF.s_abd.xp.init": 0.154658925331241
+  "lat.LF.s_add.xp.init": -0.15465892533124045
+  "lat.RF.load.xp.init": -3.0745736233086403
   "lat.RF.hold.xp.init": -0.9999999999999994
   "lat.RF.light.xp.init": 0.9999999999999994
   "lat.RF.fall_in.xp.init": 0.0
-  "lat.RF.up.xp.init": -0.04285994153732472
-  "lat.RF.down.xp.init": 0.04285994153732472
-  "lat.RF.to_l.xp.init": -0.0926277226601083
-  "lat.RF.to_r.xp.init": 0.0926277226601083
-  "lat.RF.s_abd.xp.init": 0.07533446238650694
-  "lat.RF.s_add.xp.init": -0.07533446238650761
-  "pitch.LH.s.xp.init": 0.2203765368054994
-  "pitch.RH.s.xp.init": 0.2203765368054994
-  "pitch.LF.s.xp.init": -0.2203765368054994
-  "pitch.RF.s.xp.init": -0.2203765368054994
-  "LH.npg.extensor.PF.xp.init": 0.2474153149685793
-  "LH.npg.extensor.NF.xp.init": -4.89886028685652
-  "LH.npg.flexor.PF.xp.init": 1.1846562075798246
-  "LH.npg.flexor.NF.xp.init": 1.2613751696807027
-  "RH.npg.extensor.PF.xp.init": 1.751580261931902
-  "RH.npg.extensor.NF.xp.init": 3.9995481972391604
-  "RH.npg.flexor.PF.xp.init": -0.6608508272953623
-  "RH.npg.flexor.NF.xp.init": 8.643403309181448
-  "LF.npg.extensor.PF.xp.init": 0.829104653969504
-  "LF.npg.extensor.NF.xp.init": 15.635076284078211
-  "LF.npg.flexor.PF.xp.init": -0.36745906552097063
-  "LF.npg.flexor.NF.xp.init": 7.469836262083884
-  "RF.npg.extensor.PF.xp.init": -0.6950278428928508
-  "RF.npg.extensor.NF.xp.init": -2.3925954733565655
-  "RF.npg.flexor.PF.xp.init": 2.342054648019057
-  "RF.npg.flexor.NF.xp.init": -3.3682185920762286
-  "LH.swing.fb1.SN.xp.init": 0.24935865617643097
-  "LH.swing.fb2.SN.xp.init": 0.05507778981860538
-  "LH.touchdown.fb1.SN.xp.init": 0.05507778981860538
-  "LH.propulsion.fb1.SN.xp.init": 1.0236205226006492
-  "LH.stance.fb1.SN.xp.init": 0.05196510495504108
-  "LH.stance.fb2.SN.xp.init": 0.0010113971314347854
-  "LH.stance.fb3.SN.xp.init": 0.22439651087373585
-  "LH.stance.fb4.SN.xp.init": 1.05288274059705
-  "LH.stance.fb5.SN.xp.init": 0.09896612598743171
-  "LH.stance.fb6.SN.xp.init": 0.09896612598743171
-  "LH.stance.fb7.SN.xp.init": 0.09896612598743171
-  "RH.swing.fb1.SN.xp.init": 0.39515209503072635
-  "RH.swing.fb2.SN.xp.init": -0.08948885916140219
-  "RH.touchdown.fb1.SN.xp.init": -0.08948885916140219
-  "RH.propulsion.fb1.SN.xp.init": -1.584919672134937
-  "RH.stance.fb1.SN.xp.init": 0.17543381489049456
-  "RH.stance.fb2.SN.xp.init": 0.0899954819723916
-  "RH.stance.fb3.SN.xp.init": 0.15638621865153995
-  "RH.stance.fb4.SN.xp.init": -0.9928863002551529
-  "RH.stance.fb5.SN.xp.init": 0.7006321047727607
-  "RH.stance.fb6.SN.xp.init": 0.7006321047727607
-  "RH.stance.fb7.SN.xp.init": 0.7006321047727607
-  "LF.swing.fb1.SN.xp.init": -0.22349181310419414
-  "LF.swing.fb2.SN.xp.init": -0.22349181310419414
-  "LF.swing.fb3.SN.xp.init": -0.22349181310419414
-  "LF.swing.fb4.SN.xp.init": -0.22349181310419414
-  "LF.swing.fb5.SN.xp.init": -1.9962587286666977
-  "LF.touchdown.fb1.SN.xp.init": -1.9962587286666977
-  "LF.stance.fb1.SN.xp.init": 0.0987313961908511
-  "LF.stance.fb2.SN.xp.init": 0.0987313961908511
-  "LF.stance.fb3.SN.xp.init": 0.0987313961908511
-  "LF.stance.fb4.SN.xp.init": 0.06190522885223463
-  "RF.swing.fb1.SN.xp.init": 0.31841092960381145
-  "RF.swing.fb2.SN.xp.init": 0.31841092960381145
-  "RF.swing.fb3.SN.xp.init": 0.31841092960381145
-  "RF.swing.fb4.SN.xp.init": 0.31841092960381145
-  "RF.swing.fb5.SN.xp.init": 1.2145786331052437
-  "RF.touchdown.fb1.SN.xp.init": 1.2145786331052437
-  "RF.stance.fb1.SN.xp.init": -0.3585083528678554
-  "RF.stance.fb2.SN.xp.init": -0.3585083528678554
-  "RF.stance.fb3.SN.xp.init": -0.3585083528678554
-  "RF.stance.fb4.SN.xp.init": 0.007822213579930303
+  "lat.RF.up.xp.init": -0.03311150454328788
+  "lat.RF.down.xp.init": 0.03311150454328788
+  "lat.RF.to_l.xp.init": -0.025135384223218617
+  "lat.RF.to_r.xp.init": 0.025135384223218617
+  "lat.RF.s_abd.xp.init": 0.045073264795612154
+  "lat.RF.s_add.xp.init": -0.045073264795611905
+  "pitch.LH.s.xp.init": 0.2399082397226866
+  "pitch.RH.s.xp.init": 0.2399082397226866
+  "pitch.LF.s.xp.init": -0.2399082397226866
+  "pitch.RF.s.xp.init": -0.2399082397226866
+  "LH.npg.extensor.PF.xp.init": 0.1846239963850737
+  "LH.npg.extensor.NF.xp.init": -4.898101889111214
+  "LH.npg.flexor.PF.xp.init": 1.2616968409285114
+  "LH.npg.flexor.NF.xp.init": 0.9532126362859552
+  "RH.npg.extensor.PF.xp.init": 1.8030535862913872
+  "RH.npg.extensor.NF.xp.init": 3.834076153886562
+  "RH.npg.flexor.PF.xp.init": -0.7240050594197195
+  "RH.npg.flexor.NF.xp.init": 8.89602023767888
+  "LF.npg.extensor.PF.xp.init": 0.8696652939423694
+  "LF.npg.extensor.NF.xp.init": 14.546197832353355
+  "LF.npg.flexor.PF.xp.init": -0.4395654017238152
+  "LF.npg.flexor.NF.xp.init": 7.758261606895261
+  "RF.npg.extensor.PF.xp.init": -0.6912844944845306
+  "RF.npg.extensor.NF.xp.init": -2.728609001337015
+  "RF.npg.flexor.PF.xp.init": 2.3353999419040834
+  "RF.npg.flexor.NF.xp.init": -3.3415997676163287
+  "LH.swing.fb1.SN.xp.init": 0.24102085614999952
+  "LH.swing.fb2.SN.xp.init": 0.05479604915201268
+  "LH.touchdown.fb1.SN.xp.init": 0.05479604915201268
+  "LH.propulsion.fb1.SN.xp.init": 1.057576103917428
+  "LH.stance.fb1.SN.xp.init": 0.05272683015269329
+  "LH.stance.fb2.SN.xp.init": 0.0010189811088878778
+  "LH.stance.fb3.SN.xp.init": 0.2232532094766059
+  "LH.stance.fb4.SN.xp.init": 1.1217657194950195
+  "LH.stance.fb5.SN.xp.init": 0.07384959855402948
+  "LH.stance.fb6.SN.xp.init": 0.07384959855402948
+  "LH.stance.fb7.SN.xp.init": 0.07384959855402948
+  "RH.swing.fb1.SN.xp.init": 0.4096461753421087
+  "RH.swing.fb2.SN.xp.init": -0.09041309070331097
+  "RH.touchdown.fb1.SN.xp.init": -0.09041309070331097
+  "RH.propulsion.fb1.SN.xp.init": -1.6337815785644745
+  "RH.stance.fb1.SN.xp.init": 0.17343675302707992
+  "RH.stance.fb2.SN.xp.init": 0.08834076153886562
+  "RH.stance.fb3.SN.xp.init": 0.14405045639189046
+  "RH.stance.fb4.SN.xp.init": -0.993167703824135
+  "RH.stance.fb5.SN.xp.init": 0.721221434516555
+  "RH.stance.fb6.SN.xp.init": 0.721221434516555
+  "RH.stance.fb7.SN.xp.init": 0.721221434516555
+  "LF.swing.fb1.SN.xp.init": -0.23791308034476305
+  "LF.swing.fb2.SN.xp.init": -0.23791308034476305
+  "LF.swing.fb3.SN.xp.init": -0.23791308034476305
+  "LF.swing.fb4.SN.xp.init": -0.23791308034476305
+  "LF.swing.fb5.SN.xp.init": -2.0859701558071193
+  "LF.touchdown.fb1.SN.xp.init": -2.0859701558071193
+  "LF.stance.fb1.SN.xp.init": 0.11089958818271067
+  "LF.stance.fb2.SN.xp.init": 0.11089958818271067
+  "LF.stance.fb3.SN.xp.init": 0.11089958818271067
+  "LF.stance.fb4.SN.xp.init": 0.058638593497060056
+  "RF.swing.fb1.SN.xp.init": 0.3170799883808166
+  "RF.swing.fb2.SN.xp.init": 0.3170799883808166
+  "RF.swing.fb3.SN.xp.init": 0.3170799883808166
+  "RF.swing.fb4.SN.xp.init": 0.3170799883808166
+  "RF.swing.fb5.SN.xp.init": 1.150791227069852
+  "RF.touchdown.fb1.SN.xp.init": 1.150791227069852
+  "RF.stance.fb1.SN.xp.init": -0.3573853483453593
+  "RF.stance.fb2.SN.xp.init": -0.3573853483453593
+  "RF.stance.fb3.SN.xp.init": -0.3573853483453593
+  "RF.stance.fb4.SN.xp.init": 0.006814172995988957
   "lat.LH.load.xm.init": 0.0
   "lat.LH.hold.xm.init": 0.0
   "lat.LH.light.xm.init": 0.0
@@ -270,17 +270,17 @@ set:
   "pitch.RF.s.xm.init": 0.0
   "LH.npg.extensor.PF.xm.init": 1.0
   "LH.npg.extensor.NF.xm.init": 0.0
-  "LH.npg.flexor.PF.xm.init": 3.292620418541795e-24
+  "LH.npg.flexor.PF.xm.init": 7.399347068329075e-25
   "LH.npg.flexor.NF.xm.init": 0.0
-  "RH.npg.extensor.PF.xm.init": 1.6684685721403899e-29
+  "RH.npg.extensor.PF.xm.init": 8.176631279454943e-31
   "RH.npg.extensor.NF.xm.init": 0.0
   "RH.npg.flexor.PF.xm.init": 1.0
   "RH.npg.flexor.NF.xm.init": 0.0
-  "LF.npg.extensor.PF.xm.init": 5.727593809873873e-38
+  "LF.npg.extensor.PF.xm.init": 3.8097432881285454e-39
   "LF.npg.extensor.NF.xm.init": 0.0
   "LF.npg.flexor.PF.xm.init": 1.0
   "LF.npg.flexor.NF.xm.init": 0.0
-  "RF.npg.extensor.PF.xm.init": 0.00015692147111776285
+  "RF.npg.extensor.PF.xm.init": 7.584634143813229e-05
   "RF.npg.extensor.NF.xm.init": 0.0
   "RF.npg.flexor.PF.xm.init": 1.0
   "RF.npg.flexor.NF.xm.init": 0.0
@@ -326,9 +326,9 @@ set:
   "RF.stance.fb2.SN.xm.init": 0.0
   "RF.stance.fb3.SN.xm.init": 0.0
   "RF.stance.fb4.SN.xm.init": 0.0
-  "LH.liftoff.window.t.init": "0.2730000000000002 s"
-  "LH.swing.window.t.init": "0.2730000000000002 s"
-  "LH.swing_drive.window.t.init": "0.2730000000000002 s"
+  "LH.liftoff.window.t.init": "0.2805000000000002 s"
+  "LH.swing.window.t.init": "0.2805000000000002 s"
+  "LH.swing_drive.window.t.init": "0.2805000000000002 s"
   "LH.touchdown.window.t.init": "0.0 s"
   "LH.retraction.window.t.init": "0.0 s"
   "LH.retraction_top.window.t.init": "0.0 s"
@@ -338,28 +338,28 @@ set:
   "RH.liftoff.window.t.init": "0.0 s"
   "RH.swing.window.t.init": "0.0 s"
   "RH.swing_drive.window.t.init": "0.0 s"
-  "RH.touchdown.window.t.init": "0.33400000000000024 s"
-  "RH.retraction.window.t.init": "0.33400000000000024 s"
-  "RH.retraction_top.window.t.init": "0.33400000000000024 s"
-  "RH.propulsion.window.t.init": "0.33400000000000024 s"
-  "RH.propulsion_top.window.t.init": "0.33400000000000024 s"
-  "RH.stance.window.t.init": "0.33400000000000024 s"
+  "RH.touchdown.window.t.init": "0.34900000000000025 s"
+  "RH.retraction.window.t.init": "0.34900000000000025 s"
+  "RH.retraction_top.window.t.init": "0.34900000000000025 s"
+  "RH.propulsion.window.t.init": "0.34900000000000025 s"
+  "RH.propulsion_top.window.t.init": "0.34900000000000025 s"
+  "RH.stance.window.t.init": "0.34900000000000025 s"
   "LF.liftoff.window.t.init": "0.0 s"
   "LF.swing.window.t.init": "0.0 s"
   "LF.swing_top.window.t.init": "0.0 s"
-  "LF.retraction_top.window.t.init": "0.4315000000000003 s"
-  "LF.stance_top.window.t.init": "0.4315000000000003 s"
-  "LF.touchdown.window.t.init": "0.4315000000000003 s"
-  "LF.propulsion.window.t.init": "0.4315000000000003 s"
-  "LF.stance.window.t.init": "0.4315000000000003 s"
+  "LF.retraction_top.window.t.init": "0.44500000000000034 s"
+  "LF.stance_top.window.t.init": "0.44500000000000034 s"
+  "LF.touchdown.window.t.init": "0.44500000000000034 s"
+  "LF.propulsion.window.t.init": "0.44500000000000034 s"
+  "LF.stance.window.t.init": "0.44500000000000034 s"
   "RF.liftoff.window.t.init": "0.0 s"
   "RF.swing.window.t.init": "0.0 s"
   "RF.swing_top.window.t.init": "0.0 s"
-  "RF.retraction_top.window.t.init": "0.046500000000000034 s"
-  "RF.stance_top.window.t.init": "0.046500000000000034 s"
-  "RF.touchdown.window.t.init": "0.046500000000000034 s"
-  "RF.propulsion.window.t.init": "0.046500000000000034 s"
-  "RF.stance.window.t.init": "0.046500000000000034 s"
+  "RF.retraction_top.window.t.init": "0.05000000000000004 s"
+  "RF.stance_top.window.t.init": "0.05000000000000004 s"
+  "RF.touchdown.window.t.init": "0.05000000000000004 s"
+  "RF.propulsion.window.t.init": "0.05000000000000004 s"
+  "RF.stance.window.t.init": "0.05000000000000004 s"
   "LH.liftoff.window.open.init": 0.0
   "LH.swing.window.open.init": 1.0
   "LH.swing_drive.window.open.init": 1.0
@@ -428,81 +428,81 @@ set:
   "RF.touchdown.window.done.init": 0.0
   "RF.propulsion.window.done.init": 0.0
   "RF.stance.window.done.init": 0.0
-  "LH.abduction": "0.02031395538644605 rad"
-  "LH.abduction.speed": "-0.25696327649049244 rad/s"
-  "LH.hip": "-0.566785012696172 rad"
-  "LH.hip.speed": "-3.7227291753151883 rad/s"
-  "LH.knee": "1.2262093432622174 rad"
-  "LH.knee.speed": "2.361271010016371 rad/s"
-  "LH.ankle": "-1.5867258392003112 rad"
-  "LH.ankle.speed": "-0.5476287059259453 rad/s"
+  "LH.abduction": "0.008467136312272097 rad"
+  "LH.abduction.speed": "-0.13580125527902484 rad/s"
+  "LH.hip": "-0.5981840120369231 rad"
+  "LH.hip.speed": "-3.676766213855927 rad/s"
+  "LH.knee": "1.2436430155659925 rad"
+  "LH.knee.speed": "2.302343646855051 rad/s"
+  "LH.ankle": "-1.5906240072440019 rad"
+  "LH.ankle.speed": "-0.5385105682967876 rad/s"
   "LH.IP.activation": 0.49999999999999967
-  "LH.AB.activation": 9.948622838845074e-22
-  "LH.PB.activation": 0.0022204660428450187
-  "LH.VL.activation": 5.963050966526049e-21
-  "LH.Gas.activation": 2.958595293423407e-22
-  "LH.Sol.activation": 3.3122445605673895e-21
-  "LH.TA.activation": 0.5509950871107241
-  "LH.ABD.activation": 0.527566100265199
-  "LH.ADD.activation": 0.5986844690373494
+  "LH.AB.activation": 2.8503281654819582e-22
+  "LH.PB.activation": 0.0021817165736918672
+  "LH.VL.activation": 1.2588817372722982e-21
+  "LH.Gas.activation": 8.416731142655173e-23
+  "LH.Sol.activation": 9.466558364402599e-22
+  "LH.TA.activation": 0.549309872842772
+  "LH.ABD.activation": 0.4908944633943295
+  "LH.ADD.activation": 0.526093759177533
   "LH.foot_still": 0.0
-  "RH.abduction": "-0.012542916912327473 rad"
-  "RH.abduction.speed": "-0.012711919148454525 rad/s"
-  "RH.hip": "0.22408135678495292 rad"
-  "RH.hip.speed": "2.435933132976522 rad/s"
-  "RH.knee": "0.6884856182055055 rad"
-  "RH.knee.speed": "-0.021466889130305367 rad/s"
-  "RH.ankle": "-1.2418557680261777 rad"
-  "RH.ankle.speed": "2.2759182236422912 rad/s"
-  "RH.IP.activation": 0.1375734767665341
+  "RH.abduction": "-0.008793070185882046 rad"
+  "RH.abduction.speed": "0.05544065878366359 rad/s"
+  "RH.hip": "0.25026071602885214 rad"
+  "RH.hip.speed": "2.456515874942793 rad/s"
+  "RH.knee": "0.6883026838531031 rad"
+  "RH.knee.speed": "-0.03922075545517156 rad/s"
+  "RH.ankle": "-1.2167475092052296 rad"
+  "RH.ankle.speed": "2.4739576533755816 rad/s"
+  "RH.IP.activation": 0.141620409044221
   "RH.AB.activation": 0.20000000000000018
-  "RH.PB.activation": 4.765035289529782e-25
-  "RH.VL.activation": 0.8387169507139264
-  "RH.Gas.activation": 0.07276403614149551
-  "RH.Sol.activation": 0.5539333513313689
-  "RH.TA.activation": 8.112322886393097e-23
-  "RH.ABD.activation": 0.5571606581497257
-  "RH.ADD.activation": 0.4802728404740997
+  "RH.PB.activation": 7.483326256926265e-26
+  "RH.VL.activation": 0.8428845837422458
+  "RH.Gas.activation": 0.07251046682538455
+  "RH.Sol.activation": 0.5631200392806677
+  "RH.TA.activation": 1.3010247208147257e-23
+  "RH.ABD.activation": 0.5297010832886773
+  "RH.ADD.activation": 0.47003151941364396
   "RH.foot_still": 0.0
-  "LF.abduction": "-0.020102264966473625 rad"
-  "LF.abduction.speed": "-0.1564444927378222 rad/s"
-  "LF.shoulder": "0.7113428980576886 rad"
-  "LF.shoulder.speed": "3.4064576562983784 rad/s"
-  "LF.elbow": "-0.46968797250913774 rad"
-  "LF.elbow.speed": "-0.5826491942273222 rad/s"
-  "LF.wrist": "-0.6230521868097914 rad"
-  "LF.wrist.speed": "0.15911645669107344 rad/s"
-  "LF.BC.activation": 0.11929877662987376
-  "LF.LD.activation": 0.0499507330307198
-  "LF.B.activation": 4.5440232931049697e-14
-  "LF.T.activation": 0.3715643809047028
-  "LF.WE.activation": 4.5439367251866783e-13
-  "LF.ABD.activation": 0.6073750691540494
-  "LF.ADD.activation": 0.4843050811956245
+  "LF.abduction": "-0.01858717901840111 rad"
+  "LF.abduction.speed": "-0.08677144386297102 rad/s"
+  "LF.shoulder": "0.7377033500222048 rad"
+  "LF.shoulder.speed": "3.5865626526522894 rad/s"
+  "LF.elbow": "-0.4744401313878147 rad"
+  "LF.elbow.speed": "-0.6754135980177352 rad/s"
+  "LF.wrist": "-0.6220769275849252 rad"
+  "LF.wrist.speed": "0.09394452876605897 rad/s"
+  "LF.BC.activation": 0.1364505185017308
+  "LF.LD.activation": 0.027103735917969465
+  "LF.B.activation": 3.218743794307745e-14
+  "LF.T.activation": 0.37672576083834425
+  "LF.WE.activation": 3.218717137146366e-13
+  "LF.ABD.activation": 0.616498727409539
+  "LF.ADD.activation": 0.470037061145827
   "LF.foot_still": 0.0
-  "RF.abduction": "-0.018031412977181898 rad"
-  "RF.abduction.speed": "0.2824977544471372 rad/s"
-  "RF.shoulder": "-0.27083420971676453 rad"
-  "RF.shoulder.speed": "-0.1252464971099104 rad/s"
-  "RF.elbow": "-0.23449726824763584 rad"
-  "RF.elbow.speed": "4.040127275584912 rad/s"
-  "RF.wrist": "-0.2977531943230689 rad"
-  "RF.wrist.speed": "-1.0398667402209738 rad/s"
-  "RF.BC.activation": 0.39337337983019083
-  "RF.LD.activation": 0.05900095980733603
-  "RF.B.activation": 0.01987482814963943
-  "RF.T.activation": 0.2899540431625607
-  "RF.WE.activation": 0.19651327010501088
-  "RF.ABD.activation": 0.593209938930494
-  "RF.ADD.activation": 0.535862844873275
+  "RF.abduction": "-0.0077861377376300086 rad"
+  "RF.abduction.speed": "0.11734790536450733 rad/s"
+  "RF.shoulder": "-0.26586452110212305 rad"
+  "RF.shoulder.speed": "0.2934924948306047 rad/s"
+  "RF.elbow": "-0.23226239310074837 rad"
+  "RF.elbow.speed": "3.3341052992669447 rad/s"
+  "RF.wrist": "-0.3121662054381475 rad"
+  "RF.wrist.speed": "-0.96904987258608 rad/s"
+  "RF.BC.activation": 0.3951856465017856
+  "RF.LD.activation": 0.05927465945103692
+  "RF.B.activation": 0.01990950398541877
+  "RF.T.activation": 0.2488027985403559
+  "RF.WE.activation": 0.19746580267854474
+  "RF.ABD.activation": 0.5275594884025964
+  "RF.ADD.activation": 0.4938392014475347
   "RF.foot_still": 0.0
-  "start_height": "0.24814446261620882 m"
-  "start_roll": "-0.012835567941367228 rad"
-  "start_pitch": "-0.11117569971172998 rad"
-  "start_speed": "0.6736352759668917 m/s"
-  "start_lateral_speed": "-0.019045346549007327 m/s"
-  "start_vertical_speed": "-0.13549048586916618 m/s"
-  "start_omega_x": "0.15233361686021774 rad/s"
-  "start_omega_y": "-0.12039366292704723 rad/s"
-  "start_omega_z": "0.09408070242045254 rad/s"
+  "start_height": "0.24657857292035415 m"
+  "start_roll": "-0.009250604661188535 rad"
+  "start_pitch": "-0.11354791202496416 rad"
+  "start_speed": "0.6890046810685946 m/s"
+  "start_lateral_speed": "-0.005429365022462999 m/s"
+  "start_vertical_speed": "-0.15705746567112594 m/s"
+  "start_omega_x": "0.07586179166002043 rad/s"
+  "start_omega_y": "-0.13329994695590766 rad/s"
+  "start_omega_z": "0.0006644207753426956 rad/s"
   "solve_feet": 0.0

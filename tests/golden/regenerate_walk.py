@@ -52,13 +52,14 @@ COMPARE = {
     # whole run; a 2 % change of every Fmax moves angles 0.13 rad): the whole run, hindlegs_walk's scale
     "hindlegs_drive_ramp": {"window": (0.0, 4.4), "scale": 0.1, "metric_rtol": 0.02, "speed": (0.6, 0.85)},
     # the whole cat is not contracting either, and it starts from a moment of its own walk
-    # (quadruped.md #53): RH's paw, lifting off at 0.11-0.15 s, grazes the ground (the contact
-    # flag flickers at zero force) and a 1e-9 rad change of a start angle moves that flicker: it
-    # stays below 1e-7 until 0.14 s and reaches 1.6e-5 rad by 0.3 s, 5e-3 by 0.6 s. So the trace
-    # compares tightly over the first 0.15 s (seven 1e-9 changes of start values pass there, and a
-    # 0.3 % change of every Fmax is caught: measured), the metrics over seconds 1.5-4 within 3 %.
-    # (The start from the half bodies' walks had no such event in its first second: 1 s then.)
-    "cat_walk": {"window": (0.0, 0.15), "scale": 1e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
+    # (quadruped.md #53, values #56): LH touches down at 0.066 s, and a 1e-9 rad change of a start
+    # angle (or 1e-9 m of start height) moves that touchdown: 5-9e-6 rad of LH's ankle there, a
+    # contact switch by 0.47 s. So the trace compares over the first 0.3 s with tolerances at 2e-4
+    # of the hind ones (seven 1e-9 changes of start values pass, and a 0.3 % change of every
+    # Fmax is caught: measured; at 0.5 s five of the seven fail), the metrics over seconds 1.5-4
+    # within 3 %. (The start from the half bodies' walks had no such event in its first second:
+    # 1 s at 1e-4 then; the walk start with #51's values had RH's lift-off flicker: 0.15 s.)
+    "cat_walk": {"window": (0.0, 0.3), "scale": 2e-4, "metric_rtol": 0.03, "speed": (0.5, 0.7)},
 }
 # the signals kept (prefix match on the trace keys)
 KEEP = ("trunk.x", "trunk.z", "trunk.pitch", "trunk.roll", "hip.z", "shoulder.z", ".angle", ".contact", ".activation",
