@@ -37,15 +37,6 @@ from . import muscles as MK
 __all__ = ["end_state", "write_state", "angle_names"]
 
 
-def _rotation(rv) -> np.ndarray:
-    th = float(np.linalg.norm(rv))
-    if th < 1e-15:
-        return np.eye(3)
-    k = np.asarray(rv, dtype=float) / th
-    K = np.array([[0.0, -k[2], k[1]], [k[2], 0.0, -k[0]], [-k[1], k[0], 0.0]])
-    return np.eye(3) + math.sin(th) * K + (1.0 - math.cos(th)) * (K @ K)
-
-
 def end_state(scenario, layout, result) -> dict[str, float]:
     """The start values (SI) that put a run of ``scenario`` where ``result`` ended. ``layout``
     is the compiled circuit's (``compiled.layout``); ``result`` a ``SimResult`` of
@@ -74,7 +65,9 @@ def end_state(scenario, layout, result) -> dict[str, float]:
         values[f"{leg}.foot_still"] = 0.0
     if bw.root == "free":
         # R = Rz(yaw) Ry(pitch) Rx(roll) (the trace's angles); the start turns the heading to x
-        R = _rotation(q[0:3])
+        from .sim import _rodrigues  # the trace's rotation of the FreeJoint's rotation vector
+
+        R = _rodrigues(np.asarray(q[0:3], dtype=float)[None, :])[0]
         yaw = math.atan2(R[1, 0], R[0, 0])
         c, s = math.cos(yaw), math.sin(yaw)
         values.update({
