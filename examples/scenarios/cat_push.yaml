@@ -2,8 +2,10 @@
 # docs/quadruped.md) and adds one lateral impulse on the trunk. Run:
 #   npgc sim examples/scenarios/cat_push.yaml
 # The cat's mass is about 3.1 kg (trunk 2.33 kg + four legs), so 0.31 N*s gives it about
-# 0.1 m/s sideways, the size of issue 10's push battery. (The cat as tuned walks 30 s by itself
-# at this dt; with this push it falls at 6.84 s, 0.84 s after it; docs/quadruped.md.)
+# 0.1 m/s sideways, the size of issue 10's push battery (whose J is the body's mass, 3.03 kg, times
+# the velocity change). Measured (2026-12-18, the committed cat): no fall in the 12 s, 0.569 m/s;
+# its phases and speed are back (npgdsl.analysis.recovery) 6 strides after the push (the target is 3).
+# docs/quadruped.md has the 16-push battery.
 scenario: cat_push
 extends: cat
 doc: the whole cat with a sideways push on the trunk at 6 s
