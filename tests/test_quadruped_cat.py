@@ -172,3 +172,42 @@ def test_placement_hold_gates_the_placement_by_the_unsupported_time():
                 assert np.all(sw[pre] == 0.0), leg
         if hold == 1.0:
             assert acted_before_touchdown > 20
+
+
+def test_release_frees_the_foreleg_of_its_load_vetoes():
+    """coord_release (docs/quadruped.md #57): once a hind leg has been in its flexor phase for
+    coord_release_delay (LegState.swing_release), relL/relR = that clock x coord_release inhibit the
+    ipsilateral foreleg's load sensors, the paper's NF_E and the unloading rule's paw `hold`: at a
+    weight >= 1 both are silent from 5 ms (their time constant) after the clock fires until it ends."""
+    w, delay = 1.5, 0.12
+    sc = load_scenario("cat")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    (m,) = res.models
+    ov = {**sc.circuit_overrides(m), "coord_release": w, "coord_release_delay": delay}
+    out, _ = run_circuit(m, sc, duration=1.2, overrides=ov,
+                         neurons=("rel", "sLH.", "sRH.", "LH.npg.", "RH.npg.", "LF.npg.", "RF.npg.", "lat.LF.", "lat.RF."))
+    assert out.status == "ok", out.message
+    tr = out.trace
+    t = tr["time"]
+    fired = 0
+    for hind, fore, rel in (("LH", "LF", "relL"), ("RH", "RF", "relR")):
+        clock, f = tr[f"s{hind}.swing_release"], tr[f"{hind}.npg.flexor.H"] >= 0.5
+        # the clock: on only in the flexor phase, after it has lasted the delay
+        on = np.flatnonzero(clock > 0.5)
+        assert len(on) > 0, hind
+        onsets = np.flatnonzero(f[1:] & ~f[:-1]) + 1
+        first = on[0]
+        start = onsets[onsets <= first][-1] if (onsets <= first).any() else 0
+        assert t[first] - t[start] >= delay - 2e-3, hind
+        assert _lagged_product(tr[rel], clock * w), rel
+        # 10 ms into the clock's on-time (two sensor time constants), both load sensors are silent
+        settled = np.zeros_like(clock, dtype=bool)
+        run = (clock > 0.5)
+        for k in np.flatnonzero(run):
+            if k >= 10 and run[k - 10:k + 1].all():
+                settled[k] = True
+        assert settled.sum() > 20, hind
+        assert np.all(tr[f"{fore}.npg.extensor.NF"][settled] == 0.0), fore
+        assert np.all(tr[f"lat.{fore}.hold"][settled] == 0.0), fore
+        fired += 1
+    assert fired == 2

@@ -153,7 +153,8 @@ def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
     return float(np.mean(err))
 
 
-def score(out, duration: float, gait: str | None = None, push_at: float | None = None) -> tuple[float, dict]:
+def score(out, duration: float, gait: str | None = None, push_at: float | None = None,
+          gait_weight: float = 20.0) -> tuple[float, dict]:
     tr = out.trace
     tf = fall_time(tr)
     t_end = tf if tf is not None else float(tr["time"][-1])
@@ -173,10 +174,10 @@ def score(out, duration: float, gait: str | None = None, push_at: float | None =
         info["recovery"] = n
         s += 5.0 if n is None else 0.5 * n
     if gait == "lateral":
-        # 20 per cycle of phase error (0.25 off, a trot's LF: 5), over the walk before any fall
+        # gait_weight (20) per cycle of phase error (a trot: 0.17 off, 3.3), over the walk before any fall
         e = gait_error(tr, 1.0, t_end)
         info["gait_error"] = e
-        s += 20.0 * (0.5 if e is None else e)
+        s += gait_weight * (0.5 if e is None else e)
     return s, info
 
 
@@ -205,6 +206,9 @@ def main(argv=None) -> int:
     ap.add_argument("--gait", choices=("lateral",), default=None,
                     help="also score the touchdown phases against the lateral-sequence walk (LF 0.25, RH 0.5, "
                          "RF 0.75 of LH's cycle)")
+    ap.add_argument("--gait-weight", type=float, default=20.0,
+                    help="with --gait: the score per cycle of mean phase error (default 20: a trot scores 3.3, as "
+                         "much as about a second of fall)")
     ap.add_argument("--params", nargs="*", default=None,
                     help="search only these SPACE names; the others keep the scenario's values (its set_files)")
     a = ap.parse_args(argv)
@@ -245,7 +249,7 @@ def main(argv=None) -> int:
                     o = R.run(vals, min(2.0, dur), extra=ex)
                     if fall_time(o.trace) is None and dur > 2.0:
                         o = R.run(vals, dur, extra=ex)
-                    s1, i1 = score(o, dur, a.gait, push)
+                    s1, i1 = score(o, dur, a.gait, push, a.gait_weight)
                     ss.append(s1)
                     infos.append(i1)
                 s = float(np.mean(ss) if a.agg == "mean" else np.max(ss))
