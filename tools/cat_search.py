@@ -66,7 +66,7 @@ SPACE = {
     "coord_release": (0.0, 2.0, "", 1.0),
     "coord_release_delay": (50.0, 350.0, "ms", 1e-3),
     "fore_drive": (0.4, 1.2, "", 1.0),
-    "hind_drive": (0.7, 1.5, "", 1.0),
+    "hind_drive": (0.2, 1.5, "", 1.0),
     "land_soft_hind": (0.0, 0.15, "", 1.0),
     "land_soft_fore": (0.0, 0.3, "", 1.0),
     "pitch_k_fore": (0.0, 2.0, "", 1.0),
@@ -154,7 +154,7 @@ def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
 
 
 def score(out, duration: float, gait: str | None = None, push_at: float | None = None,
-          gait_weight: float = 20.0) -> tuple[float, dict]:
+          gait_weight: float = 20.0, speed: float = 0.6) -> tuple[float, dict]:
     tr = out.trace
     tf = fall_time(tr)
     t_end = tf if tf is not None else float(tr["time"][-1])
@@ -162,9 +162,9 @@ def score(out, duration: float, gait: str | None = None, push_at: float | None =
     t = tr["time"]
     k = np.searchsorted(t, t_end)
     sel = (t >= 1.0) & (t <= t_end)
-    speed = float((x[sel][-1] - x[sel][0]) / (t[sel][-1] - t[sel][0])) if sel.sum() > 10 else 0.0
-    s = 3.0 * (duration - t_end) + (0 if tf is None else 5.0) + abs(speed - 0.6) / 0.1
-    info = {"fall": tf, "t_end": t_end, "speed": speed, "x": float(x[min(k, len(x) - 1)])}
+    v = float((x[sel][-1] - x[sel][0]) / (t[sel][-1] - t[sel][0])) if sel.sum() > 10 else 0.0
+    s = 3.0 * (duration - t_end) + (0 if tf is None else 5.0) + abs(v - speed) / 0.1
+    info = {"fall": tf, "t_end": t_end, "speed": v, "x": float(x[min(k, len(x) - 1)])}
     if push_at is not None and tf is None:
         # a push survived: half a point per stride it takes to return (npgdsl.analysis.recovery:
         # phases within 0.05, speed within 5 %), 5 if it does not return in the run
@@ -209,6 +209,8 @@ def main(argv=None) -> int:
     ap.add_argument("--gait-weight", type=float, default=20.0,
                     help="with --gait: the score per cycle of mean phase error (default 20: a trot scores 3.3, as "
                          "much as about a second of fall)")
+    ap.add_argument("--speed", type=float, default=0.6,
+                    help="the speed the score asks for (m/s; default 0.6, the issue's walk): 1 per 0.1 m/s off")
     ap.add_argument("--params", nargs="*", default=None,
                     help="search only these SPACE names; the others keep the scenario's values (its set_files)")
     a = ap.parse_args(argv)
@@ -249,7 +251,7 @@ def main(argv=None) -> int:
                     o = R.run(vals, min(2.0, dur), extra=ex)
                     if fall_time(o.trace) is None and dur > 2.0:
                         o = R.run(vals, dur, extra=ex)
-                    s1, i1 = score(o, dur, a.gait, push, a.gait_weight)
+                    s1, i1 = score(o, dur, a.gait, push, a.gait_weight, a.speed)
                     ss.append(s1)
                     infos.append(i1)
                 s = float(np.mean(ss) if a.agg == "mean" else np.max(ss))
