@@ -69,6 +69,50 @@ def test_walk_footfall_order_and_phases():
     assert trot.footfall_order in ("LH-RF-LF-RH", "LH-RF-RH-LF")  # diagonal pair together
 
 
+def jittered_trot(jitter=0.02, duty=0.45, period=0.8, duration=14.0, seed=3):
+    """A trot whose diagonal partner (RF) lands up to ``jitter`` of a cycle before or after LH,
+    at random: about half its touchdowns fall just before LH's stride starts."""
+    rng = np.random.default_rng(seed)
+    t = np.arange(0.0, duration, DT)
+    tr = quad_trace({"RH": 0.5, "LF": 0.5, "RF": 0.0}, duty=duty, period=period, duration=duration)
+    c = np.zeros_like(t)
+    k = 0
+    while 0.1 + k * period < duration:
+        a = 0.1 + k * period + rng.uniform(-jitter, jitter) * period
+        c[(t >= a) & (t < a + duty * period)] = 1.0
+        k += 1
+    tr["RF.contact"] = c
+    return tr
+
+
+def test_a_diagonal_partner_landing_just_before_lh_is_phase_one_not_a_missing_step():
+    """The cat's trot: RF lands within a few hundredths of a cycle of LH, on either side. A stride
+    whose RF touchdown fell just before its start has none inside it; the analysis takes the
+    nearest one (within 0.1 of the stride) at its circular phase, so every stride is a trot, has a
+    footfall order, and a push recovery sees no phantom deviation (docs/analysis.md)."""
+    from npgdsl.analysis.gait import stride_phases, stride_touchdown
+    from npgdsl.analysis.recovery import recovery
+
+    tr = jittered_trot()
+    s = analyze(tr, settle=2.0)
+    tds = {leg: list(g.touchdowns) for leg, g in s.legs.items()}
+    R = tds["LH"]
+    before = sum(1 for k in range(len(R) - 1) if not any(R[k] <= x < R[k + 1] for x in tds["RF"]))
+    assert before >= 2  # the case under test occurs in this footfall pattern
+    assert s.gait_fractions == {"trot": 1.0}
+    assert len(s.strides) >= 12 and all(st.diag is not None for st in s.strides)
+    assert s.footfall_order_fraction is not None
+    for a, b, ph in stride_phases(tds, "LH"):
+        assert min(ph["RF"], 1 - ph["RF"]) <= 0.021 + 1e-9
+    r = recovery(tr, 6.0)
+    assert r["strides"] == 0 and all(row["phase_dev"] < 0.05 for row in r["after"])
+    # the rule itself: inside first; else the nearest within 0.1 of the stride, outside either end
+    assert stride_touchdown([0.5, 0.95], 0.0, 1.0) == (0.5, 0.5)
+    assert stride_touchdown([-0.03, 1.05], 0.0, 1.0) == pytest.approx((-0.03, 0.97))
+    assert stride_touchdown([-0.08, 1.02], 0.0, 1.0) == pytest.approx((1.02, 0.02))
+    assert stride_touchdown([-0.2, 1.2], 0.0, 1.0) is None  # a real missing step
+
+
 def test_rule_boundaries():
     # a walk's phases with a duty of 0.5 or less is no walk, and nothing else either
     assert danner_class(0.45, 0.5, 0.75, 0.25) == "unclassified"

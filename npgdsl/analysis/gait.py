@@ -10,7 +10,15 @@ touchdown of X inside a cycle ``[t_k, t_k+1)`` of R, ``(t_X - t_k) / (t_k+1 - t_
 window: the circular mean (0-1) and the vector strength (the length of the mean unit vector,
 1 = the same phase every cycle, 0 = no relation).
 
-*Footfall order*: in each stride (a cycle of R), the legs in the order of their first touchdown
+*A leg's touchdown in a stride* (a cycle ``[a, b)`` of R; :func:`stride_touchdown`, the one rule
+that the footfall order, Danner's classification and the push recovery use): its first touchdown
+in the stride, or, when it has none there, its touchdown nearest to the stride within ``WRAP``
+(0.1) of the stride's length before ``a`` or after ``b``, at phase ``(t - a) / (b - a)`` modulo 1.
+A leg that lands with R (a trot's diagonal partner) has a phase near 0 that jitters across the
+stride's start: one stride then holds two of its touchdowns and the next none, and the second
+is not a missing step but a phase of 0.98 or 0.01.
+
+*Footfall order*: in each stride (a cycle of R), the legs in the order of their touchdowns' phases
 in it, starting with R (``LH-LF-RH-RF`` is the cat's lateral-sequence walk); the most common
 order and the fraction of strides that have it.
 
@@ -28,7 +36,7 @@ gallop    fore-hind in [0.25, 0.75], hind left-right in [0.025, 0.25] or [0.75, 
 bound     hind left-right <= 0.025 or >= 0.975
 ========  ===============================================================================
 
-and ``unclassified`` otherwise (or when a leg has no touchdown in the stride).
+and ``unclassified`` otherwise (or when a leg has no touchdown for the stride).
 """
 from __future__ import annotations
 
@@ -39,6 +47,22 @@ import numpy as np
 
 GAITS = ("walk", "trot", "pace", "gallop", "bound", "unclassified")
 QUAD = ("LH", "RH", "LF", "RF")
+WRAP = 0.1  # a touchdown this close outside a stride (a fraction of its length) stands for phase ~0
+
+
+def stride_touchdown(tds: Sequence[float], a: float, b: float, wrap: float = WRAP) -> tuple[float, float] | None:
+    """(time, phase in [0, 1)) of a leg's touchdown for the stride ``[a, b)`` of the reference
+    leg: its first touchdown inside, else the nearest one within ``wrap`` of the stride's length
+    before ``a`` or after ``b`` (see the module doc); None when there is none."""
+    T = b - a
+    inside = [x for x in tds if a <= x < b]
+    if inside:
+        return float(inside[0]), float((inside[0] - a) / T)
+    near = [x for x in tds if a - wrap * T <= x < a or b <= x < b + wrap * T]
+    if not near:
+        return None
+    x = min(near, key=lambda x: (a - x) if x < a else (x - b))
+    return float(x), float(((x - a) / T) % 1.0)
 
 
 def circ_stats(phases: Sequence[float]) -> tuple[float | None, float | None]:
@@ -83,10 +107,10 @@ def footfall_orders(touchdowns: Mapping[str, Sequence[float]], ref: str) -> list
     for k in range(len(R) - 1):
         firsts = []
         for leg in legs:
-            t = [x for x in touchdowns[leg] if R[k] <= x < R[k + 1]]
-            if not t:
+            td = stride_touchdown(touchdowns[leg], R[k], R[k + 1])
+            if td is None:
                 break
-            firsts.append((t[0], leg))
+            firsts.append((td[1], leg))
         else:
             out.append("-".join([ref] + [leg for _, leg in sorted(firsts)]))
     return out
@@ -125,17 +149,16 @@ def classify_strides(touchdowns: Mapping[str, Sequence[float]],
     for k in range(len(R) - 1):
         a, b = R[k], R[k + 1]
 
-        def first(leg):
-            t = [x for x in touchdowns[leg] if a <= x < b]
-            return (t[0] - a) / (b - a) if t else None
+        tdk = {leg: ((a, 0.0) if leg == "LH" else stride_touchdown(touchdowns[leg], a, b)) for leg in QUAD}
 
         ds = []
-        for leg in QUAD:
-            d = [du for td, du in duties.get(leg, ()) if a <= td < b]
-            if d:
-                ds.append(d[0])
+        for leg in QUAD:  # the duty of each leg's cycle that starts at its touchdown for the stride
+            if tdk[leg] is not None:
+                d = [du for td, du in duties.get(leg, ()) if abs(td - tdk[leg][0]) < 1e-6]
+                if d:
+                    ds.append(d[0])
         duty = float(np.mean(ds)) if len(ds) == len(QUAD) else None
-        lr, diag, fh = first("RH"), first("RF"), first("LF")
+        lr, diag, fh = (None if tdk[leg] is None else tdk[leg][1] for leg in ("RH", "RF", "LF"))
         out.append({"t": float(a), "period": float(b - a), "duty": duty, "lr": lr, "diag": diag, "fh": fh,
                     "gait": danner_class(duty, lr, diag, fh)})
     return out
@@ -156,8 +179,8 @@ def most_common(items: Sequence[str]) -> tuple[str | None, float | None]:
 
 
 def stride_phases(touchdowns: Mapping[str, Sequence[float]], ref: str) -> list[tuple[float, float, dict]]:
-    """(start, end, {leg: phase of its first touchdown in the stride or None}) of every complete
-    stride of ``ref``."""
+    """(start, end, {leg: the phase of its touchdown for the stride (:func:`stride_touchdown`) or
+    None}) of every complete stride of ``ref``."""
     R = list(touchdowns[ref])
     out = []
     for k in range(len(R) - 1):
@@ -166,8 +189,8 @@ def stride_phases(touchdowns: Mapping[str, Sequence[float]], ref: str) -> list[t
         for leg, tds in touchdowns.items():
             if leg == ref:
                 continue
-            t = [x for x in tds if a <= x < b]
-            ph[leg] = (t[0] - a) / (b - a) if t else None
+            td = stride_touchdown(tds, a, b)
+            ph[leg] = None if td is None else td[1]
         out.append((float(a), float(b), ph))
     return out
 
