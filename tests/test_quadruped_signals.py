@@ -30,6 +30,7 @@ module Probe {{
     roll_rate2 = Sensory(trunk(roll_rate), -100/s, 0.001 s, 0, 0.1 ms)
     lateral = Sensory(trunk(lateral_velocity), -10 m/s, 0.01 s/m, 0, 0.1 ms)
     vertical = Sensory(trunk(vertical_velocity), -10 m/s, 0.01 s/m, 0, 0.1 ms)
+    forward = Sensory(trunk(forward_velocity), -10 m/s, 0.01 s/m, 0, 0.1 ms)
 }}
 circuit P {{
 {body}
@@ -80,7 +81,8 @@ def test_trunk_signals_follow_the_free_trunk(tmp_path):
     vx, vy, vz = (np.gradient(tr[f"trunk.{c}"], t) for c in "xyz")
     yaw = tr["trunk.yaw"]
     assert np.max(np.abs(tr["trunk.vx"] - vx)[t > 0.01]) < 0.05  # the trace's forward velocity
-    for key, want in (("lateral", -np.sin(yaw) * vx + np.cos(yaw) * vy), ("vertical", vz)):
+    for key, want in (("lateral", -np.sin(yaw) * vx + np.cos(yaw) * vy), ("vertical", vz),
+                      ("forward", np.cos(yaw) * vx + np.sin(yaw) * vy)):
         got = (tr[f"probe.{key}"] - 0.1) * 100
         assert np.ptp(want) > 0.05, key  # the trunk moves sideways and down as it topples
         assert np.median(np.abs(got - want)[t > 0.01]) < 0.01 * np.max(np.abs(want)), key
@@ -93,6 +95,10 @@ def test_trunk_pitch_on_the_support_root(tmp_path):
     assert np.all(tr["probe.roll"] == 0.0)
     for key in ("lateral", "vertical"):  # 0 on the support
         assert np.allclose(tr[f"probe.{key}"][tr["time"] > 0.01], 0.1), key
+    # forward: the support's own velocity, after the Sensory's 0.1 ms filter (half a step of lag)
+    fwd = (tr["probe.forward"] - 0.1) * 100
+    assert np.ptp(tr["support.vx"]) > 0.05
+    assert np.median(np.abs(fwd - tr["support.vx"])[tr["time"] > 0.01]) < 0.01 * np.max(np.abs(tr["support.vx"]))
     num = np.gradient(tr["trunk.pitch"], tr["time"])
     assert np.median(np.abs(tr["probe.pitch_rate"] - num)) < 0.02
 

@@ -119,7 +119,7 @@ KI_SUBJ = 2  # muscle index or foot index
 KI = 3
 Q_LENGTH, Q_VELOCITY, Q_FORCE, Q_CONTACT, Q_GRF, Q_TRUNK = 0, 1, 2, 3, 4, 5
 # Q_TRUNK subjects (npgdsl.lang.trunksig.TRUNK_CODES): 0 roll, 1 pitch, 2 roll rate, 3 pitch rate,
-# 4 lateral velocity, 5 vertical velocity; + 8 (TRUNK_FREE) on a free root (q[0:3] the rotation
+# 4 lateral velocity, 5 vertical velocity, 6 forward velocity; + 8 (TRUNK_FREE) on a free root (q[0:3] the rotation
 # vector, dq[0:3] the body-frame angular velocity, dq[3:6] the origin's velocity in the world
 # frame), else the support root (q[1] the pitch joint, roll locked at 0, no lateral motion)
 Q_CUT = -1  # a signal cut by a scenario event (npgdsl/events.py): value and rate 0
@@ -362,10 +362,13 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
             _put(sig, k, 0.0, 0.0)
         elif qty == Q_GRF:
             _put(sig, k, grf[j], 0.0)
-        else:  # Q_TRUNK: an angle and its rate, a rate alone (subject 2, 3), a velocity (4 lateral, 5 vertical)
+        else:  # Q_TRUNK: an angle and its rate, a rate alone (subject 2, 3), a velocity (4 lateral, 5 vertical, 6 forward)
             u = j % 8
             if u >= 4:
-                _put(sig, k, trunk_velocity(q, dq, u) if j >= 8 else 0.0, 0.0)
+                if j >= 8:
+                    _put(sig, k, trunk_velocity(q, dq, u), 0.0)
+                else:  # the support: no lateral or vertical motion; forward, the support's slider (dq[0])
+                    _put(sig, k, dq[0] if u == 6 else 0.0, 0.0)
             else:
                 v, r = trunk_angles(q, dq, j)
                 if u >= 2:
@@ -378,19 +381,22 @@ def body_sense(q, dq, contact, grf, B, BI, BS, sig):
 def trunk_velocity(q, dq, u):
     """A FreeJoint trunk's velocity (DART's dq[3:6]: its origin's velocity in the world frame):
     u == 5 the vertical (world z, + up); u == 4 the lateral, across the heading (the world
-    velocity along the horizontal left axis of the trunk's yaw, + = to the left)."""
+    velocity along the horizontal left axis of the trunk's yaw, + = to the left); u == 6 the
+    forward, along the heading (the horizontal forward axis of its yaw)."""
     if u == 5:
         return dq[5]
     wx, wy, wz = q[0], q[1], q[2]
     th = math.sqrt(wx * wx + wy * wy + wz * wz)
     if th < 1e-12:
-        return dq[4]
+        return dq[3] if u == 6 else dq[4]
     kx, ky, kz = wx / th, wy / th, wz / th
     c, s = math.cos(th), math.sin(th)
     r00, r10 = c + kx * kx * (1.0 - c), ky * kx * (1.0 - c) + kz * s  # the forward axis in the world
     n = math.sqrt(r00 * r00 + r10 * r10)
     if n <= 0.0:
-        return dq[4]
+        return dq[3] if u == 6 else dq[4]
+    if u == 6:
+        return (r00 * dq[3] + r10 * dq[4]) / n
     return (-r10 * dq[3] + r00 * dq[4]) / n
 
 

@@ -41,8 +41,8 @@ SIGNAL_MEANINGS: dict[str, str] = {
     "contact": "1 while the foot touches the ground, else 0",
     "grf": "the foot's vertical ground reaction force (a direct leg-loading signal; not in the paper)",
     "trunk": "a body-level signal of the trunk: trunk(roll), trunk(pitch) (rad), trunk(roll_rate), "
-             "trunk(pitch_rate) (1/s), trunk(lateral_velocity), "
-             "trunk(vertical_velocity) (m/s, + = to the left, up); not in the paper",
+             "trunk(pitch_rate) (1/s), trunk(forward_velocity), trunk(lateral_velocity), "
+             "trunk(vertical_velocity) (m/s, + = forward, to the left, up); not in the paper",
 }
 
 INPUT_MODES: dict[str, str] = {
