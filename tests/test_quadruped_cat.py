@@ -211,3 +211,32 @@ def test_release_frees_the_foreleg_of_its_load_vetoes():
         assert np.all(tr[f"lat.{fore}.hold"][settled] == 0.0), fore
         fired += 1
     assert fired == 2
+
+
+def test_speed_placement_reads_the_forward_speed():
+    """coord_speed_place (std/coordination.circuit SpeedPlace, docs/quadruped.md #58): `fast` is
+    the trunk's forward velocity above coord_speed_ref, low-passed with coord_speed_tau and
+    saturating at 1 (eq. 3 with K_p = coord_speed_gain); `place` = fast x the leg's unsupported."""
+    ref, gain, tau = 0.5, 10.0, 0.2
+    sc = load_scenario("cat")
+    res = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs))
+    (m,) = res.models
+    ov = {**sc.circuit_overrides(m), "coord_speed_place": 0.3, "coord_speed_ref": ref,
+          "coord_speed_gain": gain, "coord_speed_tau": tau}
+    out, _ = run_circuit(m, sc, duration=2.0, overrides=ov, neurons=("place.", "sLH.", "sRH.", "sLF.", "sRF."))
+    assert out.status == "ok", out.message
+    tr = out.trace
+    t = tr["time"]
+    v = np.cos(tr["trunk.yaw"]) * tr["trunk.vx"] + np.sin(tr["trunk.yaw"]) * np.gradient(tr["trunk.y"], t)
+    # the sensor's state, integrated offline from the trace's forward velocity (exponential Euler)
+    xp = np.zeros_like(t)
+    for k in range(1, len(t)):
+        e = math.exp(-(t[k] - t[k - 1]) / tau)
+        xp[k] = xp[k - 1] * e + gain * (v[k - 1] - ref) * (1 - e)
+    want = np.clip(xp, 0.0, 1.0)
+    for leg in LEGS:
+        fast, place, uns = tr[f"place.{leg}.fast"], tr[f"place.{leg}.place"], tr[f"s{leg}.unsupported"]
+        assert np.all((fast >= 0) & (fast <= 1)), leg
+        assert np.median(np.abs(fast - want)[t > 0.5]) < 0.02, leg
+        assert fast.max() > 0.3 and fast.min() < 0.05, leg  # it moved through its range in this run
+        assert _lagged_product(place, fast * uns), leg

@@ -65,6 +65,10 @@ SPACE = {
     "coord_stay": (0.0, 3.0, "", 1.0),
     "coord_release": (0.0, 2.0, "", 1.0),
     "coord_release_delay": (50.0, 350.0, "ms", 1e-3),
+    "coord_speed_place": (0.0, 1.5, "", 1.0),
+    "coord_speed_ref": (0.5, 0.8, "m/s", 1.0),
+    "coord_speed_gain": (2.0, 30.0, "s/m", 1.0),
+    "coord_speed_tau": (0.05, 1.0, "s", 1.0),
     "fore_drive": (0.4, 1.2, "", 1.0),
     "hind_drive": (0.2, 1.5, "", 1.0),
     "land_soft_hind": (0.0, 0.15, "", 1.0),
@@ -121,7 +125,7 @@ class Runner:
 
 
 def _si_unit(u: str) -> str:
-    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad", "N": "N", "s/m": "s/m"}[u]
+    return {"": "", "s": "s", "ms": "s", "cm": "m", "deg": "rad", "N": "N", "s/m": "s/m", "m/s": "m/s"}[u]
 
 
 # the lateral-sequence walk: each leg's touchdown phase in LH's cycle
