@@ -193,11 +193,15 @@ def test_release_frees_the_foreleg_of_its_load_vetoes():
     for hind, fore, rel in (("LH", "LF", "relL"), ("RH", "RF", "relR")):
         clock, f = tr[f"s{hind}.swing_release"], tr[f"{hind}.npg.flexor.H"] >= 0.5
         # the clock: on only in the flexor phase, after it has lasted the delay
-        on = np.flatnonzero(clock > 0.5)
-        assert len(on) > 0, hind
+        # (the walk start carries the clocks' time: a flexor phase under way at t = 0 may have fired
+        # already; take the first onset inside the run)
         onsets = np.flatnonzero(f[1:] & ~f[:-1]) + 1
+        assert len(onsets) > 0, hind
+        on = np.flatnonzero(clock > 0.5)
+        on = on[on > onsets[0]]
+        assert len(on) > 0, hind
         first = on[0]
-        start = onsets[onsets <= first][-1] if (onsets <= first).any() else 0
+        start = onsets[onsets <= first][-1]
         assert t[first] - t[start] >= delay - 2e-3, hind
         assert _lagged_product(tr[rel], clock * w), rel
         # 10 ms into the clock's on-time (two sensor time constants), both load sensors are silent

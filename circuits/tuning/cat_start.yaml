@@ -108,12 +108,16 @@ set:
   "RF.land.clock.t.init": "0.0 s"
   "sLH.swing_long.t.init": "0.2805000000000002 s"
   "sLH.swing_land.t.init": "0.2805000000000002 s"
+  "sLH.swing_release.t.init": "0.2805000000000002 s"
   "sRH.swing_long.t.init": "0.0 s"
   "sRH.swing_land.t.init": "0.0 s"
+  "sRH.swing_release.t.init": "0.0 s"
   "sLF.swing_long.t.init": "0.0 s"
   "sLF.swing_land.t.init": "0.0 s"
+  "sLF.swing_release.t.init": "0.0 s"
   "sRF.swing_long.t.init": "0.0 s"
   "sRF.swing_land.t.init": "0.0 s"
+  "sRF.swing_release.t.init": "0.0 s"
   "sLH.loaded.on.init": 0.0
   "sRH.loaded.on.init": 1.0
   "sLF.loaded.on.init": 1.0
@@ -166,6 +170,10 @@ set:
   "pitch.RH.s.xp.init": 0.2399082397226866
   "pitch.LF.s.xp.init": -0.2399082397226866
   "pitch.RF.s.xp.init": -0.2399082397226866
+  "place.LH.fast.xp.init": -0.31497256571792065
+  "place.RH.fast.xp.init": -0.31497256571792065
+  "place.LF.fast.xp.init": -0.31497256571792065
+  "place.RF.fast.xp.init": -0.31497256571792065
   "LH.npg.extensor.PF.xp.init": 0.1846239963850737
   "LH.npg.extensor.NF.xp.init": -4.898101889111214
   "LH.npg.flexor.PF.xp.init": 1.2616968409285114
@@ -268,6 +276,10 @@ set:
   "pitch.RH.s.xm.init": 0.0
   "pitch.LF.s.xm.init": 0.0
   "pitch.RF.s.xm.init": 0.0
+  "place.LH.fast.xm.init": 0.0
+  "place.RH.fast.xm.init": 0.0
+  "place.LF.fast.xm.init": 0.0
+  "place.RF.fast.xm.init": 0.0
   "LH.npg.extensor.PF.xm.init": 1.0
   "LH.npg.extensor.NF.xm.init": 0.0
   "LH.npg.flexor.PF.xm.init": 7.399347068329075e-25
