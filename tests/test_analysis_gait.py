@@ -92,6 +92,27 @@ def test_contact_chatter_is_debounced():
     assert raw.legs["LH"].cycle_period < 0.5
 
 
+def test_contact_without_force_is_the_grazing_share():
+    """legs.<leg>.contact_without_force: the samples with the contact flag set and no vertical force
+    (below 1 uN: DART's +-1e-15 N of a grazing contact counts as none), over the window; the duty
+    factor itself stays contact-based; None without a grf trace."""
+    tr = make_trace()
+    t = tr["time"]
+    # the last 50 ms of every stance (0.65 s of each 1 s cycle) carries no load: 0.05 of the samples
+    phase = (t - 0.1) % 1.0
+    graze = (tr["LH.contact"] > 0.5) & (phase >= 0.60) & (phase < 0.65)
+    tr["LH.grf"] = np.where(graze, 1e-15 * np.cos(t), tr["LH.grf"])
+    s = analyze(tr, settle=2.0)
+    assert s.legs["LH"].contact_without_force == pytest.approx(0.05, abs=0.002)
+    assert s.legs["RH"].contact_without_force == 0.0
+    assert s.legs["LH"].duty_factor == pytest.approx(0.65, abs=0.003)  # unchanged: contact-based
+    del tr["RH.grf"]
+    assert analyze(tr, settle=2.0).legs["RH"].contact_without_force is None
+    rows = dict(analyze(tr, settle=2.0).table())
+    assert "contact without force 5.0% of the samples" in rows["LH"]
+    assert "contact without force" not in rows["RH"]
+
+
 def test_period_cv_matches_construction():
     rng = np.random.default_rng(3)
     periods = list(1.0 + 0.05 * rng.standard_normal(20))

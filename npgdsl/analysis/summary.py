@@ -96,6 +96,9 @@ GIRDLE_LEGS = {"hip": ("LH", "RH"), "shoulder": ("LF", "RF")}
 CHAINS = {"hip": ("hip", "knee", "ankle", "toe"), "shoulder": ("shoulder", "elbow", "wrist", "toe")}
 
 
+NO_FORCE = 1e-6  # N: a contact carrying less vertical force than this carries none (DART leaves +-1e-15 N)
+
+
 class _Out(BaseModel):
     model_config = ConfigDict(frozen=True, extra="forbid")
 
@@ -111,6 +114,10 @@ class LegGait(_Out):
     swing_duration: float | None = None
     contact_fraction: float | None = Field(None, description="raw (not debounced) fraction of samples in contact")
     contact_losses: int = Field(0, description="brief contact losses filled by the debouncing")
+    contact_without_force: float | None = Field(
+        None, description="fraction of the window's samples with the contact flag set and no vertical ground "
+                          "force (<leg>.grf below 1 uN): the toe grazing the ground (docs/analysis.md); None "
+                          "without a grf trace")
     touchdowns: tuple[float, ...] = Field((), description="debounced touchdown times in the window")
     cycle_starts: tuple[float, ...] = Field((), description="touchdown time of each complete cycle")
     cycle_duties: tuple[float, ...] = Field((), description="duty factor of each complete cycle")
@@ -250,7 +257,9 @@ class GaitSummary(_Out):
             rows.append((f"{leg}", (
                 f"period {f(g.cycle_period, ' s')} (cv {f(g.cycle_period_cv, '', '.1%')}), "
                 f"duty {f(g.duty_factor)}, stance {f(g.stance_duration, ' s')}, "
-                f"swing {f(g.swing_duration, ' s')}, {g.cycles} cycles")))
+                f"swing {f(g.swing_duration, ' s')}, {g.cycles} cycles"
+                + (f"; contact without force {g.contact_without_force:.1%} of the samples"
+                   if g.contact_without_force is not None and g.contact_without_force >= 0.005 else ""))))
         for name, j in self.joints.items():
             rows.append((name, f"{math.degrees(j.min):.1f} .. {math.degrees(j.max):.1f} deg (ROM {math.degrees(j.range):.1f})"))
         for name, r in self.npg.items():
@@ -352,17 +361,20 @@ def leg_cycles(time, contact, settle: float, min_gap: float = MIN_GAP, min_conta
     return cycles(t, ivals, settle, float(t[-1]))[1]
 
 
-def _leg_gait(time, contact, settle, min_gap, min_contact) -> LegGait:
+def _leg_gait(time, contact, settle, min_gap, min_contact, grf=None) -> LegGait:
     on = contact_on(contact)
     ivals, _ = debounce(time, on, min_gap, min_contact)
     onsets, cyc = cycles(time, ivals, settle, float(time[-1]))
     w = time >= settle
     frac = float(np.mean(on[w])) if np.any(w) else None
+    graze = (float(np.mean(on[w] & ~(np.asarray(grf, dtype=float)[w] > NO_FORCE))) if grf is not None and np.any(w)
+             else None)
     # count the gaps filled inside the window only
     ivals_w, filled_w = debounce(time[w], on[w], min_gap, min_contact) if np.any(w) else ([], 0)
     tds = tuple(round(s, 9) for s, _ in onsets if s >= settle)
     if not cyc:
-        return LegGait(cycles=0, contact_fraction=frac, contact_losses=filled_w, touchdowns=tds)
+        return LegGait(cycles=0, contact_fraction=frac, contact_losses=filled_w, contact_without_force=graze,
+                       touchdowns=tds)
     T = np.array([s1 - s0 for s0, _, s1 in cyc])
     stance = np.array([min(e0, s1) - s0 for s0, e0, s1 in cyc])
     swing = T - stance
@@ -375,6 +387,7 @@ def _leg_gait(time, contact, settle, min_gap, min_contact) -> LegGait:
         swing_duration=float(swing.mean()),
         contact_fraction=frac,
         contact_losses=filled_w,
+        contact_without_force=graze,
         touchdowns=tds,
         cycle_starts=tuple(float(s0) for s0, _, _ in cyc),
         cycle_duties=tuple(float(x) for x in stance / T),
@@ -565,7 +578,8 @@ def analyze(
     for leg in LEGS:
         key = f"{leg}.contact"
         if key in trace:
-            legs[leg] = _leg_gait(time, arr(key), settle, min_gap, min_contact)
+            legs[leg] = _leg_gait(time, arr(key), settle, min_gap, min_contact,
+                                  arr(f"{leg}.grf") if f"{leg}.grf" in trace else None)
             if legs[leg].cycles == 0:
                 notes.append(f"{leg}: no complete step cycle after {settle} s")
     out["legs"] = legs
