@@ -136,7 +136,7 @@ def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
     """The mean circular distance (0-0.5) of each leg's touchdown phase in LH's cycle from
     ``target`` over [t0, t1], times the vector strength (a drifting phase counts as 0.25
     off); None when LH makes fewer than three touchdowns there."""
-    from npgdsl.analysis.gait import circ_stats, phases_in
+    from npgdsl.analysis.gait import relative_phases
     from npgdsl.analysis.summary import leg_cycles
 
     t = tr["time"]
@@ -146,9 +146,10 @@ def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
     tds = {leg: [c[0] for c in leg_cycles(t[sel], tr[f"{leg}.contact"][sel], t0)] for leg in ("LH", *target)}
     if len(tds["LH"]) < 3:
         return None
+    rel = relative_phases(tds, "LH")
     err = []
     for leg, want in target.items():
-        m, r = circ_stats([p for _, p in phases_in(tds["LH"], tds[leg])])
+        m, r = rel[leg]["mean"], rel[leg]["strength"]
         if m is None:
             err.append(0.5)
             continue

@@ -154,6 +154,7 @@ def classify_strides(touchdowns: Mapping[str, Sequence[float]],
         ds = []
         for leg in QUAD:  # the duty of each leg's cycle that starts at its touchdown for the stride
             if tdk[leg] is not None:
+                # (touchdowns are rounded to 1e-9 s, cycle starts are not: matched within 1 us)
                 d = [du for td, du in duties.get(leg, ()) if abs(td - tdk[leg][0]) < 1e-6]
                 if d:
                     ds.append(d[0])

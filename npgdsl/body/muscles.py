@@ -387,14 +387,15 @@ def trunk_velocity(q, dq, u):
         return dq[5]
     wx, wy, wz = q[0], q[1], q[2]
     th = math.sqrt(wx * wx + wy * wy + wz * wz)
+    level = dq[3] if u == 6 else dq[4]  # the world axis itself, for a trunk with no (or a vertical) heading
     if th < 1e-12:
-        return dq[3] if u == 6 else dq[4]
+        return level
     kx, ky, kz = wx / th, wy / th, wz / th
     c, s = math.cos(th), math.sin(th)
     r00, r10 = c + kx * kx * (1.0 - c), ky * kx * (1.0 - c) + kz * s  # the forward axis in the world
     n = math.sqrt(r00 * r00 + r10 * r10)
     if n <= 0.0:
-        return dq[3] if u == 6 else dq[4]
+        return level
     if u == 6:
         return (r00 * dq[3] + r10 * dq[4]) / n
     return (-r10 * dq[3] + r00 * dq[4]) / n

@@ -358,7 +358,7 @@ def _param_dim(k: str, body: BodySpec, legs) -> Dim | None:
             return DIMENSIONLESS
         if m.group("what") == "activation":
             return DIMENSIONLESS if j in [x.short for x in leg.muscles] else None
-        if j in [x.short for x in leg.joints] and m.group("what") != "activation":
+        if j in [x.short for x in leg.joints]:
             return ANGULAR_SPEED if m.group("what") == "speed" else ANGLE
     return None
 
