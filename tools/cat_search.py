@@ -103,6 +103,13 @@ class Runner:
         self.base = sc
         self.compiled = None
 
+    def current(self) -> dict:
+        """Every circuit value as the scenario runs it (SI): the circuit's defaults under the
+        scenario's set files."""
+        from npgdsl.lang.symbols import evaluate_symbols
+
+        return evaluate_symbols(self.model, self.base.circuit_overrides(self.model))
+
     def run(self, values: dict, duration: float, neurons=(), extra=()):
         # a battery entry may run another scenario of the same circuit: "scenario=cat_rigs"
         other = [e.split("=", 1)[1] for e in extra if e.startswith("scenario=")]
@@ -159,7 +166,8 @@ def gait_error(tr, t0: float, t1: float, target=LATERAL) -> float | None:
 
 
 def score(out, duration: float, gait: str | None = None, push_at: float | None = None,
-          gait_weight: float = 20.0, speed: float = 0.6) -> tuple[float, dict]:
+          gait_weight: float = 20.0, speed: float = 0.6, duty: float | None = None,
+          duty_weight: float = 50.0) -> tuple[float, dict]:
     tr = out.trace
     tf = fall_time(tr)
     t_end = tf if tf is not None else float(tr["time"][-1])
@@ -183,6 +191,15 @@ def score(out, duration: float, gait: str | None = None, push_at: float | None =
         e = gait_error(tr, 1.0, t_end)
         info["gait_error"] = e
         s += gait_weight * (0.5 if e is None else e)
+    if duty is not None and tf is None and push_at is None:
+        # duty_weight (50) per unit of each leg's duty factor below ``duty`` (the acceptance's
+        # analysis, npgdsl.analysis.analyze, after 2 s): 0.5 a leg per 0.01 short at the default
+        from npgdsl.analysis import analyze
+
+        legs = analyze(tr, settle=2.0).legs
+        d = {leg: (legs[leg].duty_factor if leg in legs else None) for leg in ("LH", "RH", "LF", "RF")}
+        info["duty"] = d
+        s += duty_weight * sum(max(0.0, duty - (v if v is not None else 0.0)) for v in d.values())
     return s, info
 
 
@@ -206,8 +223,9 @@ def main(argv=None) -> int:
                          "circuit, or 'impulse=T,Jx,Jy;dur=12': a trunk push, scored by its recovery too); the "
                          "score is the mean over the nominal run and these")
     ap.add_argument("--fresh", type=json.loads, default=None,
-                    help="JSON {name: value} of where values absent from --start begin (default: the middle of "
-                         "their range; with --fresh, every absent value at its given value or its range's low end)")
+                    help="JSON {name: value} of where values absent from --start begin (default: where the "
+                         "scenario leaves them, the circuit's value under its set files, else the middle of their "
+                         "range; with --fresh, every absent value at its given value or its range's low end)")
     ap.add_argument("--gait", choices=("lateral",), default=None,
                     help="also score the touchdown phases against the lateral-sequence walk (LF 0.25, RH 0.5, "
                          "RF 0.75 of LH's cycle)")
@@ -216,6 +234,12 @@ def main(argv=None) -> int:
                          "much as about a second of fall)")
     ap.add_argument("--speed", type=float, default=0.6,
                     help="the speed the score asks for (m/s; default 0.6, the issue's walk): 1 per 0.1 m/s off")
+    ap.add_argument("--duty", type=float, default=None,
+                    help="also score every leg's duty factor below this (the acceptance asks 0.60-0.75), on the "
+                         "runs without a push that walk to the end")
+    ap.add_argument("--duty-weight", type=float, default=50.0,
+                    help="with --duty: the score per unit of duty factor short, summed over the legs (default "
+                         "50: 0.5 a leg per 0.01)")
     ap.add_argument("--params", nargs="*", default=None,
                     help="search only these SPACE names; the others keep the scenario's values (its set_files)")
     a = ap.parse_args(argv)
@@ -226,18 +250,7 @@ def main(argv=None) -> int:
     bad = [n for n in names if n not in SPACE]
     if bad:
         raise SystemExit(f"not in the search space: {', '.join(bad)}")
-    x0 = [0.5] * len(names)
-    if a.fresh:
-        # values the start file does not set begin where the circuit leaves them (the rule off)
-        for i, n in enumerate(names):
-            lo, hi = SPACE[n][:2]
-            x0[i] = min(1.0, max(0.0, (a.fresh.get(n, lo) - lo) / (hi - lo)))
-    if a.start:
-        st = _start_values(a.start)
-        for i, n in enumerate(names):
-            if n in st:
-                lo, hi = SPACE[n][:2]
-                x0[i] = min(1.0, max(0.0, (st[n] - lo) / (hi - lo)))
+    x0 = start_point(names, R.current(), _start_values(a.start) if a.start else None, a.fresh)
     es = cma.CMAEvolutionStrategy(x0, a.sigma, {"bounds": [0, 1], "popsize": a.pop, "seed": a.seed, "verbose": -9})
     best = None
     hist = open(out / "history.jsonl", "a")
@@ -256,7 +269,7 @@ def main(argv=None) -> int:
                     o = R.run(vals, min(2.0, dur), extra=ex)
                     if fall_time(o.trace) is None and dur > 2.0:
                         o = R.run(vals, dur, extra=ex)
-                    s1, i1 = score(o, dur, a.gait, push, a.gait_weight, a.speed)
+                    s1, i1 = score(o, dur, a.gait, push, a.gait_weight, a.speed, a.duty, a.duty_weight)
                     ss.append(s1)
                     infos.append(i1)
                 s = float(np.mean(ss) if a.agg == "mean" else np.max(ss))
@@ -276,6 +289,27 @@ def main(argv=None) -> int:
         print(f"gen {g}: best {min(F):.3f} median {float(np.median(F)):.3f}; so far {best['score']:.3f} "
               f"(fall {best.get('fall')}, speed {best.get('speed', 0):.3f})", flush=True)
     return 0
+
+
+def start_point(names, current: dict, start: dict | None = None, fresh: dict | None = None) -> list[float]:
+    """Where the search begins, in [0, 1] per name: a value of ``start`` (SPACE's units) if it has
+    one; else with ``fresh`` its value there or its range's low end; else where the scenario
+    leaves it (``current``: SI, ``Runner.current``), or mid-range for a name the circuit lacks."""
+    def unit(n, v):
+        lo, hi = SPACE[n][:2]
+        return min(1.0, max(0.0, (v - lo) / (hi - lo)))
+
+    x0 = []
+    for n in names:
+        if start and n in start:
+            x0.append(unit(n, start[n]))
+        elif fresh is not None:
+            x0.append(unit(n, fresh.get(n, SPACE[n][0])))
+        elif n in current:
+            x0.append(unit(n, current[n] / SPACE[n][3]))
+        else:
+            x0.append(0.5)
+    return x0
 
 
 def _entries(extra: str) -> list[str]:
