@@ -88,6 +88,10 @@ def test_random_parameters_are_seeded(tmp_path):
     (SWEEP.replace("target: fictive", "target: fictiv"), 2, "S020", ["no such target", "fictive"]),
     (SWEEP.replace("h_to_t1: [1.5, 1.7]", "h_to_t1: {grid: [1.5], range: {start: 1, stop: 2, num: 2}}"), 6, "S011",
      ["exactly one of"]),
+    (SWEEP.replace("parameters:", "design: one-at-a-time\nparameters:").replace(
+        "h_to_t1: [1.5, 1.7]", "h_to_t1: {random: {low: 1.4, high: 2.0}}") + "samples: 3\n", 7, "S011",
+     ["'h_to_t1' is drawn at random", "one-at-a-time", "give it a grid or a range"]),
+    (SWEEP.replace("parameters:", "design: one-at-a-tme\nparameters:"), 4, "S011", ["one-at-a-time"]),
 ])
 def test_bad_sweep_files(tmp_path, bad, line, code, words):
     p = _write(tmp_path, bad)
@@ -187,3 +191,32 @@ def test_free_scenario_names_its_circuit():
     assert Path(info.circuit_path).name == "cat.circuit"
     paths = {n.path for n in info.model.neurons}
     assert all(f"{leg}.npg.extensor.H" in paths for leg in ("LH", "RH", "LF", "RF"))
+
+
+def test_one_at_a_time_plan(tmp_path):
+    """design: one-at-a-time: the target's own values first, then each axis's values alone."""
+    plan = load_sweep(_write(tmp_path, SWEEP.replace("parameters:", "design: one-at-a-time\nparameters:")))
+    assert plan.design == "one-at-a-time"
+    assert [r.params for r in plan.runs] == [
+        {}, {"npg.extensor.T1.tau": pytest.approx(0.1)}, {"npg.extensor.T1.tau": pytest.approx(0.15)},
+        {"npg.extensor.T1.tau": pytest.approx(0.2)}, {"h_to_t1": 1.5}, {"h_to_t1": 1.7}]
+    assert len({r.run_id for r in plan.runs}) == 6
+    assert plan.manifest()["design"] == "one-at-a-time"
+    # the default design is the grid, with the same fingerprint as a file that does not name it
+    g = load_sweep(_write(tmp_path, SWEEP.replace("parameters:", "design: grid\nparameters:"), "g.yaml"))
+    assert len(g.runs) == 6 and g.fingerprint == load_sweep(_write(tmp_path, SWEEP, "h.yaml")).fingerprint
+    assert g.fingerprint != plan.fingerprint
+
+
+@pytest.mark.parametrize("path", sorted((ROOT / "examples" / "sweeps").glob("*.yaml")), ids=lambda p: p.name)
+def test_every_example_sweep_and_tune_file_loads(path):
+    """The shipped examples stay valid as the circuits, scenarios and metrics change."""
+    head = path.read_text()
+    if re.search(r"^tune:", head, re.M):
+        plan = load_tune(path)
+        assert plan.names and len(plan.low) == len(plan.names)
+    else:
+        plan = load_sweep(path)
+        assert plan.runs
+        if path.name == "cat_sensitivity.yaml":  # one at a time: the cat's own values, then 12 x 2
+            assert plan.design == "one-at-a-time" and len(plan.runs) == 25 and plan.runs[0].params == {}

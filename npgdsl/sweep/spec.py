@@ -79,6 +79,9 @@ class _Common(_M):
 
 class SweepFile(_Common):
     sweep: str = "sweep"
+    # grid: the Cartesian product of the axes; one-at-a-time: one run at the target's own values,
+    # then each axis's values with every other parameter left at the target's own
+    design: Literal["grid", "one-at-a-time"] = "grid"
     parameters: dict[str, Union[SweepParam, list[Value]]]
     samples: Optional[int] = Field(None, ge=1)
     seed: int = 0
@@ -192,9 +195,11 @@ class SweepPlan(_PlanBase):
     trace: bool = False
     vectorize: bool = True
     duplicates: int = 0
+    design: str = "grid"
 
     def _manifest(self) -> dict:
-        return {"runs": len(self.runs), "parameters": self.param_names, "metrics": self.metrics}
+        return {"runs": len(self.runs), "parameters": self.param_names, "metrics": self.metrics,
+                "design": self.design}
 
 
 @dataclass
@@ -411,7 +416,8 @@ def _common(src: Located, f: _Common, base: Path, body_settle: float = 2.0):
 def _fingerprint(kind: str, f: BaseModel, info: TargetInfo, extra: dict) -> str:
     h = hashlib.sha256()
     h.update(kind.encode())
-    h.update(f.model_dump_json(exclude={"doc"}).encode())
+    # a grid sweep's fingerprint is what it was before `design` existed (its folders resume)
+    h.update(f.model_dump_json(exclude={"doc"} | ({"design"} if getattr(f, "design", None) == "grid" else set())).encode())
     h.update(info.model.model_dump_json(exclude={"span"}).encode())
     if info.scenario is not None:
         h.update(json.dumps(info.scenario.params, sort_keys=True).encode())
@@ -516,7 +522,13 @@ def load_sweep(path: str | Path) -> SweepPlan:
         else:
             lo, hi = _bounds(src, info, name, kp + ("random",), ps.random)
             randoms.append((name, lo, hi, ps.random.log))
-    total = math.prod(len(v) for _, v in axes) * (f.samples or 1 if randoms else 1)
+    oat = f.design == "one-at-a-time"
+    if oat and randoms:
+        raise src.error("S011", ("parameters", randoms[0][0]),
+                        f"'{randoms[0][0]}' is drawn at random, but a one-at-a-time sweep varies one parameter "
+                        "at a time over its own values", "give it a grid or a range, or use `design: grid`")
+    total = (1 + sum(len(v) for _, v in axes)) if oat else \
+        math.prod(len(v) for _, v in axes) * (f.samples or 1 if randoms else 1)
     if total > max_sweep_runs():
         raise _too_many(src, ("samples",) if randoms and "samples" in src.data and f.samples > max_sweep_runs()
                         else ("parameters",), total, "the sweep")
@@ -548,21 +560,24 @@ def load_sweep(path: str | Path) -> SweepPlan:
     runs: list[Run] = []
     seen: set[str] = set()
     dups = 0
-    for combo in itertools.product(*[v for _, v in axes]):
-        for d in draws:
-            params = {**dict(zip([n for n, _ in axes], combo)), **d}
-            values = {**fixed, **params}
-            rid = run_id(values, duration)
-            if rid in seen:
-                dups += 1
-                continue
-            seen.add(rid)
-            runs.append(Run(len(runs), rid, params, values))
+    if oat:  # the target's own values first, then one parameter at a time
+        points = [{}] + [{n: v} for n, vals in axes for v in vals]
+    else:
+        points = [{**dict(zip([n for n, _ in axes], combo)), **d}
+                  for combo in itertools.product(*[v for _, v in axes]) for d in draws]
+    for params in points:
+        values = {**fixed, **params}
+        rid = run_id(values, duration)
+        if rid in seen:
+            dups += 1
+            continue
+        seen.add(rid)
+        runs.append(Run(len(runs), rid, params, values))
     if info.kind == "body" and f.vectorize and "vectorize" in src.data:
         pass  # body runs are never vectorised; the key is accepted for uniformity
     plan = SweepPlan(str(path), f.sweep, info, duration, settle, fixed, runs=runs, param_names=names,
                      metrics=metrics, trace=f.trace, vectorize=f.vectorize and info.kind == "fictive",
-                     duplicates=dups, fingerprint=fingerprint)
+                     duplicates=dups, fingerprint=fingerprint, design=f.design)
     return plan
 
 
