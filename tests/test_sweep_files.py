@@ -220,3 +220,19 @@ def test_every_example_sweep_and_tune_file_loads(path):
         assert plan.runs
         if path.name == "cat_sensitivity.yaml":  # one at a time: the cat's own values, then 12 x 2
             assert plan.design == "one-at-a-time" and len(plan.runs) == 25 and plan.runs[0].params == {}
+
+
+def test_one_at_a_time_effects_table():
+    """npgc sweep's closing table for design: one-at-a-time: each value against the first row."""
+    from npgdsl.sweep.summary import one_at_a_time_effects
+
+    nan = float("nan")
+    rows = [{"a": nan, "b": nan, "speed": 0.6, "fell": False, "status": "ok"},
+            {"a": 2.0, "b": nan, "speed": 0.65, "fell": False, "status": "ok"},
+            {"a": nan, "b": 0.1, "speed": 0.6, "fell": True, "status": "ok"},
+            {"a": nan, "b": 0.3, "speed": nan, "fell": None, "status": "diverged"}]
+    t = one_at_a_time_effects(rows, ["a", "b"], ["speed", "fell"])
+    assert t[0] == ("(its own values)", ["0.6", "no"])
+    assert t[1] == ("a=2", ["0.65 (+0.05)", "no"])
+    assert t[2] == ("b=0.1", ["0.6", "yes"])  # no change: no bracket
+    assert t[3] == ("b=0.3", ["diverged", ""])

@@ -41,9 +41,25 @@ def sweep_command(file: str, workers: int | None, scheduler: str | None, out: st
     res = run_sweep(_file(file), workers=workers, scheduler=scheduler, out=out, console=_err())
     table = (f"{res.table}  (and {res.csv.name})" if res.table is not None else
              f"incomplete: {res.out / 'rows.jsonl'} holds the finished rows; run again to finish")
+    if res.design == "one-at-a-time" and res.table is not None:
+        _effects(res)
     return _report([("runs", f"{res.total} ({res.ran} run now, {res.skipped} finished before)"),
                     ("failed", str(res.failed)), ("engine", res.engine), ("table", table),
                     ("wall time", f"{res.wall:.1f} s")])
+
+
+def _effects(res) -> None:
+    """A one-at-a-time sweep's effects on stdout: each value against the target's own run, in
+    plain aligned columns (a pipe or a log keeps them whole)."""
+    from .summary import one_at_a_time_effects
+
+    metrics = [m for m in res.metrics if m != "diverged"][:8]
+    rows = [("set", metrics)] + one_at_a_time_effects(res.frame.to_dict("records"), res.param_names, metrics)
+    widths = [max(len(r[0]) for r in rows)] + [max(len(r[1][i]) for r in rows) for i in range(len(metrics))]
+    print("one at a time: each value alone against the first row (values SI; change in brackets)")
+    for name, cells in rows:
+        print("  " + name.ljust(widths[0]) + "".join("  " + c.rjust(w) for c, w in zip(cells, widths[1:])))
+    print()
 
 
 def tune_command(file: str, workers: int | None, scheduler: str | None, out: str | None) -> int:

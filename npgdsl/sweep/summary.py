@@ -27,7 +27,7 @@ import numpy as np
 from pydantic import BaseModel, ConfigDict, Field
 
 __all__ = ["FictiveSummary", "fictive_summary", "body_metrics", "metric_names", "flatten", "BODY_DERIVED",
-           "THRESHOLD"]
+           "THRESHOLD", "one_at_a_time_effects"]
 
 THRESHOLD = 0.5
 
@@ -215,3 +215,39 @@ def metric_names(kind: str, legs: Sequence[str] = (), joints: Sequence[str] = ()
     if any(set(legs) == set(pair) for pair in GIRDLE_LEGS.values()):
         names += list(WALK_METRICS)
     return list(dict.fromkeys(names))
+
+
+def one_at_a_time_effects(rows: Sequence[Mapping[str, Any]], params: Sequence[str],
+                          metrics: Sequence[str]) -> list[tuple[str, list[str]]]:
+    """The table of a one-at-a-time sweep, as text: the first row (no parameter set) with its
+    metrics, then each row as ``name=value`` (SI) with every numeric metric's value and its change
+    from the first row, e.g. ``0.619 (+0.019)``; a run that did not finish says its status.
+    ``rows``: the results table's rows in the plan's order."""
+    def num(v):
+        return isinstance(v, (int, float, np.floating, np.integer)) and not isinstance(v, (bool, np.bool_)) \
+            and math.isfinite(float(v))
+
+    def fmt(v):
+        if v is None or (isinstance(v, float) and math.isnan(v)):
+            return "-"
+        if isinstance(v, (bool, np.bool_)):
+            return "yes" if v else "no"
+        return f"{float(v):.4g}" if num(v) else str(v)
+
+    if not rows:
+        return []
+    base = rows[0]
+    out = [("(its own values)", [fmt(base.get(m)) for m in metrics])]
+    for r in rows[1:]:
+        name = next((f"{p}={fmt(r.get(p))}" for p in params
+                     if r.get(p) is not None and not (isinstance(r.get(p), float) and math.isnan(r.get(p)))), "?")
+        if r.get("status", "ok") != "ok":
+            out.append((name, [str(r.get("status"))] + [""] * (len(metrics) - 1)))
+            continue
+        cells = []
+        for m in metrics:
+            v, b = r.get(m), base.get(m)
+            cells.append(f"{fmt(v)} ({float(v) - float(b):+.2g})" if num(v) and num(b) and float(v) != float(b)
+                         else fmt(v))
+        out.append((name, cells))
+    return out

@@ -29,6 +29,9 @@ class SweepResult:
     wall: float
     engine: str
     frame: Any = None
+    design: str = "grid"
+    param_names: list = None
+    metrics: list = None
 
 
 def progress_bar(console: Console, what: str):
@@ -135,7 +138,7 @@ def run_sweep(path: str | Path, workers: int | None = None, scheduler: str | Non
             pq, csv = store.consolidate(df)
         failed = int((df["status"] != "ok").sum()) if len(df) else 0
     return SweepResult(out, len(plan.runs), ran, skipped, failed, pq, csv, time.perf_counter() - t_start,
-                       engine_name, df)
+                       engine_name, df, plan.design, list(plan.param_names), list(plan.metrics))
 
 
 def _cpus() -> int:
