@@ -92,6 +92,10 @@ def test_random_parameters_are_seeded(tmp_path):
         "h_to_t1: [1.5, 1.7]", "h_to_t1: {random: {low: 1.4, high: 2.0}}") + "samples: 3\n", 7, "S011",
      ["'h_to_t1' is drawn at random", "one-at-a-time", "give it a grid or a range"]),
     (SWEEP.replace("parameters:", "design: one-at-a-tme\nparameters:"), 4, "S011", ["one-at-a-time"]),
+    (SWEEP.replace("h_to_t1: [1.5, 1.7]", "h_to_t1: {scale: []}"), 6, "S011", ["an empty scale"]),
+    (SWEEP.replace("h_to_t1: [1.5, 1.7]", "h_to_t1: {add: [1 s]}"), 6, "S011", ["h_to_t1"]),
+    (SWEEP.replace("h_to_t1: [1.5, 1.7]", "h_to_t1: {scale: [2]}") + "set: {h_to_t1: 0}\n", 6, "S014",
+     ["is 0 in the target", "`add`"]),
 ])
 def test_bad_sweep_files(tmp_path, bad, line, code, words):
     p = _write(tmp_path, bad)
@@ -236,3 +240,22 @@ def test_one_at_a_time_effects_table():
     assert t[1] == ("a=2", ["0.65 (+0.05)", "no"])
     assert t[2] == ("b=0.1", ["0.6", "yes"])  # no change: no bracket
     assert t[3] == ("b=0.3", ["diverged", ""])
+
+
+def test_add_and_scale_are_taken_around_the_targets_own_value(tmp_path):
+    """`scale: [f, ...]` and `add: [d, ...]`: the target's own value times f, plus d (the sweep's
+    `set` wins over the target's value)."""
+    text = SWEEP.replace("{range: {start: 100 ms, stop: 200 ms, num: 3}}", "{scale: [0.5, 2]}").replace(
+        "h_to_t1: [1.5, 1.7]", "h_to_t1: {add: [-0.1, 0.1]}")
+    plan = load_sweep(_write(tmp_path, text))
+    tau0 = plan.info.params["npg.extensor.T1.tau"].default
+    h0 = plan.info.params["h_to_t1"].default
+    assert tau0 and h0
+    assert sorted({r.params["npg.extensor.T1.tau"] for r in plan.runs}) == pytest.approx([0.5 * tau0, 2 * tau0])
+    assert sorted({r.params["h_to_t1"] for r in plan.runs}) == pytest.approx([h0 - 0.1, h0 + 0.1])
+    # with a unit
+    plan = load_sweep(_write(tmp_path, text.replace("{scale: [0.5, 2]}", "{add: [10 ms]}"), "ms.yaml"))
+    assert [r.params["npg.extensor.T1.tau"] for r in plan.runs] == pytest.approx([tau0 + 0.01] * 2)
+    # `set` is the base
+    plan = load_sweep(_write(tmp_path, text + "set: {h_to_t1: 2.0}\n", "set.yaml"))
+    assert sorted({r.params["h_to_t1"] for r in plan.runs}) == pytest.approx([1.9, 2.1])

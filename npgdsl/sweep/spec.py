@@ -53,15 +53,18 @@ class SweepParam(_M):
     grid: Optional[list[Value]] = None
     range: Optional[RangeSpec] = None
     random: Optional[RandomSpec] = None
+    add: Optional[list[Value]] = None    # the target's own value plus each (in the parameter's unit)
+    scale: Optional[list[float]] = None  # the target's own value times each
 
     @model_validator(mode="after")
     def _one(self):
-        given = [k for k in ("grid", "range", "random") if getattr(self, k) is not None]
+        given = [k for k in ("grid", "range", "random", "add", "scale") if getattr(self, k) is not None]
         if len(given) != 1:
-            raise ValueError("give exactly one of 'grid', 'range' or 'random'"
+            raise ValueError("give exactly one of 'grid', 'range', 'random', 'add' or 'scale'"
                              + (f" (got {', '.join(given)})" if given else ""))
-        if self.grid is not None and not self.grid:
-            raise ValueError("an empty grid")
+        for k in ("grid", "add", "scale"):
+            if getattr(self, k) is not None and not getattr(self, k):
+                raise ValueError(f"an empty {k}")
         return self
 
 
@@ -508,6 +511,23 @@ def load_sweep(path: str | Path) -> SweepPlan:
             ps = SweepParam(grid=ps)
         if ps.grid is not None:
             vals = [_convert(src, info, name, v, kp + ("grid", i)) for i, v in enumerate(ps.grid)]
+            axes.append((name, vals))
+        elif ps.add is not None or ps.scale is not None:
+            # around the target's own value (the sweep's `set` wins over it)
+            base = fixed.get(name, info.params[name].default if name in info.params else None)
+            what = "add" if ps.add is not None else "scale"
+            if base is None or not math.isfinite(base):
+                raise src.error("S014", kp + (what,), f"{name} has no value of its own to {what} to",
+                                "give a grid of values")
+            if ps.add is not None:
+                vals = [base + _convert(src, info, name, v, kp + ("add", i)) for i, v in enumerate(ps.add)]
+            else:
+                if any(not math.isfinite(float(f)) for f in ps.scale):
+                    raise src.error("S011", kp + ("scale",), "a scale factor must be finite")
+                if base == 0.0:
+                    raise src.error("S014", kp + ("scale",), f"{name} is 0 in the target: scaling it changes nothing",
+                                    "give a grid of values, or `add`")
+                vals = [base * float(f) for f in ps.scale]
             axes.append((name, vals))
         elif ps.range is not None:
             r = ps.range
