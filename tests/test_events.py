@@ -350,3 +350,25 @@ def test_the_cat_push_example_applies_its_sideways_impulse():
     assert sc.name == "cat_push" and sc.root == "free" and sc.params["duration"] == 12.0
     (ev,) = sc.events
     assert ev.kind == "impulse" and ev.describe()["J"] == [0.0, 0.31, 0.0]
+
+
+def test_the_cat_push_example_walks_on_and_recovers(capsys, tmp_path):
+    """What its header says: no fall in the 12 s, phases and speed back within 3 strides (0 on the
+    committed cat). A change of the cat's values that loses this sideways push shows here (#62: a
+    fore drive of 1.1 fell at 6.8 s)."""
+    import json
+
+    import numpy as np
+
+    from npgdsl.analysis.recovery import recovery
+    from npgdsl.cli import main
+    from npgdsl.resources import data_dir
+
+    out = tmp_path / "push.npz"
+    code = main(["sim", str(data_dir("examples") / "scenarios" / "cat_push.yaml"), "--json", "-o", str(out)])
+    cap = capsys.readouterr()
+    assert code == 0, cap.err
+    s = json.loads(cap.out)
+    assert not s["fell"], s["fall_time"]
+    rec = recovery(dict(np.load(out)), 6.0, settle=2.0)
+    assert rec["strides"] is not None and rec["strides"] <= 3, rec
