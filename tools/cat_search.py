@@ -104,11 +104,11 @@ class Runner:
         self.compiled = None
 
     def current(self) -> dict:
-        """Every circuit value as the scenario runs it (SI): the circuit's defaults under the
-        scenario's set files."""
-        from npgdsl.lang.symbols import evaluate_symbols
+        """Every value as the scenario runs it (SI), from the one parameter namespace: circuit
+        symbols under the scenario's set files, scenario parameters, body values."""
+        from npgdsl.params import Namespace
 
-        return evaluate_symbols(self.model, self.base.circuit_overrides(self.model))
+        return {n: p.default for n, p in Namespace(self.model, self.base).params.items() if p.default is not None}
 
     def run(self, values: dict, duration: float, neurons=(), extra=()):
         # a battery entry may run another scenario of the same circuit: "scenario=cat_rigs"

@@ -514,7 +514,7 @@ def load_sweep(path: str | Path) -> SweepPlan:
             axes.append((name, vals))
         elif ps.add is not None or ps.scale is not None:
             # around the target's own value (the sweep's `set` wins over it)
-            base = fixed.get(name, info.params[name].default if name in info.params else None)
+            base = fixed.get(name, info.params[name].default)  # _check_param: the name exists
             what = "add" if ps.add is not None else "scale"
             if base is None or not math.isfinite(base):
                 raise src.error("S014", kp + (what,), f"{name} has no value of its own to {what} to",

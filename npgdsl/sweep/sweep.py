@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -30,8 +30,8 @@ class SweepResult:
     engine: str
     frame: Any = None
     design: str = "grid"
-    param_names: list = None
-    metrics: list = None
+    param_names: list = field(default_factory=list)
+    metrics: list = field(default_factory=list)
 
 
 def progress_bar(console: Console, what: str):
