@@ -12,7 +12,6 @@ of :mod:`npgdsl.lang.builtins`).
 """
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 
 import numpy as np
@@ -81,8 +80,8 @@ class Interpreter:
         self.synapses = []
         for s in model.synapses:
             w = float(values[s.weight])
-            channel = s.channel_pos if w >= 0 else s.channel_neg
-            if channel is None or math.isnan(w):
+            channel = s.channel(w)
+            if channel is None:
                 raise ValueError(f"synapse {s.pre} -> {s.post}: weight {w} not accepted")
             post = self.by_path[s.post]
             mode = {i.name: i.mode for i in post.kind.inputs}[channel]

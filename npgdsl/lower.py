@@ -49,7 +49,7 @@ import numpy as np
 
 from .errors import UserError
 from .lang.expr import refs
-from .model import CheckedModel, Expr, KindDef
+from .model import CheckedModel, Expr, KindDef, weight_sign
 
 __all__ = ["Layout", "KindBlock", "SynapseSlots", "lower", "fill_params", "expr_refs", "value_params"]
 
@@ -373,9 +373,10 @@ def fill_params(layout: Layout, symbol_values) -> tuple[np.ndarray, np.ndarray, 
     for k, sy in enumerate(layout.synapses):
         w = P[layout.w_base + k]
         I[layout.i_pre + k] = sy.pre_index
-        if w >= 0.0:
+        side = weight_sign(w, sy.pos_slot >= 0)  # a zero weight: see model.weight_sign
+        if side == "pos":
             slot, inh, ch, sign = sy.pos_slot, sy.pos_inhibitory, sy.channel_pos, "non-negative"
-        elif w < 0.0:
+        elif side == "neg":
             slot, inh, ch, sign = sy.neg_slot, sy.neg_inhibitory, sy.channel_neg, "negative"
         else:
             raise UserError("E094", f"synapse {sy.pre} -> {sy.post} ({sy.where}): weight {sy.weight} is NaN")

@@ -197,15 +197,34 @@ class Neuron(Frozen):
     span: Span
 
 
+def weight_sign(w: float, takes_positive: bool) -> str | None:
+    """Which of a synapse's channels a weight value feeds: "pos" for w >= 0, "neg" for w < 0,
+    None for NaN. A zero weight (-0 too) adds nothing, so on a synapse without a positive
+    channel it feeds the negative one (a pathway switched off by its weight). The one rule the
+    signs pass, the kernel's parameters (lower.fill_params), the interpreter and the LEMS
+    export share."""
+    if w != w:
+        return None
+    if w < 0.0 or (w == 0.0 and not takes_positive):
+        return "neg"
+    return "pos"
+
+
 class Synapse(Frozen):
     pre: str
     post: str
-    # Channel of ``post`` that receives the synapse when the weight is >= 0 / < 0.
+    # Channel of ``post`` that receives the synapse when the weight is >= 0 / < 0 (a zero
+    # weight: the negative channel when there is no positive one; weight_sign).
     # None: that sign is not accepted (the weight symbol is checked at run time).
     channel_pos: str | None
     channel_neg: str | None
     weight: str  # symbol name
     span: Span
+
+    def channel(self, w: float) -> str | None:
+        """The channel that weight value ``w`` feeds; None when this synapse does not take it."""
+        side = weight_sign(w, self.channel_pos is not None)
+        return None if side is None else (self.channel_pos if side == "pos" else self.channel_neg)
 
 
 Quantity = Literal["length", "velocity", "force", "contact", "grf", "trunk"]

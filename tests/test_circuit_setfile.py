@@ -121,14 +121,62 @@ def test_weight_signs_are_judged_after_the_set_file(tmp_path, literal, file_valu
         assert "positive weight (2)" in res.diagnostics[0].message
 
 
+TWO_INH = SIGNS.replace("    input inh: inhibitory\n", "    input inh: inhibitory\n    input inh2: inhibitory\n").replace(
+    "(-x + inh)", "(-x + inh + inh2)")
+
+
+def _run_b(model, **sets):
+    """b's output over 20 steps, from the generated kernel and from the interpreter."""
+    from npgdsl.interp import Interpreter
+    from npgdsl.run import simulate
+
+    tr = simulate(model, 0.01, 0.5e-3, overrides=sets)
+    it = Interpreter(model, evaluate_symbols(model, sets), 0.5e-3)
+    it.init_outputs({})
+    xs = []
+    for _ in range(20):
+        it.step({})
+        xs.append(it.outputs()["b"])
+    return np.asarray(tr["b"]), np.asarray(xs)
+
+
 @pytest.mark.parametrize("literal", ["0", "-0", "-0.0"])
-def test_a_zero_weight_on_an_inhibitory_input_says_zero(tmp_path, literal):
-    """A weight of 0 (or -0, a param's `-w` at w = 0) takes the positive channels; on a target
-    with only inhibitory inputs the error says so, and how to switch a pathway off instead."""
+def test_a_zero_weight_on_an_inhibitory_input_switches_the_pathway_off(tmp_path, literal):
+    """A weight of 0 (or -0, a param's `-w` at w = 0) adds nothing, so a target that takes only
+    negative weights takes it on its negative channel (model.weight_sign): the circuit checks,
+    and the kernel and the interpreter both run b as if the synapse were not there."""
     p = tmp_path / "signs.circuit"
     p.write_text(SIGNS.replace("W", literal).replace('    set "w.yaml"\n', ""))
     res = check_files([str(p)])
-    assert [(d.code, d.span.line) for d in res.diagnostics] == [("E060", 13)]
-    d = res.diagnostics[0]
-    assert "a zero weight cannot feed b (Inh)" in d.message and "zero counts as positive" in d.message
-    assert "Tonic(level)" in d.hint
+    assert res.ok, "\n".join(render(d) for d in res.diagnostics)
+    m = res.models[0]
+    assert m.synapses[0].channel_pos is None and m.synapses[0].channel_neg == "inh"
+    kernel, interp = _run_b(m)
+    assert np.all(kernel == 0.0) and np.all(interp == 0.0)
+
+
+def test_a_zero_weight_set_at_run_time_switches_the_pathway_off(tmp_path):
+    """A weight compiled on an inhibitory-only input (default -1) set to 0 at run time runs with
+    the pathway off; set to +1 it is still E094."""
+    from npgdsl.errors import UserError
+    from npgdsl.run import simulate
+
+    p = tmp_path / "signs.circuit"
+    p.write_text(SIGNS.replace("W", "-1").replace('    set "w.yaml"\n', ""))
+    m = check_files([str(p)]).models[0]
+    on, _ = _run_b(m)
+    kernel, interp = _run_b(m, **{"a->b": 0.0})
+    assert on[-1] > 0.1 and np.all(kernel == 0.0) and np.all(interp == 0.0)
+    with pytest.raises(UserError) as e:
+        simulate(m, 0.01, 0.5e-3, overrides={"a->b": 1.0})
+    assert e.value.code == "E094"
+
+
+def test_a_zero_weight_on_two_inhibitory_inputs_asks_which(tmp_path):
+    """With two inhibitory inputs and no excitatory one, a zero weight is as ambiguous as a
+    negative one: E061, naming the inputs."""
+    p = tmp_path / "signs.circuit"
+    p.write_text(TWO_INH.replace("W", "0").replace('    set "w.yaml"\n', ""))
+    res = check_files([str(p)])
+    assert [(d.code, d.span.line) for d in res.diagnostics] == [("E061", 14)]
+    assert "inh, inh2" in res.diagnostics[0].message

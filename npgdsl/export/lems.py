@@ -680,7 +680,7 @@ def export_lems(model: CheckedModel, values: Mapping[str, float], duration: floa
         modes = {i.name: i.mode for i in kd.inputs}
         for s in incoming.get(n.path, ()):
             w = float(values[s.weight])
-            channel = s.channel_pos if w >= 0 else s.channel_neg
+            channel = s.channel(w)
             weff = abs(w) if modes[channel] == "inhibitory" else w
             ET.SubElement(el, syn_types[s.pre], id=child_names.get(f"from_{ids[s.pre]}"),
                           w=repr(weff), channel=str(kt.channel_index[channel]))

@@ -2,8 +2,6 @@
 weight's final default (after the set files)."""
 from __future__ import annotations
 
-import math
-
 from ... import model as M
 from ...diagnostics import Diagnostic
 from .elaborate import Netlist
@@ -13,11 +11,15 @@ from .values import value_or_nan
 
 def _channels(kind: M.KindDef, post: str, channel: str | None, w: float, span: M.Span,
               err) -> tuple[str | None, str | None] | None:
+    """The (positive, negative) input channels of ``post`` that a weight ``w`` feeds: its sign
+    chooses (model.weight_sign: a zero weight, ``-0`` too, takes the negative channels of a
+    target that takes no positive weights)."""
     modes = {i.name: i.mode for i in kind.inputs}
     if channel is not None:
         m = modes[channel]
         pos = channel if m in ("all", "excitatory") else None
         neg = channel if m in ("all", "inhibitory") else None
+        negative = M.weight_sign(w, pos is not None) == "neg"
     else:
         if not modes:
             err("E060", f"{post} ({kind.name}) has no inputs; it cannot be the target of a synapse", span)
@@ -26,23 +28,16 @@ def _channels(kind: M.KindDef, post: str, channel: str | None, w: float, span: M
         nc = [n for n, m in modes.items() if m in ("all", "inhibitory")]
         pos = pc[0] if len(pc) == 1 else None
         neg = nc[0] if len(nc) == 1 else None
-        need = pc if w >= 0 or math.isnan(w) else nc
+        negative = M.weight_sign(w, bool(pc)) == "neg"
+        need = nc if negative else pc
         if len(need) > 1:
             err("E061", f"{post} ({kind.name}) has several inputs that take this synapse: "
                      f"{', '.join(need)}", span, f"name one: `-> {post.rsplit('.', 1)[-1]}.{need[0]}`")
             return None
-    sel = pos if (w >= 0 or math.isnan(w)) else neg
+    sel = neg if negative else pos
     if sel is None:
-        sign = "positive" if w >= 0 else "negative"
-        acc = [n for n, m in modes.items() if m in (("all", "excitatory") if w >= 0 else ("all", "inhibitory"))]
-        if w == 0:  # -0 included: a zero weight takes the positive channels, which this target lacks
-            err("E060", f"a zero weight cannot feed {post} ({kind.name})" +
-                     (f" input '{channel}' ({modes[channel]})" if channel else "") +
-                     ": a weight's sign chooses its channel, and zero counts as positive", span,
-                     f"inputs that take positive weights: {', '.join(acc)}" if acc else
-                     f"{kind.name} takes only negative weights: give the weight a sign, or scale the "
-                     "signal by a VariableGain whose gain is a Tonic(level) that may be 0")
-            return None
+        sign = "negative" if negative else "positive"
+        acc = [n for n, m in modes.items() if m in (("all", "inhibitory") if negative else ("all", "excitatory"))]
         err("E060", f"a {sign} weight ({w:g}) cannot feed {post} ({kind.name})" +
                  (f" input '{channel}' ({modes[channel]})" if channel else ""), span,
                  f"inputs that take {sign} weights: {', '.join(acc)}" if acc else
