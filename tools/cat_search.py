@@ -78,6 +78,11 @@ SPACE = {
     "pitch_kp": (1.0, 30.0, "", 1.0),
     "pitch_kv": (0.0, 1.0, "s", 1.0),
     "trunk_com": (0.0, 3.0, "cm", 1e-2),
+    # the legs' own timing through the PFCM's top terms (circuits/std/pfcm.circuit), for a scenario
+    # that switches them on at drive 1 (hind_drive_top / fore_drive_top below it; docs/quadruped.md #65)
+    "hind_aep_top": (0.0, 1.0, "", 1.0),
+    "hind_swing_ip": (0.0, 0.1, "", 1.0),
+    "fore_retract_top": (0.0, 0.05, "", 1.0),
     "body.girdles.hip.pitch": (0.0, 12.0, "deg", math.pi / 180),
     "body.girdles.shoulder.pitch": (-8.0, 4.0, "deg", math.pi / 180),
 }
