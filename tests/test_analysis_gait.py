@@ -113,6 +113,30 @@ def test_contact_without_force_is_the_grazing_share():
     assert "contact without force" not in rows["RH"]
 
 
+def test_load_fraction_is_the_stance_by_load():
+    """legs.<leg>.load_fraction: the window's samples with the paw above LOAD_FORCE (0.5 N), the duty
+    factor by load: grazing (no force) and a light touch (0.3 N) count as unloaded, 0.6 N as loaded;
+    None without a grf trace; the leg's line prints it."""
+    from npgdsl.analysis.summary import LOAD_FORCE
+
+    assert LOAD_FORCE == 0.5
+    tr = make_trace()
+    t = tr["time"]
+    phase = (t - 0.1) % 1.0
+    on = tr["LH.contact"] > 0.5
+    tr["LH.grf"] = np.where(on & (phase >= 0.60) & (phase < 0.65), 1e-15, tr["LH.grf"])   # grazing
+    tr["LH.grf"] = np.where(on & (phase >= 0.55) & (phase < 0.60), 0.3, tr["LH.grf"])     # a light touch
+    tr["RH.grf"] = np.where(tr["RH.contact"] > 0.5, 0.6, 0.0)                               # light but loaded
+    s = analyze(tr, settle=2.0)
+    assert s.legs["LH"].load_fraction == pytest.approx(0.55, abs=0.002)
+    assert s.legs["RH"].load_fraction == pytest.approx(0.65, abs=0.002)
+    assert s.legs["LH"].duty_factor == pytest.approx(0.65, abs=0.003)  # the duty factor stays contact-based
+    assert "loaded 55.0%" in dict(s.table())["LH"]
+    del tr["RH.grf"]
+    s = analyze(tr, settle=2.0)
+    assert s.legs["RH"].load_fraction is None and "loaded" not in dict(s.table())["RH"]
+
+
 def test_period_cv_matches_construction():
     rng = np.random.default_rng(3)
     periods = list(1.0 + 0.05 * rng.standard_normal(20))

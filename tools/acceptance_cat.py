@@ -126,6 +126,7 @@ def measure(res) -> dict:
         "period": {leg: g.cycle_period for leg, g in legs.items()},
         "cv": {leg: g.cycle_period_cv for leg, g in legs.items()},
         "duty": {leg: g.duty_factor for leg, g in legs.items()},
+        "load_fraction": {leg: g.load_fraction for leg, g in legs.items()},
         "roll_deg": ang.get("roll"), "pitch_deg": ang.get("pitch"),
         "heading_drift_deg": math.degrees(s.heading_drift) if s.heading_drift is not None else None,
         "lh_touchdowns": list(s.legs["LH"].touchdowns) if "LH" in s.legs else [],
@@ -247,6 +248,10 @@ def report(res: dict) -> tuple[str, bool]:
     duty = nom.get("duty", {})
     row("duty factor", ", ".join(f"{leg} {_f(v)}" for leg, v in duty.items()), "0.60-0.75 every leg",
         len(duty) == len(LEGS) and all(v is not None and 0.60 <= v <= 0.75 for v in duty.values()))
+    lf_ = nom.get("load_fraction") or {}
+    if lf_:  # not a criterion of the issue: the same stance by the paw's load (docs/analysis.md)
+        L.append(f"| duty by load (paw above 0.5 N) | {', '.join(f'{leg} {_f(v)}' for leg, v in lf_.items())} | "
+                 f"(the issue's duty is by contact) | |")
     cv = nom.get("cv", {})
     row("period CV", ", ".join(f"{leg} {_f(v, '.1%')}" for leg, v in cv.items()), "< 5 % every leg",
         len(cv) == len(LEGS) and all(v is not None and v < 0.05 for v in cv.values()))

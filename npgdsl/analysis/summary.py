@@ -97,6 +97,7 @@ CHAINS = {"hip": ("hip", "knee", "ankle", "toe"), "shoulder": ("shoulder", "elbo
 
 
 NO_FORCE = 1e-6  # N: a contact carrying less vertical force than this carries none (DART leaves +-1e-15 N)
+LOAD_FORCE = 0.5  # N: a paw carrying more vertical force than this is loaded (legs.<leg>.load_fraction)
 
 
 class _Out(BaseModel):
@@ -118,6 +119,10 @@ class LegGait(_Out):
         None, description="fraction of the window's samples with the contact flag set and no vertical ground "
                           "force (<leg>.grf below 1 uN): the toe grazing the ground (docs/analysis.md); None "
                           "without a grf trace")
+    load_fraction: float | None = Field(
+        None, description="fraction of the window's samples with the paw loaded (<leg>.grf above LOAD_FORCE, "
+                          "0.5 N): over a steady window, the duty factor by load rather than by contact "
+                          "(docs/analysis.md); None without a grf trace")
     touchdowns: tuple[float, ...] = Field((), description="debounced touchdown times in the window")
     cycle_starts: tuple[float, ...] = Field((), description="touchdown time of each complete cycle")
     cycle_duties: tuple[float, ...] = Field((), description="duty factor of each complete cycle")
@@ -259,7 +264,8 @@ class GaitSummary(_Out):
                 f"duty {f(g.duty_factor)}, stance {f(g.stance_duration, ' s')}, "
                 f"swing {f(g.swing_duration, ' s')}, {g.cycles} cycles"
                 + (f"; contact without force {g.contact_without_force:.1%} of the samples"
-                   if g.contact_without_force is not None and g.contact_without_force >= 0.005 else ""))))
+                   if g.contact_without_force is not None and g.contact_without_force >= 0.005 else "")
+                + (f"; loaded {g.load_fraction:.1%}" if g.load_fraction is not None else ""))))
         for name, j in self.joints.items():
             rows.append((name, f"{math.degrees(j.min):.1f} .. {math.degrees(j.max):.1f} deg (ROM {math.degrees(j.range):.1f})"))
         for name, r in self.npg.items():
@@ -369,12 +375,13 @@ def _leg_gait(time, contact, settle, min_gap, min_contact, grf=None) -> LegGait:
     frac = float(np.mean(on[w])) if np.any(w) else None
     graze = (float(np.mean(on[w] & ~(np.asarray(grf, dtype=float)[w] > NO_FORCE))) if grf is not None and np.any(w)
              else None)
+    loaded = float(np.mean(np.asarray(grf, dtype=float)[w] > LOAD_FORCE)) if grf is not None and np.any(w) else None
     # count the gaps filled inside the window only
     ivals_w, filled_w = debounce(time[w], on[w], min_gap, min_contact) if np.any(w) else ([], 0)
     tds = tuple(round(s, 9) for s, _ in onsets if s >= settle)
     if not cyc:
         return LegGait(cycles=0, contact_fraction=frac, contact_losses=filled_w, contact_without_force=graze,
-                       touchdowns=tds)
+                       load_fraction=loaded, touchdowns=tds)
     T = np.array([s1 - s0 for s0, _, s1 in cyc])
     stance = np.array([min(e0, s1) - s0 for s0, e0, s1 in cyc])
     swing = T - stance
@@ -388,6 +395,7 @@ def _leg_gait(time, contact, settle, min_gap, min_contact, grf=None) -> LegGait:
         contact_fraction=frac,
         contact_losses=filled_w,
         contact_without_force=graze,
+        load_fraction=loaded,
         touchdowns=tds,
         cycle_starts=tuple(float(s0) for s0, _, _ in cyc),
         cycle_duties=tuple(float(x) for x in stance / T),
