@@ -132,6 +132,13 @@ def test_load_fraction_is_the_stance_by_load():
     assert s.legs["RH"].load_fraction == pytest.approx(0.65, abs=0.002)
     assert s.legs["LH"].duty_factor == pytest.approx(0.65, abs=0.003)  # the duty factor stays contact-based
     assert "loaded 55.0%" in dict(s.table())["LH"]
+    # a sweep metric, per leg and as the mean over the legs
+    from npgdsl.sweep.summary import body_metrics, metric_names
+
+    m = body_metrics(s, tr, 2.0, False)
+    assert m["legs.LH.load_fraction"] == s.legs["LH"].load_fraction
+    assert m["load_fraction"] == pytest.approx(np.mean([s.legs[l].load_fraction for l in s.legs]))
+    assert {"load_fraction", "legs.LH.load_fraction"} <= set(metric_names("body", legs=("LH", "RH")))
     del tr["RH.grf"]
     s = analyze(tr, settle=2.0)
     assert s.legs["RH"].load_fraction is None and "loaded" not in dict(s.table())["RH"]

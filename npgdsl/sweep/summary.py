@@ -107,6 +107,7 @@ BODY_DERIVED: dict[str, tuple[str | None, str]] = {
     "cycle_period": ("cycle_period", "mean"),
     "cycle_period_cv": ("cycle_period_cv", "max"),
     "duty_factor": ("duty_factor", "mean"),
+    "load_fraction": ("load_fraction", "mean"),
     "stance_duration": ("stance_duration", "mean"),
     "swing_duration": ("swing_duration", "mean"),
     "cycles": ("cycles", "min"),
