@@ -248,10 +248,12 @@ def report(res: dict) -> tuple[str, bool]:
     duty = nom.get("duty", {})
     row("duty factor", ", ".join(f"{leg} {_f(v)}" for leg, v in duty.items()), "0.60-0.75 every leg",
         len(duty) == len(LEGS) and all(v is not None and 0.60 <= v <= 0.75 for v in duty.values()))
-    lf_ = nom.get("load_fraction") or {}
-    if lf_:  # not a criterion of the issue: the same stance by the paw's load (docs/analysis.md)
-        L.append(f"| duty by load (paw above 0.5 N) | {', '.join(f'{leg} {_f(v)}' for leg, v in lf_.items())} | "
-                 f"(the issue's duty is by contact) | |")
+    from npgdsl.analysis.summary import LOAD_FORCE
+
+    loaded = nom.get("load_fraction") or {}
+    if loaded:  # not a criterion of the issue: the same stance by the paw's load (docs/analysis.md)
+        L.append(f"| duty by load (paw above {LOAD_FORCE:g} N) | "
+                 f"{', '.join(f'{leg} {_f(v)}' for leg, v in loaded.items())} | (the issue's duty is by contact) | |")
     cv = nom.get("cv", {})
     row("period CV", ", ".join(f"{leg} {_f(v, '.1%')}" for leg, v in cv.items()), "< 5 % every leg",
         len(cv) == len(LEGS) and all(v is not None and v < 0.05 for v in cv.values()))

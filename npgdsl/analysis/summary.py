@@ -373,9 +373,9 @@ def _leg_gait(time, contact, settle, min_gap, min_contact, grf=None) -> LegGait:
     onsets, cyc = cycles(time, ivals, settle, float(time[-1]))
     w = time >= settle
     frac = float(np.mean(on[w])) if np.any(w) else None
-    graze = (float(np.mean(on[w] & ~(np.asarray(grf, dtype=float)[w] > NO_FORCE))) if grf is not None and np.any(w)
-             else None)
-    loaded = float(np.mean(np.asarray(grf, dtype=float)[w] > LOAD_FORCE)) if grf is not None and np.any(w) else None
+    gw = np.asarray(grf, dtype=float)[w] if grf is not None and np.any(w) else None  # the window's foot force
+    graze = float(np.mean(on[w] & ~(gw > NO_FORCE))) if gw is not None else None
+    loaded = float(np.mean(gw > LOAD_FORCE)) if gw is not None else None
     # count the gaps filled inside the window only
     ivals_w, filled_w = debounce(time[w], on[w], min_gap, min_contact) if np.any(w) else ([], 0)
     tds = tuple(round(s, 9) for s, _ in onsets if s >= settle)
