@@ -168,7 +168,16 @@ def test_expressions():
         e({"speed_mean": None, "fell": False, "legs.LH.cycle_period_cv": 0.1})
     with pytest.raises(Missing):
         parse_expr("1 / x")({"x": 0.0})
-    for bad in ("x(1)", "[1, 2]", "lambda: 1", "x[0]", "f'{x}'", "open('f')", "a.b()", "x if", "exp(1, 2)"):
+    # default(x, d): d where x has no value (a missing metric, a division by zero), x elsewhere
+    d = parse_expr("default(phases.LF.mean, 0.5) + default(1 / x, 7)")
+    assert d.names == ("phases.LF.mean", "x")
+    assert d({"phases.LF.mean": None, "x": 0.0}) == 0.5 + 7
+    assert d({"phases.LF.mean": 0.25, "x": 4.0}) == 0.25 + 0.25
+    assert parse_expr("default(y, z)")({"y": None, "z": 3}) == 3
+    with pytest.raises(Missing):  # a fallback that has no value is missing too
+        parse_expr("default(y, z)")({"y": None, "z": None})
+    for bad in ("x(1)", "[1, 2]", "lambda: 1", "x[0]", "f'{x}'", "open('f')", "a.b()", "x if", "exp(1, 2)",
+                "default(x)", "default(x, 1, 2)", "default(x, d=1)"):
         with pytest.raises(ExprError):
             parse_expr(bad)
 

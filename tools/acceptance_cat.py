@@ -69,8 +69,8 @@ def robustness() -> list[tuple[str, dict]]:
 
 
 def basin_offsets(n: int) -> tuple[int, ...]:
-    """The first n start-speed changes, in micrometres/s: 0, +1, -1, +2, -2, ... (tools/cat_battery.py's
-    --ensemble uses the same sequence, its 0 the scenario's own start)."""
+    """The first n start-speed changes, in micrometres/s: 0, +1, -1, +2, -2, ... (examples/sweeps/cat_basin.yaml
+    runs the same sequence, its 0 the scenario's own start)."""
     return tuple((i + 1) // 2 * (1 if i % 2 else -1) for i in range(n))
 
 

@@ -9,7 +9,7 @@ body: bodies/cat_roll.yaml
 circuit: ../cat_walk.circuit
 set_files:
   - ../tuning/cat_rig_start.yaml   # the start state: tools/cat_start.py (the walking half bodies stopped at a chosen phase)
-  - ../tuning/cat_best.yaml    # the coordination, roll and pitch values (and girdle pitch, trunk COM) found by tools/cat_search.py
+  - ../tuning/cat_best.yaml    # the coordination, roll and pitch values (and girdle pitch, trunk COM) found by the searches of docs/quadruped.md
 legs: [LH, RH, LF, RF]
 root: free
 # the toes held still at the start (#49 in docs/quadruped.md: LH's and RF's, though LH and RF are

@@ -1,6 +1,6 @@
 # The whole cat's coordination, roll and pitch values (and girdle pitch, trunk COM); every value
 # not in the paper (cat_walk.circuit params, docs/deviations.md). History (docs/quadruped.md):
-# tools/cat_search.py stage 14's generation-12 best (#20), then a dt/2-scored search around the
+# tools/cat_search.py (retired for `npgc tune`; docs/quadruped.md) stage 14's generation-12 best (#20), then a dt/2-scored search around the
 # soft hind landing (#44, its generation-10 best), with the placement held until touchdown (#45).
 # Then a search scored on an eight-run battery (#48, runs/cat-s24 generation 3).
 # Then its generation-5 candidate that walked every one of 20 fresh 30 s runs at dt, dt/2 and dt/4 (#51).

@@ -5,7 +5,7 @@
 # cat started from the half bodies): its body, circuit, cat_best.yaml values, and
 # cat_rig_start.yaml's neuron states (the NPGs' phases); start height and pitch are that file's. Measured (30 s): falls (rolls over) at 0.95 s at dt 0.5 ms
 # and 0.97 s at dt/2, against the committed start's 21.8 s and 4.26 s; #32 lists the variants.
-#   PYTHONPATH=. .venv/bin/python tools/cat_battery.py --scenario examples/scenarios/cat_from_standing.yaml
+#   (its battery: examples/sweeps/cat_battery.yaml with `target: ../scenarios/cat_from_standing.yaml`)
 #   npgc sim examples/scenarios/cat_from_standing.yaml
 scenario: cat_from_standing
 extends: cat_rigs

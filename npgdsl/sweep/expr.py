@@ -11,8 +11,9 @@ interpreted node by node; anything else is rejected): numbers; metric names,
 dotted (``legs.LH.cycle_period``); ``+ - * / ** %``; unary ``-``, ``+``,
 ``not``; comparisons ``< <= > >= == !=`` (chains allowed; true is 1, false 0);
 ``and``, ``or``; ``a if cond else b``; the functions ``abs min max sqrt exp
-log clip(x, lo, hi)``. A boolean metric counts as 0 or 1. When a metric the
-expression needs is missing (``None`` or NaN), evaluation raises
+log clip(x, lo, hi)``; and ``default(x, d)``: ``x``, or ``d`` where ``x`` has no
+value. A boolean metric counts as 0 or 1. When a metric the expression needs is
+missing (``None`` or NaN) outside a ``default``, evaluation raises
 :class:`Missing` and the caller scores the run as failed.
 """
 from __future__ import annotations
@@ -146,10 +147,25 @@ def parse_expr(text: str) -> Expr:
         if isinstance(node, ast.IfExp):
             c, a, b = build(node.test), build(node.body), build(node.orelse)
             return lambda m: a(m) if c(m) else b(m)
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Name) and node.func.id == "default":
+            # default(x, d): x, or d where x has no value (a missing metric, a math error)
+            if node.keywords:
+                raise ExprError("functions take no keyword arguments", col(node))
+            if len(node.args) != 2:
+                raise ExprError(f"default takes 2 arguments, got {len(node.args)}", col(node))
+            a, b = build(node.args[0]), build(node.args[1])
+
+            def dflt(m):
+                try:
+                    v = float(a(m))
+                except (Missing, ZeroDivisionError, ValueError, OverflowError, EvalError):
+                    return b(m)
+                return v if math.isfinite(v) else b(m)
+            return dflt
         if isinstance(node, ast.Call):
             if not isinstance(node.func, ast.Name) or node.func.id not in FUNCTIONS:
                 fname = _dotted(node.func) or "this"
-                raise ExprError(f"unknown function {fname!r}; the functions are: " + ", ".join(FUNCTIONS),
+                raise ExprError(f"unknown function {fname!r}; the functions are: " + ", ".join([*FUNCTIONS, "default"]),
                                 col(node))
             if node.keywords:
                 raise ExprError("functions take no keyword arguments", col(node))

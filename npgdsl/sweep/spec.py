@@ -14,7 +14,7 @@ import os
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import ClassVar, Literal, Optional, Union
+from typing import Any, ClassVar, Literal, NamedTuple, Optional, Union
 
 import numpy as np
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -24,7 +24,7 @@ from ..io.yamlsrc import Located, load_located, raise_validation, suggest
 from .expr import Expr, ExprError, parse_expr
 from .target import TargetInfo, resolve_target
 
-__all__ = ["SweepFile", "TuneFile", "SweepPlan", "TunePlan", "Run", "load_sweep", "load_tune", "run_id",
+__all__ = ["SweepFile", "TuneFile", "SweepPlan", "TunePlan", "Run", "BatteryEntry", "load_sweep", "load_tune", "run_id",
            "load_set_file", "write_set_file", "DEFAULT_BODY_METRICS"]
 
 Value = Union[float, int, str]
@@ -126,6 +126,8 @@ class BatteryRun(_M):
     add: dict[str, Value] = {}
     scale: dict[str, float] = {}
     dt: Optional[Value] = None
+    events: list[Any] = []  # scenario events (npgdsl.events), as a scenario file's `events:` writes them
+    duration: Optional[Value] = None  # this run's duration (default: the file's)
 
 
 class TuneFile(_Common):
@@ -144,11 +146,25 @@ class TuneFile(_Common):
 # --------------------------------------------------------------------------
 
 
-def run_id(values: dict[str, float], duration: float) -> str:
-    """A stable id of a run: sha256 of its overrides (SI, sorted) and duration."""
-    canon = json.dumps({"values": {k: float(v).hex() for k, v in sorted(values.items())},
-                        "duration": float(duration).hex()}, sort_keys=True)
+def run_id(values: dict[str, float], duration: float, events: tuple = ()) -> str:
+    """A stable id of a run: sha256 of its overrides (SI, sorted), duration and events (a run
+    without events has the id it had before battery runs could have them)."""
+    d = {"values": {k: float(v).hex() for k, v in sorted(values.items())}, "duration": float(duration).hex()}
+    if events:
+        d["events"] = [e.describe() for e in events]
+    canon = json.dumps(d, sort_keys=True)
     return hashlib.sha256(canon.encode()).hexdigest()[:16]
+
+
+class BatteryEntry(NamedTuple):
+    """One run of a tune file's battery, checked: overrides in SI, events parsed."""
+
+    name: str
+    set: dict
+    add: dict
+    scale: dict
+    events: tuple = ()  # npgdsl.events.Event
+    duration: float | None = None  # None: the file's duration
 
 
 @dataclass(frozen=True)
@@ -182,11 +198,15 @@ class _PlanBase:
         return self.job(run.run_id, run.values, trace, duration, index=run.index)
 
     def job(self, run_id: str, values: dict, trace: str | None = None, duration: float | None = None,
-            **extra) -> dict:
-        """What a worker runs: the run with the overrides ``values`` (SI), for the plan's duration."""
+            events: tuple = (), **extra) -> dict:
+        """What a worker runs: the run with the overrides ``values`` (SI), for the plan's duration
+        (or ``duration``), with the scenario events ``events`` (npgdsl.events.Event) added."""
         circ, scen, dt = self.info.split(values)
-        return {"run_id": run_id, **extra, "circuit": circ, "scenario": scen, "dt": dt,
-                "duration": self.duration if duration is None else duration, "trace": trace}
+        job = {"run_id": run_id, **extra, "circuit": circ, "scenario": scen, "dt": dt,
+               "duration": self.duration if duration is None else duration, "trace": trace}
+        if events:
+            job["events"] = tuple(events)
+        return job
 
 
 @dataclass
@@ -216,7 +236,7 @@ class TunePlan(_PlanBase):
     terms: list[tuple[Expr, float]] = field(default_factory=list)
     aggregate: str = "mean"
     failed: float = 1000.0
-    battery: list[tuple[str, dict, dict, dict]] = field(default_factory=list)  # name, set, add, scale (SI)
+    battery: list[BatteryEntry] = field(default_factory=list)
     population: int | None = None
     generations: int = 1
     seed: int = 1
@@ -242,10 +262,20 @@ class TunePlan(_PlanBase):
             lg = (np.log(np.abs(v)) - np.log(np.abs(lo))) / (np.log(np.abs(hi)) - np.log(np.abs(lo)))
         return np.clip(np.where(self.log, lg, lin), 0.0, 1.0)
 
+    def battery_jobs(self, cand: dict[str, float]) -> list[tuple[str, str, dict[str, float], dict]]:
+        """(battery name, run id, every override, the worker's job) of each run of one candidate:
+        each with its entry's events and duration."""
+        out = []
+        for (name, vals), entry in zip(self.battery_runs(cand), self.battery):
+            dur = self.duration if entry.duration is None else entry.duration
+            rid = run_id(vals, dur, entry.events)
+            out.append((name, rid, vals, self.job(rid, vals, duration=dur, events=entry.events)))
+        return out
+
     def battery_runs(self, cand: dict[str, float]) -> list[tuple[str, dict[str, float]]]:
         """(battery name, every override) of each perturbed run of one candidate."""
         out = []
-        for name, st, add, scale in self.battery:
+        for name, st, add, scale, *_ in self.battery:
             v = {**self.fixed, **cand, **st}
             for k, a in add.items():
                 v[k] = self._base(k, v) + a
@@ -420,7 +450,12 @@ def _fingerprint(kind: str, f: BaseModel, info: TargetInfo, extra: dict) -> str:
     h = hashlib.sha256()
     h.update(kind.encode())
     # a grid sweep's fingerprint is what it was before `design` existed (its folders resume)
-    h.update(f.model_dump_json(exclude={"doc"} | ({"design"} if getattr(f, "design", None) == "grid" else set())).encode())
+    exclude: dict = {"doc": True, **({"design": True} if getattr(f, "design", None) == "grid" else {})}
+    runs = getattr(f, "battery", None)
+    if runs is not None and all(not b.events and b.duration is None for b in runs):
+        # a battery without events and durations has the fingerprint it had before they existed
+        exclude["battery"] = {"__all__": {"events", "duration"}}
+    h.update(f.model_dump_json(exclude=exclude).encode())
     h.update(info.model.model_dump_json(exclude={"span"}).encode())
     if info.scenario is not None:
         h.update(json.dumps(info.scenario.params, sort_keys=True).encode())
@@ -666,7 +701,33 @@ def load_tune(path: str | Path) -> TunePlan:
             if not (math.isfinite(v)):
                 raise src.error("S011", kp + ("scale", k), "a scale factor must be finite")
             scale[k] = float(v)
-        battery.append((br.name, st, add, scale))
+        events = ()
+        if br.events:
+            from ..events import parse_event_entries
+            from ..lang.symbols import parse_override, symbol_table
+
+            body_names = info.scenario.body_names() if info.scenario is not None else None
+            events = tuple(parse_event_entries(src, br.events, body_names, prefix=kp + ("events",)))
+            table = symbol_table(info.model)
+            for ev in events:  # a parameter event: a circuit parameter and a value it takes, checked now
+                if ev.param is None:
+                    continue
+                if ev.param not in table:
+                    raise ev.error("B063", "param", f"{ev.param!r} is not a parameter of circuit {info.model.name}",
+                                   suggest(ev.param, table))
+                for key, text in (("value", ev.value), ("start", ev.start)):
+                    if text is not None:
+                        try:
+                            parse_override(table, f"{ev.param}={text}")
+                        except UserError as x:
+                            raise ev.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+        dur = None
+        if br.duration is not None:
+            dur = _time(src, kp + ("duration",), br.duration, "duration")
+            if dur <= settle:
+                raise src.error("S014", kp + ("duration",),
+                                f"duration ({dur:g} s) must be longer than the settle ({settle:g} s)")
+        battery.append(BatteryEntry(br.name, st, add, scale, events, dur))
     plan = TunePlan(str(path), f.tune, info, duration, settle, fixed, names=names, low=np.array(lo),
                     high=np.array(hi), log=np.array(lg, dtype=bool), terms=terms, aggregate=ob.aggregate,
                     failed=ob.failed, battery=battery, population=f.population, generations=f.generations,

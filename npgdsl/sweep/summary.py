@@ -114,6 +114,11 @@ BODY_DERIVED: dict[str, tuple[str | None, str]] = {
     "effort": (None, "mean of the squared muscle activations over the window"),
     "diverged": (None, "the run stopped early (not finite, or a joint speed past max_joint_speed)"),
     "sim_time": (None, "simulated time reached, s"),
+    "events": (None, "how many events a tune battery's run adds (0 without)"),
+    "recovery_strides": (None, "after the first added event: strides until the gait is back "
+                               "(npgdsl.analysis.recovery: phases within 0.05, speed within 5 %); "
+                               "None without an event or when it does not come back"),
+    "recovered": (None, "the gait came back after the first added event (False without an event)"),
 }
 
 
@@ -149,9 +154,11 @@ def _agg(vals: Sequence[float], how: str):
 
 
 def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverged: bool,
-                 walk: Mapping[str, Any] | None = None) -> dict[str, Any]:
+                 walk: Mapping[str, Any] | None = None, events: Sequence[Any] = ()) -> dict[str, Any]:
     """Every metric of a body run: the flattened gait summary plus the aggregates, and ``walk``
-    (npgdsl.analysis.walks.walk_metrics: ``walks``, ``walk_score``, ...) when given."""
+    (npgdsl.analysis.walks.walk_metrics: ``walks``, ``walk_score``, ...) when given. ``events``:
+    the events the run added (a tune battery's, npgdsl.events.Event): how many, and how the gait
+    recovers after the first (npgdsl.analysis.recovery, from ``settle`` on)."""
     d = summary.model_dump(exclude={"notes"})
     out = flatten(d)
     legs = d.get("legs") or {}
@@ -168,6 +175,13 @@ def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverg
         out["effort"] = None
     out["diverged"] = bool(diverged)
     out["sim_time"] = float(t[-1]) if t.size else 0.0
+    out["events"] = len(events)
+    out["recovery_strides"], out["recovered"] = None, False
+    if events and "trunk.x" in trace and t.size:
+        from ..analysis.recovery import recovery
+
+        n = recovery(trace, min(e.t0 for e in events), settle=settle).get("strides")
+        out["recovery_strides"], out["recovered"] = n, n is not None
     if walk:
         out.update(walk)
     return out

@@ -344,8 +344,9 @@ class Runtime:
         sc = self.scenario.with_values(task.get("scenario") or {})
         bw = self.world(sc)
         circuit = {**self.base_circuit, **(task.get("circuit") or {})}
+        events = tuple(task.get("events") or ())
         res = run_bound(bw, sc, self.model, self.comp, circuit, duration=float(task["duration"]),
-                        arrays=self._arrays(circuit, bw.dt), neurons=())
+                        arrays=self._arrays(circuit, bw.dt), neurons=(), events=events)
         out["sim_seconds"] = float(res.wall)
         diverged = res.status != "ok"
         settle = self.spec.settle
@@ -354,7 +355,8 @@ class Runtime:
         from ..analysis.walks import walk_metrics
 
         out["metrics"] = body_metrics(summary, res.trace, settle, diverged,
-                                      walk_metrics(res.trace, res.status, sc.body, sc.legs, settle))
+                                      walk_metrics(res.trace, res.status, sc.body, sc.legs, settle),
+                                      events=events)
         if diverged:
             out["status"], out["error"] = "diverged", res.message
         if task.get("trace"):

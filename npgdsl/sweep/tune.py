@@ -27,7 +27,7 @@ import numpy as np
 from rich.console import Console
 
 from .engine import make_engine
-from .spec import TunePlan, load_tune, run_id, write_set_file
+from .spec import TunePlan, load_tune, write_set_file
 from .sweep import begin, outcome, progress_bar, warm_up
 from ..io.atomic import atomic_write_bytes
 
@@ -144,11 +144,10 @@ def run_tune(path: str | Path, workers: int | None = None, scheduler: str | None
                 tasks: dict[str, dict] = {}
                 for c in cands:
                     ids = []
-                    for bname, vals in plan.battery_runs(c):
-                        rid = run_id(vals, plan.duration)
+                    for bname, rid, vals, job in plan.battery_jobs(c):
                         ids.append(rid)
                         if rid not in tasks and rid not in store:
-                            tasks[rid] = {**plan.job(rid, vals), "params": vals, "battery": bname}
+                            tasks[rid] = {**job, "params": vals, "battery": bname}
                     per_cand.append(ids)
                 todo = list(tasks.values())
                 if todo:
