@@ -68,6 +68,8 @@ def test_battery_runs_carry_their_events_and_duration(tmp_path):
     ('J: "0.3, 0, 0 N*s"', 'J: "0.3, 0, 0 N"', 16, "B061", ["J"]),
     ("param: hind_drive,", "param: hind_driv,", 18, "B063", ["did you mean 'hind_drive'"]),
     ("value: 2}", "value: 2 s}", 18, "B061", ["value"]),
+    ("{event: step, param: hind_drive, t: 1.5 s, value: 2}", "{event: cut, signal: LH.foot.contakt, t: 1.5 s}", 18,
+     "B064", ["did you mean 'LH.foot.contact'"]),
     ("duration: 2.5 s", "duration: 0.5 s", 15, "S014", ["longer than the settle"]),
     ("duration: 2.5 s", "duration: 2.5", 15, "S011", ["needs a unit"]),
 ])
@@ -124,3 +126,30 @@ def test_the_cat_tune_file_loads():
     # the search starts where the scenario's set files leave the cat
     start = plan.decode(plan.x0)
     assert start["hind_drive"] == pytest.approx(1.0) and start["roll_place_gain"] == pytest.approx(5.0794, abs=1e-3)
+
+
+EVENT_TOKENS = ["{", "}", "[", "]", ", ", ": ", "event", "impulse", "force", "step", "ramp", "cut", "body", "trunk",
+                "LH.foot", "t", "from", "to", "J", "F", "param", "value", "start", "every", "signal", "hind_drive",
+                "LH.contact", "1 s", "-1 s", "1e400 s", "nan", "0.5", "2 ms", "\"0, 0.3, 0 N*s\"", "\"1, 2 N\"",
+                "'x'", "null", "~", "- ", "\n      ", "&a ", "*a", "1 s/m", "0 s"]
+
+
+def test_fuzzed_battery_events_end_in_a_located_error_or_a_plan(tmp_path):
+    """Whatever a battery entry's `events:` holds, loading the file gives a plan or a UserError
+    (a located diagnostic), never another exception."""
+    from hypothesis import HealthCheck, given, settings
+    from hypothesis import strategies as st
+
+    head, tail = TUNE.split('events: [{event: impulse, body: trunk, t: 1.5 s, J: "0.3, 0, 0 N*s"}]')
+    p = tmp_path / "f.yaml"
+
+    @settings(max_examples=int(__import__("os").environ.get("NPGDSL_FUZZ_EXAMPLES", "300")), deadline=None, suppress_health_check=list(HealthCheck), database=None)
+    @given(st.lists(st.sampled_from(EVENT_TOKENS), max_size=24).map("".join))
+    def prop(text):
+        p.write_text(head + "events: " + text + tail)
+        try:
+            load_tune(p)
+        except UserError as e:
+            assert e.code and str(e), text
+
+    prop()

@@ -709,7 +709,11 @@ def load_tune(path: str | Path) -> TunePlan:
             body_names = info.scenario.body_names() if info.scenario is not None else None
             events = tuple(parse_event_entries(src, br.events, body_names, prefix=kp + ("events",)))
             table = symbol_table(info.model)
-            for ev in events:  # a parameter event: a circuit parameter and a value it takes, checked now
+            signals = [sg.name for sg in info.model.signals]
+            for ev in events:  # a cut names a signal of the circuit; a parameter event a parameter and its value
+                if ev.kind == "cut" and ev.signal not in signals:
+                    raise ev.error("B064", "signal", f"{ev.signal!r} is not a signal of circuit {info.model.name}",
+                                   suggest(ev.signal, signals) if signals else "this circuit reads no signals")
                 if ev.param is None:
                     continue
                 if ev.param not in table:
