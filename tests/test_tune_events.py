@@ -153,3 +153,36 @@ def test_fuzzed_battery_events_end_in_a_located_error_or_a_plan(tmp_path):
             assert e.code and str(e), text
 
     prop()
+
+
+def test_a_bodyless_battery_run_takes_its_parameter_events(tmp_path):
+    """A fictive target's battery run with a step event: the step acts (a bodyless run has no
+    body to push: an impulse there is B062 when the file loads)."""
+    from npgdsl.sweep.target import runtime_for
+
+    text = """\
+tune: fe
+target: fictive
+duration: 4 s
+settle: 2 s
+parameters:
+  npg.extensor.T1.tau: {low: 50 ms, high: 400 ms}
+objective:
+  expr: "period"
+battery:
+  - {name: nominal}
+  - name: slow
+    events: [{event: step, param: npg.extensor.T1.tau, t: 0.5 s, value: 300 ms}]
+generations: 1
+"""
+    plan = load_tune(_write(tmp_path, text))
+    jobs = plan.battery_jobs(plan.decode(plan.x0))
+    rt = runtime_for(plan.info.spec(plan.settle))
+    (_, _, _, nominal), (_, _, _, slow) = jobs
+    a, b = rt.run_many([nominal, slow])
+    assert a["status"] == b["status"] == "ok"
+    assert b["metrics"]["period"] > a["metrics"]["period"] + 0.05, (a["metrics"]["period"], b["metrics"]["period"])
+    with pytest.raises(UserError) as ei:
+        load_tune(_write(tmp_path, text.replace("{event: step, param: npg.extensor.T1.tau, t: 0.5 s, value: 300 ms}",
+                                                 '{event: impulse, t: 1 s, J: "1, 0, 0 N*s"}'), "b.yaml"))
+    assert ei.value.code == "B062"

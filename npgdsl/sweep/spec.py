@@ -703,7 +703,7 @@ def load_tune(path: str | Path) -> TunePlan:
             scale[k] = float(v)
         events = ()
         if br.events:
-            from ..events import parse_event_entries
+            from ..events import BODY_KINDS, parse_event_entries
             from ..lang.symbols import parse_override, symbol_table
 
             body_names = info.scenario.body_names() if info.scenario is not None else None
@@ -711,6 +711,9 @@ def load_tune(path: str | Path) -> TunePlan:
             table = symbol_table(info.model)
             signals = [sg.name for sg in info.model.signals]
             for ev in events:  # a cut names a signal of the circuit; a parameter event a parameter and its value
+                if info.kind != "body" and ev.kind in BODY_KINDS:
+                    raise ev.error("B062", "body", f"a {ev.kind} event needs a body; target {info.name!r} has none",
+                                   "tune a body scenario (hindlegs, cat, ...), or use step, ramp and cut events")
                 if ev.kind == "cut" and ev.signal not in signals:
                     raise ev.error("B064", "signal", f"{ev.signal!r} is not a signal of circuit {info.model.name}",
                                    suggest(ev.signal, signals) if signals else "this circuit reads no signals")

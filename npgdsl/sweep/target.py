@@ -324,7 +324,8 @@ class Runtime:
         from .summary import fictive_summary
 
         dt = task.get("dt") or 0.5e-3
-        tr = simulate(self.comp, float(task["duration"]), dt, dict(task.get("circuit") or {}))
+        tr = simulate(self.comp, float(task["duration"]), dt, dict(task.get("circuit") or {}),
+                      events=tuple(task.get("events") or ()))
         out["sim_seconds"] = float(tr.meta.get("run_seconds", 0.0))
         h = tr[f"{self.spec.npg}.extensor.H"]
         s = fictive_summary(h, dt * tr.meta.get("record_every", 1), self.spec.settle)
@@ -367,8 +368,8 @@ class Runtime:
                                            meta={**res.meta, "overrides": dict(task.get("circuit") or {})}))
 
     def run_many(self, tasks: list[Mapping[str, Any]]) -> list[dict[str, Any]]:
-        """Several tasks; bodyless tasks without traces run as one vectorised kernel call."""
-        if self.spec.kind == "fictive" and len(tasks) > 1 and not any(t.get("trace") for t in tasks):
+        """Several tasks; bodyless tasks without traces or events run as one vectorised kernel call."""
+        if self.spec.kind == "fictive" and len(tasks) > 1 and not any(t.get("trace") or t.get("events") for t in tasks):
             from .vector import run_batch
 
             try:
