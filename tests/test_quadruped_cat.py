@@ -217,6 +217,41 @@ def test_release_frees_the_foreleg_of_its_load_vetoes():
     assert fired == 2
 
 
+def test_settle_rule_holds_a_hind_leg_down_until_the_other_has_settled():
+    """coord_settle_hind (docs/quadruped.md #67, #68): LegState.settled turns on coord_settle_delay
+    after the touchdown latch `loaded` (and off with it); while the other hind leg is loaded but not
+    yet settled, a hind leg's lift-off unit (extensor T2) is inhibited by the weight, so at a strong
+    weight no hind leg lifts off (its extensor phase ends) inside such a window; at 0 it does."""
+    delay = 0.1
+
+    def liftoffs_in_unsettled_windows(w):
+        out, _, _, _ = _run_cat(1.6, coord_settle_hind=w, coord_settle_delay=delay)
+        tr = out.trace
+        t = tr["time"]
+        n, checked = 0, 0
+        for leg, other in (("LH", "RH"), ("RH", "LH")):
+            loaded, settled = tr[f"s{other}.loaded"] > 0.5, tr[f"s{other}.settled"] > 0.5
+            assert not np.any(settled & ~loaded), other
+            # the clock: on exactly `delay` after each onset of the latch that lasts that long
+            ons = np.flatnonzero(loaded[1:] & ~loaded[:-1]) + 1
+            for k in ons:
+                after = np.flatnonzero(settled[k:])
+                if len(after) and loaded[k:k + after[0] + 1].all():
+                    assert abs(t[k + after[0]] - t[k] - delay) < 2.5e-3, (other, t[k])
+                    checked += 1
+            ext = tr[f"{leg}.npg.extensor.H"] >= 0.5
+            ends = np.flatnonzero(ext[:-1] & ~ext[1:]) + 1  # lift-off commands (E -> F)
+            # inside a window (10 ms in: the T2 unit's time constant), not at its edge
+            unsettled = loaded & ~settled
+            inner = np.array([unsettled[max(0, k - 20):k + 1].all() for k in range(len(t))])
+            n += int(inner[ends].sum())
+        assert checked >= 1
+        return n
+
+    assert liftoffs_in_unsettled_windows(0.0) >= 1  # the trot lifts a hind leg 20-23 ms after the other is loaded
+    assert liftoffs_in_unsettled_windows(3.0) == 0
+
+
 def test_speed_placement_reads_the_forward_speed():
     """coord_speed_place (std/coordination.circuit SpeedPlace, docs/quadruped.md #58): `fast` is
     the trunk's forward velocity above coord_speed_ref, low-passed with coord_speed_tau and
