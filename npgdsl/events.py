@@ -332,9 +332,11 @@ class ParamEvents:
 
     ``updates``: sorted (step, [(name, SI value), ...]) (a ramp every ``RAMP_EVERY``); :meth:`arrays_at` gives the P, I and D
     arrays for the parameter values in effect after an update. Parameters whose P entries are
-    affine in them (a drive, a level, a weight that keeps its sign: checked at three values)
-    are updated from per-parameter slopes and ``kernel.prepare`` (microseconds); any other is
-    evaluated exactly (``Compiled.arrays``, about a millisecond per update).
+    affine in them over the values the updates take (a drive, a level, a weight that keeps its
+    sign: checked at three values) are updated from per-parameter slopes and ``kernel.prepare``
+    (microseconds), after an exact first update where the value before it is off that line (a
+    weight ramped in from 0, whose channel changes at 0); any other is evaluated exactly
+    (``Compiled.arrays``: about 4 ms for a half body, 13 ms for the whole cat, per update).
     ``cuts``: (step, signal name) of the cut events."""
 
     def __init__(self, events: Sequence[Event], compiled, overrides: Mapping[str, float] | None, dt: float,
@@ -400,9 +402,15 @@ class ParamEvents:
         import numpy as np
 
         touched = np.zeros(P0.shape, dtype=int)
+        # a parameter whose value before its first update is off the line the updates lie on (a
+        # weight ramped in from 0 changes its channel at 0): its first update is evaluated exactly,
+        # and the slopes hold from there
+        self.refresh: set[str] = set()
         for name in self.names:
-            vals = [v for _, v in timeline[name]] + [self.base[name]]
+            vals = [v for _, v in timeline[name]]  # the values the run's updates take
             lo, hi = min(vals), max(vals)
+            if hi == lo:
+                lo, hi = min(lo, self.base[name]), max(hi, self.base[name])
             if hi == lo:
                 hi = lo + 1.0
             Pa = compiled.arrays({**self.overrides, name: lo}, dt)[1:4:2]
@@ -414,10 +422,16 @@ class ParamEvents:
             affine = (bool(np.all(same | fin)) and np.array_equal(Pa[1], Pb[1]) and np.array_equal(Pa[1], Pm[1])
                       and np.allclose(Pm[0][fin], 0.5 * (Pa[0][fin] + Pb[0][fin]), rtol=1e-12, atol=1e-300))
             if affine:
-                self.slopes[name] = (S, Pa[0] - S * lo)
+                c = Pa[0] - S * lo
+                self.slopes[name] = (S, c)
                 touched += (S != 0)
+                pred = np.where(same, Pa[0], c + S * self.base[name])  # the line at the value before
+                on_line = np.array_equal(Pa[1], I0) and np.allclose(pred, P0, rtol=1e-12, atol=1e-300, equal_nan=True)
+                if not on_line:
+                    self.refresh.add(name)
         if np.any(touched > 1):  # two parameters in one entry: no superposition
             self.slopes = {}
+            self.refresh = set()
         self.exact = [n for n in self.names if n not in self.slopes]
 
     def arrays_at(self, k_updates: Sequence[tuple[str, float]]):
@@ -432,13 +446,22 @@ class ParamEvents:
             return P, I, D
         if not hasattr(self, "_P"):
             self._P = self.P0.copy()
+            self._I = self.I0
             self._D = np.zeros(self.comp.layout.n_d)
             self._nz = {n: np.flatnonzero(self.slopes[n][0]) for n in self.names}
             k_updates = [(n, self.cur[n]) for n in self.names]
+        first = self.refresh & {name for name, _ in k_updates}
+        if first:  # off the line until now: this update exactly, the slopes from here on
+            self.refresh -= first
+            ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
+            _, P, _, I, D = self.comp.arrays(ov, self.dt)
+            self._P[:] = P
+            self._I = I
+            return self._P, self._I, D
         P = self._P
         for name, _ in k_updates:
             S, c = self.slopes[name]
             nz = self._nz[name]
             P[nz] = c[nz] + S[nz] * self.cur[name]
         self.comp.kernel.prepare(P, self.dt, self._D)
-        return P, self.I0, self._D
+        return P, self._I, self._D

@@ -372,3 +372,42 @@ def test_the_cat_push_example_walks_on_and_recovers(capsys, tmp_path):
     assert not s["fell"], s["fall_time"]
     rec = recovery(dict(np.load(out)), 6.0, settle=2.0)
     assert rec["strides"] is not None and rec["strides"] <= 3, rec
+
+
+def test_a_weight_ramped_in_from_zero_takes_the_slopes_after_one_exact_update(monkeypatch):
+    """A coupling weight whose value before the ramp is 0 (its channel changes at 0) ramped from
+    0.5 to 0.85: the first update is evaluated exactly, every later one from the slopes (one
+    Compiled.arrays call in the run, not one per update: a 12 s ramp of the whole cat took 40 s
+    and 4 GB before), and the run is the run with every update evaluated exactly, to 1e-9."""
+    from npgdsl import events as E
+
+    sc = load_scenario("cat")
+    m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    comp = compile_model(m)
+    ov = sc.circuit_overrides(m)
+    ev = parse_event_text("ramp param=coord_settle_hind from=0.2s to=0.6s start=0.5 value=0.85")
+    calls = {"n": 0}
+    real = type(comp).arrays
+
+    def counting(self, *a, **k):
+        calls["n"] += 1
+        return real(self, *a, **k)
+
+    monkeypatch.setattr(type(comp), "arrays", counting)
+    fast, _ = run_circuit(m, sc, compiled=comp, overrides=ov, duration=0.8, events=[ev])
+    n_fast = calls["n"]
+    assert n_fast <= 6, n_fast  # the run's own arrays, the three slope probes, the first update
+    init = E.ParamEvents.__init__
+
+    def exact_only(self, *a, **k):
+        init(self, *a, **k)
+        assert "coord_settle_hind" in self.refresh  # 0 is off the line of 0.5 .. 0.85
+        self.slopes, self.refresh, self.exact = {}, set(), list(self.names)
+
+    monkeypatch.setattr(E.ParamEvents, "__init__", exact_only)
+    calls["n"] = 0
+    slow, _ = run_circuit(m, sc, compiled=comp, overrides=ov, duration=0.8, events=[ev])
+    n_updates = int(round(0.4 / E.RAMP_EVERY)) + 1
+    assert calls["n"] - n_fast >= n_updates - 1, (calls["n"], n_fast)
+    for k in ("trunk.x", "trunk.roll", "trunk.pitch", "LH.grf", "RF.grf"):
+        assert np.allclose(fast.trace[k], slow.trace[k], rtol=0, atol=1e-9), k

@@ -52,6 +52,32 @@ def test_an_override_reaches_everything_that_depends_on_it():
     assert v["ti.level"] == 7.0 and v["base"] == 2.0
 
 
+def test_evaluating_symbols_leaves_no_reference_cycles():
+    """Parameter events evaluate a circuit's symbols inside the body loop, where the garbage
+    collector is off: an evaluation must leave nothing that only the collector frees (recursive
+    closures did: 1.5 MB per evaluation of the whole cat, 4 GB over a 12 s ramp)."""
+    import gc
+
+    extra = [("mid", km.ONE, SBinary(op="+", left=SRef(name="base"), right=SNum(value=1.0))),
+             ("fn", km.ONE, SCall(fn="select", args=(SRef(name="mid"), SRef(name="base"), SNum(value=0.0))))]
+    m = _model(extra)
+    evaluate_symbols(m, {"base": 3.0})  # warm
+    gc.collect()
+    was = gc.isenabled()
+    gc.disable()
+    try:
+        gc.set_debug(gc.DEBUG_SAVEALL)
+        for _ in range(3):
+            v = evaluate_symbols(m, {"base": 3.0})
+        assert v["fn"] == 3.0
+        assert gc.collect() == 0 and not gc.garbage, [type(o).__name__ for o in gc.garbage[:5]]
+    finally:
+        gc.set_debug(0)
+        gc.garbage.clear()
+        if was:
+            gc.enable()
+
+
 def test_a_cycle_is_an_error_naming_it():
     m = _model([("p", km.ONE, SRef(name="q")), ("q", km.ONE, SBinary(op="+", left=SRef(name="p"), right=SNum(value=1.0)))])
     with pytest.raises(UserError) as e:

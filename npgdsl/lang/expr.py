@@ -57,52 +57,54 @@ def evaluate(e: Expr, lookup: Callable[[Ref], float], mode: str = "ieee") -> flo
     domain, an overflow, or any result that is not finite.
     """
     strict = mode == "strict"
-    div = strict_div if strict else ieee_div
-    pw = strict_pow if strict else ieee_pow
+    return _ev(e, lookup, strict, strict_div if strict else ieee_div, strict_pow if strict else ieee_pow)
 
-    def ev(x: Expr):
-        if isinstance(x, Num):
-            if strict and x.value != x.value:
-                raise EvalError("a value that could not be determined (NaN)")
-            return x.value
-        if isinstance(x, Ref):
-            return lookup(x)
-        if isinstance(x, Binary):
-            op = x.op
-            if op == "and":
-                return bool(ev(x.left)) and bool(ev(x.right))
-            if op == "or":
-                return bool(ev(x.left)) or bool(ev(x.right))
-            a = ev(x.left)
-            b = ev(x.right)
-            if op == "+":
-                v = a + b
-            elif op == "-":
-                v = a - b
-            elif op == "*":
-                v = a * b
-            elif op == "/":
-                return div(a, b)
-            elif op == "^":
-                return pw(a, b)
-            else:
-                return _CMP[op](a, b)
-            return checked(v, f"{a!r} {op} {b!r}", a, b) if strict else v
-        if isinstance(x, Unary):
-            v = ev(x.arg)
-            return -v if x.op == "neg" else (not v)
-        if isinstance(x, Call):
-            b = BUILTINS[x.fn]
-            if x.fn == "select":
-                c, a1, a2 = x.args
-                return ev(a1) if ev(c) else ev(a2)
-            args = [ev(a) for a in x.args]
-            if not b.arity_ok(len(args)):
-                raise EvalError(f"{x.fn}() takes {b.arity_text}, got {len(args)}")
-            return (b.strict if strict else b.ieee)(*args)
-        raise TypeError(f"not an expression: {x!r}")  # pragma: no cover
 
-    return ev(e)
+def _ev(x: Expr, lookup: Callable[[Ref], float], strict: bool, div, pw):
+    """One node of :func:`evaluate`. A module-level function, not a recursive closure: a closure
+    that calls itself is a reference cycle, and parameter events evaluate symbols inside the body
+    loop, where the garbage collector is off (each evaluation of the whole cat's symbols left
+    1.5 MB of such cycles behind)."""
+    if isinstance(x, Num):
+        if strict and x.value != x.value:
+            raise EvalError("a value that could not be determined (NaN)")
+        return x.value
+    if isinstance(x, Ref):
+        return lookup(x)
+    if isinstance(x, Binary):
+        op = x.op
+        if op == "and":
+            return bool(_ev(x.left, lookup, strict, div, pw)) and bool(_ev(x.right, lookup, strict, div, pw))
+        if op == "or":
+            return bool(_ev(x.left, lookup, strict, div, pw)) or bool(_ev(x.right, lookup, strict, div, pw))
+        a = _ev(x.left, lookup, strict, div, pw)
+        b = _ev(x.right, lookup, strict, div, pw)
+        if op == "+":
+            v = a + b
+        elif op == "-":
+            v = a - b
+        elif op == "*":
+            v = a * b
+        elif op == "/":
+            return div(a, b)
+        elif op == "^":
+            return pw(a, b)
+        else:
+            return _CMP[op](a, b)
+        return checked(v, f"{a!r} {op} {b!r}", a, b) if strict else v
+    if isinstance(x, Unary):
+        v = _ev(x.arg, lookup, strict, div, pw)
+        return -v if x.op == "neg" else (not v)
+    if isinstance(x, Call):
+        b = BUILTINS[x.fn]
+        if x.fn == "select":
+            c, a1, a2 = x.args
+            return _ev(a1, lookup, strict, div, pw) if _ev(c, lookup, strict, div, pw) else _ev(a2, lookup, strict, div, pw)
+        args = [_ev(a, lookup, strict, div, pw) for a in x.args]
+        if not b.arity_ok(len(args)):
+            raise EvalError(f"{x.fn}() takes {b.arity_text}, got {len(args)}")
+        return (b.strict if strict else b.ieee)(*args)
+    raise TypeError(f"not an expression: {x!r}")  # pragma: no cover
 
 
 # --------------------------------------------------------------------------

@@ -50,6 +50,29 @@ def symbol_table(model: CheckedModel) -> dict[str, Symbol]:
     return {s.name: s for s in model.symbols}
 
 
+def _visit(name: str, path: list[str], table: Mapping[str, Symbol], values: dict[str, float],
+           state: dict[str, int]) -> None:
+    """Evaluate symbol ``name`` into ``values``, its references first. A module-level function,
+    not a closure: a recursive closure is a reference cycle, and a run's parameter events call
+    this inside the body loop, where the garbage collector is off (docs/internals.md)."""
+    if name in values:
+        return
+    mark = state.get(name)
+    if mark == 1:
+        cycle = path[path.index(name):] + [name]
+        raise UserError("E093", "symbol defaults form a cycle: " + " -> ".join(cycle),
+                        "override one of them with --set, or fix the circuit")
+    state[name] = 1
+    sym = table[name]
+    # iterative over the refs, recursive over depth (defaults are shallow)
+    for ref in sexpr_refs(sym.default):
+        if ref not in table:
+            raise UserError("E093", f"symbol {name}: its default refers to unknown symbol {ref!r}")
+        _visit(ref, path + [name], table, values, state)
+    values[name] = _eval(sym.default, values, name)
+    state[name] = 2
+
+
 def evaluate_symbols(model: CheckedModel, overrides: Mapping[str, float] | None = None) -> dict[str, float]:
     """All symbols of ``model`` as SI floats, with ``overrides`` (name -> SI value) applied.
 
@@ -62,27 +85,8 @@ def evaluate_symbols(model: CheckedModel, overrides: Mapping[str, float] | None 
             raise _unknown(name, table)
     values: dict[str, float] = {n: float(v) for n, v in overrides.items()}
     state: dict[str, int] = {}  # 1 = on the stack, 2 = done
-
-    def visit(name: str, path: list[str]) -> None:
-        if name in values:
-            return
-        mark = state.get(name)
-        if mark == 1:
-            cycle = path[path.index(name):] + [name]
-            raise UserError("E093", "symbol defaults form a cycle: " + " -> ".join(cycle),
-                            "override one of them with --set, or fix the circuit")
-        state[name] = 1
-        sym = table[name]
-        # iterative over the refs, recursive over depth (defaults are shallow)
-        for ref in sexpr_refs(sym.default):
-            if ref not in table:
-                raise UserError("E093", f"symbol {name}: its default refers to unknown symbol {ref!r}")
-            visit(ref, path + [name])
-        values[name] = _eval(sym.default, values, name)
-        state[name] = 2
-
     for sym in model.symbols:
-        visit(sym.name, [])
+        _visit(sym.name, [], table, values, state)
     if overrides:
         bad = next(violations(model.kinds, model.neurons, values), None)
         if bad is not None:
