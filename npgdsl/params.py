@@ -45,6 +45,7 @@ PARAMS: dict[str, tuple[Dim, str]] = {
     "friction": (DIMENSIONLESS, "friction coefficient of feet and ground"),
     "fmax_scale": (DIMENSIONLESS, "factor on every muscle's maximal force"),
     "max_joint_speed": (ANGULAR_SPEED, "divergence bound on |dq| of the leg joints"),
+    "stop_height": (LENGTH, "the run ends once a girdle's joint line is below this height (0: never; a fallen body)"),
     "activation_init": (DIMENSIONLESS, "initial activation of every muscle"),
     "solve_feet": (DIMENSIONLESS, "1: adjust each leg's 'solve' joint to put its foot at <leg>.foot_height; 0: angles as given"),
 }
@@ -59,6 +60,7 @@ DOMAINS: dict[str, tuple[tuple[str, float], ...]] = {
     "friction": ((">=", 0.0),),
     "fmax_scale": ((">=", 0.0),),
     "max_joint_speed": ((">", 0.0),),
+    "stop_height": ((">=", 0.0),),
     "activation_init": ((">=", 0.0), ("<=", 1.0)),
     "*.activation": ((">=", 0.0), ("<=", 1.0)),
     "*.foot_still": ((">=", 0.0), ("<=", 1.0)),

@@ -9,6 +9,7 @@ tune: cat-lateral
 target: cat
 duration: 12 s
 settle: 1 s
+set: {stop_height: 0.12 m}   # a run ends once a girdle is below 12 cm (a fallen cat): no simulating the rest
 parameters:
   fore_drive:          {low: 0.4, high: 1.2}
   hind_drive:          {low: 0.2, high: 1.5}
@@ -30,7 +31,7 @@ parameters:
   pitch_k_hind:        {low: 0, high: 2}
 objective:
   terms:
-    - {expr: "(sim_time - fall_time) if fell else 0", weight: 3}
+    - {expr: "(duration - fall_time) if fell else 0", weight: 3}
     - {expr: "fell", weight: 5}
     - {expr: "abs(speed_mean - 0.6)", weight: 10}
     - expr: >-

@@ -5,13 +5,14 @@
 # 6.76 s, back -0.15 m/s at 6.37 s (J = 3.03 kg, the body's mass, times the velocity change).
 #   nice -n 10 npgc tune examples/sweeps/cat_tune.yaml -j 2 --out runs/tune-cat
 # The best values (runs/tune-cat/best.yaml) go to a run with `npgc sim cat --set-file FILE`.
-# The score, per run: 3 per second of the run lost to a fall and 5 for falling; 1 per 0.1 m/s off
+# The score, per run: 3 per second of the run's duration lost to a fall and 5 for falling; 1 per 0.1 m/s off
 # 0.6 m/s; after a push, half a point per stride the gait takes to come back (5 if it does not);
 # on the runs without a push that walk to the end, 0.5 a leg per 0.01 of duty factor below 0.61.
 tune: cat-duty
 target: cat
 duration: 20 s
 settle: 2 s
+set: {stop_height: 0.12 m}   # a run ends once a girdle is below 12 cm (a fallen cat): no simulating the rest
 parameters:
   hind_drive:                  {low: 0.2, high: 1.5}
   fore_drive:                  {low: 0.4, high: 1.2}
@@ -38,7 +39,7 @@ parameters:
   pitch_kv:                    {low: 0 s, high: 1 s}
 objective:
   terms:
-    - {expr: "(sim_time - fall_time) if fell else 0", weight: 3}
+    - {expr: "(duration - fall_time) if fell else 0", weight: 3}
     - {expr: "fell", weight: 5}
     - {expr: "abs(speed_mean - 0.6)", weight: 10}
     - {expr: "((0.5 * recovery_strides if recovered else 5) if events > 0 and not fell else 0)", weight: 1}

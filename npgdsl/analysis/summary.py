@@ -447,6 +447,11 @@ def _scalar(v: Any) -> float | None:
         return None
 
 
+def _stop_reason(stopped: Mapping[str, Any]) -> str:
+    return (f"{stopped.get('girdle', 'a girdle')} below stop_height ({float(stopped.get('stop_height', 0.0)):g} m): "
+            "the run stopped")
+
+
 def read_meta(trace: Mapping[str, Any]) -> dict[str, Any]:
     """Run metadata carried inside a trace (``__meta__`` JSON or ``meta.*`` keys)."""
     meta: dict[str, Any] = {}
@@ -510,9 +515,13 @@ def analyze(
     if time.size < 2:
         return GaitSummary(**base, notes=("trace has fewer than two samples",))
 
+    stopped = md.get("stopped") if isinstance(md.get("stopped"), Mapping) else None
     w = time >= settle
     if not np.any(w):
         notes.append(f"trace ends at {time[-1]:.3f} s, before the {settle} s of settling: nothing analysed")
+        if stopped:  # the run stopped itself on a fallen body (stop_height): a fall all the same
+            return GaitSummary(**base, fell=True, fall_time=float(stopped.get("t", time[-1])),
+                               fall_reason=_stop_reason(stopped), notes=tuple(notes))
         return GaitSummary(**base, notes=tuple(notes))
     tw = time[w]
     t0, t1 = float(tw[0]), float(tw[-1])
@@ -568,6 +577,8 @@ def analyze(
         elif out.get("fell") is None:
             out["fell"] = False
 
+    if stopped and not out.get("fell"):  # down below stop_height before the band or a collapse saw it
+        out["fell"], out["fall_time"], out["fall_reason"] = True, float(stopped.get("t", t1)), _stop_reason(stopped)
     if out.get("fell") and out.get("fall_time") is not None and len(tw) and out["fall_time"] <= float(tw[0]):
         notes.append(f"fallen already when the window begins at {float(tw[0]):.2f} s ({out.get('fall_reason')}): "
                      f"the fall is at or before then; a shorter settle (--settle) dates it")

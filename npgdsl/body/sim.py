@@ -77,6 +77,7 @@ CONTACTS_FROM_GEOMETRY = True
 # (every trace key; against the reference sources of CONTACTS_FROM_GEOMETRY = False the
 # foot forces agree to round-off); False: the Python loop.
 NATIVE_LOOP = True
+STOP_CHECK = 0.1  # s between the checks of the scenario parameter stop_height (not in the paper)
 
 
 def _native_world(bw):
@@ -308,6 +309,22 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     rearms = 0
     ev = events
     next_ev = ev.next(0) if ev is not None else 1 << 62
+    # stop_height (a scenario parameter, 0 = off): the run ends once a girdle's joint line is
+    # below it, checked every STOP_CHECK s on the last recorded sample (a fallen body: sweeps and
+    # tuning need not simulate the rest)
+    stop_h = float(Pm.get("stop_height", 0.0) or 0.0)
+    stop_every = max(stride, int(round(STOP_CHECK / dt / stride)) * stride) if stop_h > 0 else n + 1
+    stopped: dict | None = None
+
+    def fallen(k_exec: int) -> dict | None:
+        """Whether the body is down after ``k_exec`` executed steps (its last recorded row)."""
+        row = (k_exec - 1) // stride
+        if row < 0 or not np.isfinite(R[row, 0]):
+            return None
+        tr1 = _trace(bw, binding, R[row:row + 1])
+        low = [(float(tr1[f"{g}.z"][0]), g) for g in bw.scenario.body.girdles if f"{g}.z" in tr1]
+        z, g = min(low) if low else (float(tr1["trunk.z"][0]), "trunk")
+        return {"t": float(R[row, 0]), "girdle": g, "z": z} if z < stop_h else None
     reset_cmd = 1
 
     def rearm():
@@ -338,6 +355,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         for i in range(n_py):
             if i % every == 0 and progress is not None:
                 progress(i * dt, n * dt)
+            if i and i % stop_every == 0:
+                stopped = fallen(i)
+                if stopped is not None:
+                    break
             if i == next_ev:
                 reset_cmd = ev.apply(i, buf, nat)
                 next_ev = ev.next(i + 1)
@@ -368,7 +389,13 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
             NP, NF = nat.NP, nat.NF
             chunk = min(every, max(1, int(round(0.05 / dt))))  # back in Python (Ctrl-C, progress)
             i = 1
+            next_stop = stop_every
             while i < n:
+                if i >= next_stop:
+                    next_stop += stop_every
+                    stopped = fallen(i)
+                    if stopped is not None:
+                        break
                 if progress is not None and i % every == 0:
                     progress(i * dt, n * dt)
                 if i == next_ev:
@@ -390,7 +417,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                 message = _divergence_message(bad, i * dt, nat.view(NT.NF_Q), nat.view(NT.NF_DQ),
                                               buf.view("sig"), bw, binding, bound)
                 break
-            if status == "ok":
+            if status == "ok" and stopped is None:
                 i = n - 1
             t_step += NF[-1]
     finally:
@@ -402,7 +429,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         if ev is not None:
             ev.finish(nat)
         buf.copy_back()
-    steps = i + 1 if status == "ok" else i
+    steps = i if stopped is not None else (i + 1 if status == "ok" else i)
     if progress is not None:
         progress(steps * dt, n * dt)
     nrows = min(R.shape[0], (steps - 1) // stride + 1 if steps > 0 else 0)
@@ -425,6 +452,8 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
                               [-sc.body.ground.size[1] / 2, sc.body.ground.size[1] / 2]]}
     if ev is not None:
         meta["events"] = ev.describe()
+    if stopped is not None:
+        meta["stopped"] = {**stopped, "stop_height": stop_h}
     if timing:
         meta["world_step_s"] = t_step
     return SimResult(trace, status, message, steps * dt, steps, wall, meta)

@@ -114,6 +114,8 @@ BODY_DERIVED: dict[str, tuple[str | None, str]] = {
     "effort": (None, "mean of the squared muscle activations over the window"),
     "diverged": (None, "the run stopped early (not finite, or a joint speed past max_joint_speed)"),
     "sim_time": (None, "simulated time reached, s"),
+    "duration": (None, "the run's planned duration, s (sim_time is shorter when it stopped: diverged, or stop_height)"),
+    "stopped": (None, "the run stopped itself on a fallen body (the scenario parameter stop_height)"),
     "events": (None, "how many events a tune battery's run adds (0 without)"),
     "recovery_strides": (None, "after the first added event: strides until the gait is back "
                                "(npgdsl.analysis.recovery: phases within 0.05, speed within 5 %); "
@@ -154,7 +156,8 @@ def _agg(vals: Sequence[float], how: str):
 
 
 def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverged: bool,
-                 walk: Mapping[str, Any] | None = None, events: Sequence[Any] = ()) -> dict[str, Any]:
+                 walk: Mapping[str, Any] | None = None, events: Sequence[Any] = (),
+                 duration: float | None = None, stopped: bool = False) -> dict[str, Any]:
     """Every metric of a body run: the flattened gait summary plus the aggregates, and ``walk``
     (npgdsl.analysis.walks.walk_metrics: ``walks``, ``walk_score``, ...) when given. ``events``:
     the events the run added (a tune battery's, npgdsl.events.Event): how many, and how the gait
@@ -175,6 +178,8 @@ def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverg
         out["effort"] = None
     out["diverged"] = bool(diverged)
     out["sim_time"] = float(t[-1]) if t.size else 0.0
+    out["duration"] = float(duration) if duration is not None else out["sim_time"]
+    out["stopped"] = bool(stopped)
     out["events"] = len(events)
     out["recovery_strides"], out["recovered"] = None, False
     if events and "trunk.x" in trace and t.size:

@@ -208,7 +208,7 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
 # Body values (body.<key path>) always shape the world: a run with other body values builds
 # its own (the world's legs, joints and segments, and the binding's muscles, come from them)
 NON_WORLD_PARAMS = frozenset({"duration", "record_dt", "push", "start_speed", "start_pitch", "start_height",
-                              "fmax_scale", "max_joint_speed", "activation_init", "solve_feet"})
+                              "fmax_scale", "max_joint_speed", "activation_init", "solve_feet", "stop_height"})
 MAX_WORLDS = 8
 
 _RUNTIMES: dict[str, "Runtime"] = {}
@@ -352,12 +352,14 @@ class Runtime:
         diverged = res.status != "ok"
         settle = self.spec.settle
         summary = analyze(res.trace, settle=settle, meta={"steps": res.steps, "wall_time": res.wall,
-                                                          "leg_lengths": res.meta.get("leg_lengths")})
+                                                          "leg_lengths": res.meta.get("leg_lengths"),
+                                                          "stopped": res.meta.get("stopped")})
         from ..analysis.walks import walk_metrics
 
         out["metrics"] = body_metrics(summary, res.trace, settle, diverged,
                                       walk_metrics(res.trace, res.status, sc.body, sc.legs, settle),
-                                      events=events)
+                                      events=events, duration=float(task["duration"]),
+                                      stopped=res.meta.get("stopped") is not None)
         if diverged:
             out["status"], out["error"] = "diverged", res.message
         if task.get("trace"):
