@@ -186,3 +186,35 @@ generations: 1
         load_tune(_write(tmp_path, text.replace("{event: step, param: npg.extensor.T1.tau, t: 0.5 s, value: 300 ms}",
                                                  '{event: impulse, t: 1 s, J: "1, 0, 0 N*s"}'), "b.yaml"))
     assert ei.value.code == "B062"
+
+
+def test_a_sweep_adds_its_events_to_every_run(tmp_path):
+    """`events:` in a sweep file: checked when it loads (the same checks as a battery's), added to
+    every run, in the run ids; a sweep without events keeps its ids."""
+    from npgdsl.sweep.spec import load_sweep
+    from npgdsl.sweep.sweep import run_sweep
+
+    base = """\
+sweep: ev
+target: hindlegs
+duration: 3 s
+settle: 1 s
+parameters:
+  hind_drive: [1.0, 1.5]
+metrics: [speed_mean, events, recovered]
+"""
+    pushed = base + 'events: [{event: impulse, body: trunk, t: 1.5 s, J: "0.3, 0, 0 N*s"}]\n'
+    a = load_sweep(_write(tmp_path, base, "a.yaml"))
+    b = load_sweep(_write(tmp_path, pushed, "b.yaml"))
+    assert a.events == () and len(b.events) == 1
+    assert [r.run_id for r in a.runs] == [run_id(r.values, 3.0) for r in a.runs]
+    assert [r.run_id for r in b.runs] == [run_id(r.values, 3.0, b.events) for r in b.runs]
+    assert b.task(b.runs[0])["events"] == b.events and "events" not in a.task(a.runs[0])
+    ra = run_sweep(tmp_path / "a.yaml", workers=1, out=tmp_path / "ra")
+    rb = run_sweep(tmp_path / "b.yaml", workers=1, out=tmp_path / "rb")
+    fa, fb = ra.frame.sort_values("hind_drive"), rb.frame.sort_values("hind_drive")
+    assert list(fa["events"]) == [0, 0] and list(fb["events"]) == [1, 1]
+    assert (abs(fa["speed_mean"].values - fb["speed_mean"].values) > 0.01).all()
+    with pytest.raises(UserError) as ei:
+        load_sweep(_write(tmp_path, pushed.replace("body: trunk", "body: trunc"), "c.yaml"))
+    assert ei.value.code == "B062" and re.search(r"c\.yaml:8:\d+", str(ei.value)), str(ei.value)

@@ -91,6 +91,7 @@ class SweepFile(_Common):
     metrics: Optional[list[str]] = None
     trace: bool = False
     vectorize: bool = True
+    events: list[Any] = []  # scenario events added to every run, as a scenario file's `events:` writes them
 
 
 class TuneParam(_M):
@@ -219,6 +220,10 @@ class SweepPlan(_PlanBase):
     vectorize: bool = True
     duplicates: int = 0
     design: str = "grid"
+    events: tuple = ()  # npgdsl.events.Event, added to every run
+
+    def task(self, run: Run, trace: str | None = None, duration: float | None = None) -> dict:
+        return self.job(run.run_id, run.values, trace, duration, events=self.events, index=run.index)
 
     def _manifest(self) -> dict:
         return {"runs": len(self.runs), "parameters": self.param_names, "metrics": self.metrics,
@@ -455,6 +460,8 @@ def _fingerprint(kind: str, f: BaseModel, info: TargetInfo, extra: dict) -> str:
     if runs is not None and all(not b.events and b.duration is None for b in runs):
         # a battery without events and durations has the fingerprint it had before they existed
         exclude["battery"] = {"__all__": {"events", "duration"}}
+    if isinstance(f, SweepFile) and not f.events:
+        exclude["events"] = True  # likewise a sweep without events
     h.update(f.model_dump_json(exclude=exclude).encode())
     h.update(info.model.model_dump_json(exclude={"span"}).encode())
     if info.scenario is not None:
@@ -532,6 +539,40 @@ def _bounds(src: Located, info: TargetInfo, name: str, kp: tuple, spec) -> tuple
     if spec.log and lo <= 0:
         raise src.error("S014", kp + ("low",), "log: true needs positive bounds")
     return lo, hi
+
+
+def _events(src: Located, info: TargetInfo, entries: list, kp: tuple) -> tuple:
+    """A sweep's or a battery run's ``events:`` (npgdsl.events), checked now, at each event's place:
+    kind, fields, units, times, the body's name (B060-B062), a cut's signal (B064), a step's
+    parameter and its value (B063, B061), a body event on a bodyless target (B062)."""
+    if not entries:
+        return ()
+    from ..events import BODY_KINDS, parse_event_entries
+    from ..lang.symbols import parse_override, symbol_table
+
+    body_names = info.scenario.body_names() if info.scenario is not None else None
+    events = tuple(parse_event_entries(src, entries, body_names, prefix=kp))
+    table = symbol_table(info.model)
+    signals = [sg.name for sg in info.model.signals]
+    for ev in events:
+        if info.kind != "body" and ev.kind in BODY_KINDS:
+            raise ev.error("B062", "body", f"a {ev.kind} event needs a body; target {info.name!r} has none",
+                           "use a body scenario (hindlegs, cat, ...), or step, ramp and cut events")
+        if ev.kind == "cut" and ev.signal not in signals:
+            raise ev.error("B064", "signal", f"{ev.signal!r} is not a signal of circuit {info.model.name}",
+                           suggest(ev.signal, signals) if signals else "this circuit reads no signals")
+        if ev.param is None:
+            continue
+        if ev.param not in table:
+            raise ev.error("B063", "param", f"{ev.param!r} is not a parameter of circuit {info.model.name}",
+                           suggest(ev.param, table))
+        for key, text in (("value", ev.value), ("start", ev.start)):
+            if text is not None:
+                try:
+                    parse_override(table, f"{ev.param}={text}")
+                except UserError as x:
+                    raise ev.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+    return events
 
 
 def load_sweep(path: str | Path) -> SweepPlan:
@@ -620,9 +661,10 @@ def load_sweep(path: str | Path) -> SweepPlan:
     else:
         points = [{**dict(zip([n for n, _ in axes], combo)), **d}
                   for combo in itertools.product(*[v for _, v in axes]) for d in draws]
+    events = _events(src, info, f.events, ("events",))
     for params in points:
         values = {**fixed, **params}
-        rid = run_id(values, duration)
+        rid = run_id(values, duration, events)
         if rid in seen:
             dups += 1
             continue
@@ -631,8 +673,8 @@ def load_sweep(path: str | Path) -> SweepPlan:
     if info.kind == "body" and f.vectorize and "vectorize" in src.data:
         pass  # body runs are never vectorised; the key is accepted for uniformity
     plan = SweepPlan(str(path), f.sweep, info, duration, settle, fixed, runs=runs, param_names=names,
-                     metrics=metrics, trace=f.trace, vectorize=f.vectorize and info.kind == "fictive",
-                     duplicates=dups, fingerprint=fingerprint, design=f.design)
+                     metrics=metrics, trace=f.trace, vectorize=f.vectorize and info.kind == "fictive" and not events,
+                     duplicates=dups, fingerprint=fingerprint, design=f.design, events=events)
     return plan
 
 
@@ -701,33 +743,7 @@ def load_tune(path: str | Path) -> TunePlan:
             if not (math.isfinite(v)):
                 raise src.error("S011", kp + ("scale", k), "a scale factor must be finite")
             scale[k] = float(v)
-        events = ()
-        if br.events:
-            from ..events import BODY_KINDS, parse_event_entries
-            from ..lang.symbols import parse_override, symbol_table
-
-            body_names = info.scenario.body_names() if info.scenario is not None else None
-            events = tuple(parse_event_entries(src, br.events, body_names, prefix=kp + ("events",)))
-            table = symbol_table(info.model)
-            signals = [sg.name for sg in info.model.signals]
-            for ev in events:  # a cut names a signal of the circuit; a parameter event a parameter and its value
-                if info.kind != "body" and ev.kind in BODY_KINDS:
-                    raise ev.error("B062", "body", f"a {ev.kind} event needs a body; target {info.name!r} has none",
-                                   "tune a body scenario (hindlegs, cat, ...), or use step, ramp and cut events")
-                if ev.kind == "cut" and ev.signal not in signals:
-                    raise ev.error("B064", "signal", f"{ev.signal!r} is not a signal of circuit {info.model.name}",
-                                   suggest(ev.signal, signals) if signals else "this circuit reads no signals")
-                if ev.param is None:
-                    continue
-                if ev.param not in table:
-                    raise ev.error("B063", "param", f"{ev.param!r} is not a parameter of circuit {info.model.name}",
-                                   suggest(ev.param, table))
-                for key, text in (("value", ev.value), ("start", ev.start)):
-                    if text is not None:
-                        try:
-                            parse_override(table, f"{ev.param}={text}")
-                        except UserError as x:
-                            raise ev.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+        events = _events(src, info, br.events, kp + ("events",))
         dur = None
         if br.duration is not None:
             dur = _time(src, kp + ("duration",), br.duration, "duration")
