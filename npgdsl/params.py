@@ -46,6 +46,7 @@ PARAMS: dict[str, tuple[Dim, str]] = {
     "fmax_scale": (DIMENSIONLESS, "factor on every muscle's maximal force"),
     "max_joint_speed": (ANGULAR_SPEED, "divergence bound on |dq| of the leg joints"),
     "stop_height": (LENGTH, "the run ends once a girdle's joint line is below this height (0: never; a fallen body)"),
+    "stop_tilt": (ANGLE, "the run ends once the trunk's |roll| or |pitch| is above this angle (0: never; a body on its side)"),
     "activation_init": (DIMENSIONLESS, "initial activation of every muscle"),
     "solve_feet": (DIMENSIONLESS, "1: adjust each leg's 'solve' joint to put its foot at <leg>.foot_height; 0: angles as given"),
 }
@@ -61,6 +62,7 @@ DOMAINS: dict[str, tuple[tuple[str, float], ...]] = {
     "fmax_scale": ((">=", 0.0),),
     "max_joint_speed": ((">", 0.0),),
     "stop_height": ((">=", 0.0),),
+    "stop_tilt": ((">=", 0.0),),
     "activation_init": ((">=", 0.0), ("<=", 1.0)),
     "*.activation": ((">=", 0.0), ("<=", 1.0)),
     "*.foot_still": ((">=", 0.0), ("<=", 1.0)),

@@ -98,3 +98,21 @@ def test_the_python_loop_stops_where_the_native_loop_does(hind, monkeypatch):
     assert py.meta["loop"] == "python" and nat.meta["loop"] == "native"
     assert py.meta["stopped"] == nat.meta["stopped"] and py.steps == nat.steps
     assert np.array_equal(py.trace["hip.z"], nat.trace["hip.z"])
+
+
+def test_stop_tilt_ends_a_run_on_its_side():
+    """stop_tilt: the run ends once the trunk's |roll| or |pitch| passes it (the whole cat with a
+    settle rule at 1 rolls over in its first stride, docs/quadruped.md #67)."""
+    sc = load_scenario("cat", ["stop_tilt=20deg"])
+    m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    comp = compile_model(m)
+    ov = {**sc.circuit_overrides(m), "coord_settle_hind": 1.0}
+    res, _ = run_circuit(m, sc, compiled=comp, duration=3.0, overrides=ov)
+    st = res.meta["stopped"]
+    assert st["angle"] in ("roll", "pitch") and abs(st["value"]) > np.radians(20)
+    full, _ = run_circuit(m, load_scenario("cat"), compiled=comp, duration=3.0, overrides=ov)
+    k = f"trunk.{st['angle']}"
+    past = full.trace["time"][np.argmax(np.abs(full.trace[k]) > np.radians(20))]
+    assert past <= res.trace["time"][-1] <= past + STOP_CHECK + 1e-9
+    s = analyze(res.trace, settle=0.2, meta=res.meta)
+    assert s.fell and s.fall_time <= st["t"] + 1e-9

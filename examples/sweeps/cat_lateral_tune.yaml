@@ -9,7 +9,7 @@ tune: cat-lateral
 target: cat
 duration: 12 s
 settle: 1 s
-set: {stop_height: 0.12 m}   # a run ends once a girdle is below 12 cm (a fallen cat): no simulating the rest
+set: {stop_height: 0.12 m, stop_tilt: 35 deg}   # a run ends once a girdle is below 12 cm or the trunk tilts past 35 deg (a fallen cat)
 parameters:
   fore_drive:          {low: 0.4, high: 1.2}
   hind_drive:          {low: 0.2, high: 1.5}

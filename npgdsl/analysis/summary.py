@@ -448,6 +448,9 @@ def _scalar(v: Any) -> float | None:
 
 
 def _stop_reason(stopped: Mapping[str, Any]) -> str:
+    if "angle" in stopped:
+        return (f"trunk {stopped['angle']} beyond stop_tilt ({math.degrees(float(stopped.get('stop_tilt', 0.0))):g} deg): "
+                "the run stopped")
     return (f"{stopped.get('girdle', 'a girdle')} below stop_height ({float(stopped.get('stop_height', 0.0)):g} m): "
             "the run stopped")
 

@@ -312,8 +312,11 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     # stop_height (a scenario parameter, 0 = off): the run ends once a girdle's joint line is
     # below it, checked every STOP_CHECK s on the last recorded sample (a fallen body: sweeps and
     # tuning need not simulate the rest)
+    # and stop_tilt (0 = off): once the trunk's |roll| or |pitch| is above it (a body on its side)
     stop_h = float(Pm.get("stop_height", 0.0) or 0.0)
-    stop_every = max(stride, int(round(STOP_CHECK / dt / stride)) * stride) if stop_h > 0 else n + 1
+    stop_a = float(Pm.get("stop_tilt", 0.0) or 0.0)
+    stop_every = (max(stride, int(round(STOP_CHECK / dt / stride)) * stride) if stop_h > 0 or stop_a > 0
+                  else n + 1)
     stopped: dict | None = None
 
     def fallen(k_exec: int) -> dict | None:
@@ -322,9 +325,17 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
         if row < 0 or not np.isfinite(R[row, 0]):
             return None
         tr1 = _trace(bw, binding, R[row:row + 1])
-        low = [(float(tr1[f"{g}.z"][0]), g) for g in bw.scenario.body.girdles if f"{g}.z" in tr1]
-        z, g = min(low) if low else (float(tr1["trunk.z"][0]), "trunk")
-        return {"t": float(R[row, 0]), "girdle": g, "z": z} if z < stop_h else None
+        t1 = float(R[row, 0])
+        if stop_h > 0:
+            low = [(float(tr1[f"{g}.z"][0]), g) for g in bw.scenario.body.girdles if f"{g}.z" in tr1]
+            z, g = min(low) if low else (float(tr1["trunk.z"][0]), "trunk")
+            if z < stop_h:
+                return {"t": t1, "girdle": g, "z": z}
+        if stop_a > 0:
+            for k in ("trunk.roll", "trunk.pitch"):
+                if k in tr1 and abs(float(tr1[k][0])) > stop_a:
+                    return {"t": t1, "angle": k.split(".")[1], "value": float(tr1[k][0])}
+        return None
     reset_cmd = 1
 
     def rearm():
@@ -453,7 +464,7 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     if ev is not None:
         meta["events"] = ev.describe()
     if stopped is not None:
-        meta["stopped"] = {**stopped, "stop_height": stop_h}
+        meta["stopped"] = {**stopped, "stop_height": stop_h, "stop_tilt": stop_a}
     if timing:
         meta["world_step_s"] = t_step
     return SimResult(trace, status, message, steps * dt, steps, wall, meta)

@@ -208,7 +208,8 @@ def resolve_target(target: str, circuit: str | None, base: Path, npg: str | None
 # Body values (body.<key path>) always shape the world: a run with other body values builds
 # its own (the world's legs, joints and segments, and the binding's muscles, come from them)
 NON_WORLD_PARAMS = frozenset({"duration", "record_dt", "push", "start_speed", "start_pitch", "start_height",
-                              "fmax_scale", "max_joint_speed", "activation_init", "solve_feet", "stop_height"})
+                              "fmax_scale", "max_joint_speed", "activation_init", "solve_feet", "stop_height",
+                              "stop_tilt"})
 MAX_WORLDS = 8
 
 _RUNTIMES: dict[str, "Runtime"] = {}
