@@ -327,6 +327,42 @@ def param_schedule(ev: Event, dt: float, v_start: float, v_end: float) -> list[t
     return out
 
 
+def refuse_body_events(events: Sequence[Event]) -> None:
+    """B062 for an impulse or force in a run without a body (a bodyless run, a fictive target)."""
+    for e in events:
+        if e.kind in BODY_KINDS:
+            raise e.error("B062", "body", f"a {e.kind} event needs a body; this run has none",
+                          "run a body scenario (npgc sim hindlegs ...), or drop the event")
+
+
+def check_circuit_names(events: Sequence[Event], model_name: str, table: Mapping[str, Any],
+                        signals: Sequence[str]) -> None:
+    """The names an event gives the circuit, checked at the event's place: a cut's signal (B064), a
+    step's or ramp's parameter (B063) and its ``value`` and ``start`` (B061). ``table``: the
+    circuit's symbol table (lang.symbols.symbol_table). Shared by the runs (ParamEvents) and by
+    the sweep and tune files, which check their events when they load."""
+    from .diagnostics import did_you_mean
+    from .lang.symbols import parse_override
+
+    for e in events:
+        if e.kind == "cut" and e.signal not in signals:
+            raise e.error("B064", "signal", f"{e.signal!r} is not a signal of circuit {model_name}",
+                          did_you_mean(e.signal, list(signals)) or
+                          ("its signals: " + ", ".join(signals[:12]) + (" ..." if len(signals) > 12 else "")
+                           if signals else "this circuit reads no signals"))
+        if e.kind not in PARAM_KINDS:
+            continue
+        if e.param not in table:
+            raise e.error("B063", "param", f"{e.param!r} is not a parameter of circuit {model_name}",
+                          did_you_mean(e.param, list(table)) or "`npgc sim ... --list-params` lists them")
+        for key, text in (("value", e.value), ("start", e.start)):
+            if text is not None:
+                try:
+                    parse_override(table, f"{e.param}={text}")
+                except UserError as x:
+                    raise e.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+
+
 class ParamEvents:
     """The step, ramp and cut events of a run, resolved against its compiled circuit.
 
@@ -347,33 +383,15 @@ class ParamEvents:
         self.dt = dt
         self.overrides = dict(overrides or {})
         table = symbol_table(compiled.model)
+        check_circuit_names(events, compiled.model.name, table, signals)
         evs = sorted([e for e in events if e.kind in PARAM_KINDS], key=lambda e: e.t0)
-        self.cuts: list[tuple[int, str]] = []
-        for e in events:
-            if e.kind == "cut":
-                if e.signal not in signals:
-                    from .diagnostics import did_you_mean
-
-                    raise e.error("B064", "signal", f"{e.signal!r} is not a signal of circuit {compiled.model.name}",
-                                  did_you_mean(e.signal, list(signals)) or
-                                  ("its signals: " + ", ".join(signals[:12]) + (" ..." if len(signals) > 12 else "")
-                                   if signals else "this circuit reads no signals"))
-                self.cuts.append((step_of(e.t0, dt), e.signal))
+        self.cuts: list[tuple[int, str]] = [(step_of(e.t0, dt), e.signal) for e in events if e.kind == "cut"]
         values0, P0, _, I0, D0 = compiled.arrays(self.overrides, dt)
         self.base = {k: float(v) for k, v in values0.items()}
         self.P0, self.I0 = P0, I0
 
-        def conv(e: Event, text: str, key: str) -> tuple[str, float]:
-            if e.param not in table:
-                from .diagnostics import did_you_mean
-
-                raise e.error("B063", "param", f"{e.param!r} is not a parameter of circuit {compiled.model.name}",
-                              did_you_mean(e.param, list(table)) or
-                              "`npgc sim ... --list-params` lists them")
-            try:
-                return parse_override(table, f"{e.param}={text}")
-            except UserError as x:
-                raise e.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+        def conv(e: Event, text: str, key: str) -> tuple[str, float]:  # checked by check_circuit_names
+            return parse_override(table, f"{e.param}={text}")
 
         timeline: dict[str, list[tuple[int, float]]] = {}
         ups: dict[int, list[tuple[str, float]]] = {}

@@ -308,12 +308,9 @@ def _run_with_events(comp: Compiled, events, overrides, n: int, dt: float, every
     """The kernel's ``run`` in segments that end at the events' steps (npgdsl.events): at each,
     the new P, I, D of the parameter updates, or a cut signal's columns of ``sigtab`` zeroed
     from there on. Records every step, then keeps every ``every``-th row."""
-    from .events import BODY_KINDS, ParamEvents, step_of
+    from .events import ParamEvents, refuse_body_events, step_of
 
-    for e in events:
-        if e.kind in BODY_KINDS:
-            raise e.error("B062", "body", f"a {e.kind} event needs a body; this run has none",
-                          "run a body scenario (npgc sim hindlegs ...), or drop the event")
+    refuse_body_events(events)
     pe = ParamEvents(events, comp, overrides, dt, comp.layout.signals)
     sigtab = np.array(sigtab, copy=True)
     for k, name in pe.cuts:

@@ -77,7 +77,7 @@ CONTACTS_FROM_GEOMETRY = True
 # (every trace key; against the reference sources of CONTACTS_FROM_GEOMETRY = False the
 # foot forces agree to round-off); False: the Python loop.
 NATIVE_LOOP = True
-STOP_CHECK = 0.1  # s between the checks of the scenario parameter stop_height (not in the paper)
+STOP_CHECK = 0.1  # s between the checks of the scenario parameters stop_height and stop_tilt (not in the paper)
 
 
 def _native_world(bw):
@@ -309,10 +309,10 @@ def simulate(bw: BodyWorld, binding: Binding, step_fn=None, X=None, P=None, I=No
     rearms = 0
     ev = events
     next_ev = ev.next(0) if ev is not None else 1 << 62
-    # stop_height (a scenario parameter, 0 = off): the run ends once a girdle's joint line is
-    # below it, checked every STOP_CHECK s on the last recorded sample (a fallen body: sweeps and
-    # tuning need not simulate the rest)
-    # and stop_tilt (0 = off): once the trunk's |roll| or |pitch| is above it (a body on its side)
+    # the scenario parameters stop_height and stop_tilt (0 = off): the run ends once a girdle's
+    # joint line is below the height, or the trunk's |roll| or |pitch| above the angle, checked
+    # every STOP_CHECK s on the last recorded sample (a fallen body: sweeps and tuning need not
+    # simulate the rest)
     stop_h = float(Pm.get("stop_height", 0.0) or 0.0)
     stop_a = float(Pm.get("stop_tilt", 0.0) or 0.0)
     stop_every = (max(stride, int(round(STOP_CHECK / dt / stride)) * stride) if stop_h > 0 or stop_a > 0

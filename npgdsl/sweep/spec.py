@@ -547,31 +547,14 @@ def _events(src: Located, info: TargetInfo, entries: list, kp: tuple) -> tuple:
     parameter and its value (B063, B061), a body event on a bodyless target (B062)."""
     if not entries:
         return ()
-    from ..events import BODY_KINDS, parse_event_entries
-    from ..lang.symbols import parse_override, symbol_table
+    from ..events import check_circuit_names, parse_event_entries, refuse_body_events
+    from ..lang.symbols import symbol_table
 
     body_names = info.scenario.body_names() if info.scenario is not None else None
     events = tuple(parse_event_entries(src, entries, body_names, prefix=kp))
-    table = symbol_table(info.model)
-    signals = [sg.name for sg in info.model.signals]
-    for ev in events:
-        if info.kind != "body" and ev.kind in BODY_KINDS:
-            raise ev.error("B062", "body", f"a {ev.kind} event needs a body; target {info.name!r} has none",
-                           "use a body scenario (hindlegs, cat, ...), or step, ramp and cut events")
-        if ev.kind == "cut" and ev.signal not in signals:
-            raise ev.error("B064", "signal", f"{ev.signal!r} is not a signal of circuit {info.model.name}",
-                           suggest(ev.signal, signals) if signals else "this circuit reads no signals")
-        if ev.param is None:
-            continue
-        if ev.param not in table:
-            raise ev.error("B063", "param", f"{ev.param!r} is not a parameter of circuit {info.model.name}",
-                           suggest(ev.param, table))
-        for key, text in (("value", ev.value), ("start", ev.start)):
-            if text is not None:
-                try:
-                    parse_override(table, f"{ev.param}={text}")
-                except UserError as x:
-                    raise ev.error("B061", key, x.message.split(": ", 1)[-1], x.hint) from None
+    if info.kind != "body":
+        refuse_body_events(events)
+    check_circuit_names(events, info.model.name, symbol_table(info.model), [sg.name for sg in info.model.signals])
     return events
 
 
