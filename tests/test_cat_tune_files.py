@@ -34,7 +34,7 @@ def _metrics(offsets=WALK, duty=0.6, period=0.8, t_end=10.0, dt=0.001, settle=2.
 
 def _term(plan, word):
     """The objective term whose expression mentions ``word``: (expression, weight)."""
-    (e, w), = [(e, w) for e, w in plan.terms if word in e.text]
+    (e, w), = [(t.expr, t.weight) for t in plan.terms if word in t.expr.text]
     return e, w
 
 

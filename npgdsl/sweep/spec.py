@@ -12,6 +12,7 @@ import json
 import math
 import os
 import re
+from collections.abc import Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, ClassVar, Literal, NamedTuple, Optional, Union
@@ -104,6 +105,7 @@ class TuneParam(_M):
 class Term(_M):
     expr: str
     weight: float = Field(1.0, allow_inf_nan=False)
+    runs: Optional[list[str]] = None  # the battery runs this term scores (default: every run)
 
 
 class Objective(_M):
@@ -238,7 +240,7 @@ class TunePlan(_PlanBase):
     high: np.ndarray = None
     log: np.ndarray = None
     x0: np.ndarray = None  # start, normalised to [0, 1]
-    terms: list[tuple[Expr, float]] = field(default_factory=list)
+    terms: list[CheckedTerm] = field(default_factory=list)
     aggregate: str = "mean"
     failed: float = 1000.0
     battery: list[BatteryEntry] = field(default_factory=list)
@@ -298,16 +300,21 @@ class TunePlan(_PlanBase):
         return d
 
     def value(self, metrics_list: list[tuple[str, dict | None]]) -> tuple[float, list[float]]:
-        """The objective of a candidate from its battery results ((status, metrics) pairs)."""
+        """The objective of a candidate from its battery results ((status, metrics) pairs, in the
+        battery's order): each run scores the terms that apply to it (a term's ``runs``), whose
+        expressions may read the candidate's other runs (``runs.NAME.metric``)."""
         from .expr import Missing
 
+        names = [b.name for b in self.battery] or ["nominal"]
+        by_name = {n: (m if st == "ok" else None) for n, (st, m) in zip(names, metrics_list)}
         vals = []
-        for status, m in metrics_list:
+        for name, (status, m) in zip(names, metrics_list):
             if status != "ok" or m is None:
                 vals.append(self.failed)
                 continue
+            view = _RunView(m, by_name)
             try:
-                v = sum(w * e(m) for e, w in self.terms)
+                v = sum(t.weight * t.expr(view) for t in self.terms if t.runs is None or name in t.runs)
             except Missing:
                 v = self.failed
             vals.append(v if math.isfinite(v) else self.failed)  # never a NaN or inf objective
@@ -318,6 +325,54 @@ class TunePlan(_PlanBase):
         else:
             agg = float(np.sum(vals))
         return agg, vals
+
+
+class CheckedTerm(NamedTuple):
+    """An objective term, checked: its expression, weight and the battery runs it scores (None: all)."""
+    expr: Expr
+    weight: float
+    runs: frozenset | None = None
+
+
+RUNS_PREFIX = "runs."
+
+
+class _RunView(Mapping):
+    """One run's metrics, plus ``runs.NAME.metric``: the metric of the candidate's run NAME (no
+    value when that run failed or lacks it)."""
+
+    def __init__(self, own: dict, runs: dict[str, dict | None]):
+        self._own, self._runs = own, runs
+
+    def __getitem__(self, key):
+        if key.startswith(RUNS_PREFIX):
+            run, metric = split_run_ref(key, self._runs)
+            if run is not None:
+                m = self._runs[run]
+                return None if m is None else m.get(metric)
+        return self._own[key]
+
+    def get(self, key, default=None):
+        try:
+            return self[key]
+        except KeyError:
+            return default
+
+    def __iter__(self):
+        return iter(self._own)
+
+    def __len__(self):
+        return len(self._own)
+
+
+def split_run_ref(name: str, runs) -> tuple[str | None, str]:
+    """``runs.NAME.metric`` -> (NAME, metric), NAME the longest battery name that fits; (None, "")
+    when none does."""
+    rest = name[len(RUNS_PREFIX):]
+    for run in sorted(runs, key=len, reverse=True):
+        if rest.startswith(run + ".") and len(rest) > len(run) + 1:
+            return run, rest[len(run) + 1:]
+    return None, ""
 
 
 # --------------------------------------------------------------------------
@@ -462,6 +517,9 @@ def _fingerprint(kind: str, f: BaseModel, info: TargetInfo, extra: dict) -> str:
         exclude["battery"] = {"__all__": {"events", "duration"}}
     if isinstance(f, SweepFile) and not f.events:
         exclude["events"] = True  # likewise a sweep without events
+    ob = getattr(f, "objective", None)
+    if ob is not None and all(t.runs is None for t in ob.terms or ()):
+        exclude["objective"] = {"terms": {"__all__": {"runs"}}}  # and a tune file whose terms score every run
     h.update(f.model_dump_json(exclude=exclude).encode())
     h.update(info.model.model_dump_json(exclude={"span"}).encode())
     if info.scenario is not None:
@@ -661,6 +719,12 @@ def load_sweep(path: str | Path) -> SweepPlan:
     return plan
 
 
+def _close(name: str, names) -> str | None:
+    """A did-you-mean for ``name`` among ``names``, or None (the caller lists them itself)."""
+    h = suggest(name, names)
+    return h if h and h.startswith("did you mean") else None
+
+
 def _expr_error(src: Located, kp: tuple, text: str, e: ExprError) -> UserError:
     line, col = src.marks.get(kp, (1, 1))
     return UserError("S011", f"{src.path}:{line}:{col + e.col - 1}: at '{'.'.join(map(str, kp))}': "
@@ -687,22 +751,6 @@ def load_tune(path: str | Path) -> TunePlan:
         hi.append(b)
         lg.append(tp.log)
         x0v[name] = s
-    terms = []
-    ob = f.objective
-    items = [(("objective", "expr"), ob.expr, 1.0)] if ob.expr is not None else [
-        (("objective", "terms", i, "expr"), t.expr, t.weight) for i, t in enumerate(ob.terms)]
-    for kp, text, w in items:
-        try:
-            e = parse_expr(text)
-        except ExprError as ex:
-            raise _expr_error(src, kp, text, ex)
-        for n in e.names:
-            if n not in info.metrics:
-                col = text.find(n) + 1
-                raise _expr_error(src, kp, text, ExprError(f"unknown metric '{n}' of a {info.kind} run"
-                                                           + (f" ({suggest(n, info.metrics)})" if suggest(n, info.metrics) else ""),
-                                                           col))
-        terms.append((e, float(w)))
     battery = []
     bnames = set()
     for i, br in enumerate(f.battery):
@@ -734,6 +782,44 @@ def load_tune(path: str | Path) -> TunePlan:
                 raise src.error("S014", kp + ("duration",),
                                 f"duration ({dur:g} s) must be longer than the settle ({settle:g} s)")
         battery.append(BatteryEntry(br.name, st, add, scale, events, dur))
+    bnames_all = [b.name for b in battery]
+    terms = []
+    ob = f.objective
+    items = [(("objective", "expr"), ob.expr, 1.0, None)] if ob.expr is not None else [
+        (("objective", "terms", i, "expr"), t.expr, t.weight, t.runs) for i, t in enumerate(ob.terms)]
+    for kp, text, w, runs in items:
+        try:
+            e = parse_expr(text)
+        except ExprError as ex:
+            raise _expr_error(src, kp, text, ex)
+        for n in e.names:
+            col = text.find(n) + 1
+            if n.startswith(RUNS_PREFIX):
+                run, metric = split_run_ref(n, bnames_all)
+                if run is None:
+                    head = n[len(RUNS_PREFIX):]
+                    head = next((b for b in bnames_all if head == b), head.split(".")[0])
+                    hint = _close(head, bnames_all)
+                    what = (f"'{n}' names the run '{head}' but no metric of it" if head in bnames_all
+                            else f"'{n}': no battery run '{head}'")
+                    raise _expr_error(src, kp, text, ExprError(
+                        what + " (write runs.NAME.metric; the runs are: " + ", ".join(bnames_all) + ")"
+                        + (f" ({hint})" if hint else ""), col))
+                n = metric
+                col += len(RUNS_PREFIX) + len(run) + 1
+            if n not in info.metrics:
+                raise _expr_error(src, kp, text, ExprError(f"unknown metric '{n}' of a {info.kind} run"
+                                                           + (f" ({suggest(n, info.metrics)})" if suggest(n, info.metrics) else ""),
+                                                           col))
+        if runs is not None:
+            rkp = kp[:-1] + ("runs",)
+            if not runs:
+                raise src.error("S011", rkp, "runs: an empty list (leave it out to score every run)")
+            for j, r in enumerate(runs):
+                if r not in bnames_all:
+                    raise src.error("S011", rkp + (j,), f"runs: no battery run '{r}' (the runs are: "
+                                    + ", ".join(bnames_all) + ")", _close(r, bnames_all))
+        terms.append(CheckedTerm(e, float(w), None if runs is None else frozenset(runs)))
     plan = TunePlan(str(path), f.tune, info, duration, settle, fixed, names=names, low=np.array(lo),
                     high=np.array(hi), log=np.array(lg, dtype=bool), terms=terms, aggregate=ob.aggregate,
                     failed=ob.failed, battery=battery, population=f.population, generations=f.generations,
