@@ -371,8 +371,9 @@ class ParamEvents:
     affine in them over the values the updates take (a drive, a level, a weight that keeps its
     sign: checked at three values) are updated from per-parameter slopes and ``kernel.prepare``
     (microseconds), after an exact first update where the value before it is off that line (a
-    weight ramped in from 0, whose channel changes at 0); any other is evaluated exactly
-    (``Compiled.arrays``: about 4 ms for a half body, 13 ms for the whole cat, per update).
+    weight ramped in from 0, whose channel changes at 0); any other is evaluated exactly, the
+    symbols it reaches only (``reevaluate_symbols``, then the arrays filled again: about 1 ms
+    per update on the whole cat, where a whole ``Compiled.arrays`` takes 8–13 ms).
     ``cuts``: (step, signal name) of the cut events."""
 
     def __init__(self, events: Sequence[Event], compiled, overrides: Mapping[str, float] | None, dt: float,
@@ -451,6 +452,23 @@ class ParamEvents:
             self.slopes = {}
             self.refresh = set()
         self.exact = [n for n in self.names if n not in self.slopes]
+        self._values: dict[str, float] | None = None  # the symbols at the last exact update
+
+    def _exact_arrays(self):
+        """The arrays for the current values, evaluated exactly: the symbols that the values
+        changed since the last exact update reach are evaluated again (``reevaluate_symbols``:
+        the same floats as a whole evaluation, in a twentieth of its time on the whole cat)."""
+        from .lang.symbols import SymbolGraph, reevaluate_symbols
+
+        if self._values is None:
+            self._graph = SymbolGraph(self.comp.model)
+            self._values, self._at = dict(self.base), {}
+        changed = [n for n in self.names if self._at.get(n) != self.cur[n]]
+        ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
+        self._values = reevaluate_symbols(self.comp.model, self._values, ov, changed, self._graph)
+        self._at = {n: self.cur[n] for n in self.names}
+        _, P, _, I, D = self.comp.arrays_of(self._values, self.dt)
+        return P, I, D
 
     def arrays_at(self, k_updates: Sequence[tuple[str, float]]):
         """Apply the (name, value) updates of one step; the new (P, I, D)."""
@@ -459,9 +477,7 @@ class ParamEvents:
         for name, v in k_updates:
             self.cur[name] = v
         if self.exact:
-            ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
-            _, P, _, I, D = self.comp.arrays(ov, self.dt)
-            return P, I, D
+            return self._exact_arrays()
         if not hasattr(self, "_P"):
             self._P = self.P0.copy()
             self._I = self.I0
@@ -471,8 +487,7 @@ class ParamEvents:
         first = self.refresh & {name for name, _ in k_updates}
         if first:  # off the line until now: this update exactly, the slopes from here on
             self.refresh -= first
-            ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
-            _, P, _, I, D = self.comp.arrays(ov, self.dt)
+            P, I, D = self._exact_arrays()
             self._P[:] = P
             self._I = I
             return self._P, self._I, D

@@ -48,7 +48,11 @@ class Compiled:
 
         ``overrides``: name -> SI value, or ``--set`` strings (``"NAME=VALUE"``).
         """
-        values = evaluate_symbols(self.model, _overrides(self.model, overrides))
+        return self.arrays_of(evaluate_symbols(self.model, _overrides(self.model, overrides)), dt)
+
+    def arrays_of(self, values: Mapping[str, float], dt: float = 0.5e-3):
+        """(values, P, X0, I, D) from evaluated symbols (:meth:`arrays` without the evaluation;
+        a parameter event's exact update evaluates only what changed, ``reevaluate_symbols``)."""
         P, X, I = fill_params(self.layout, values)
         D = np.zeros(self.layout.n_d)
         self.kernel.prepare(P, float(dt), D)

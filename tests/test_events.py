@@ -377,8 +377,8 @@ def test_the_cat_push_example_walks_on_and_recovers(capsys, tmp_path):
 def test_a_weight_ramped_in_from_zero_takes_the_slopes_after_one_exact_update(monkeypatch):
     """A coupling weight whose value before the ramp is 0 (its channel changes at 0) ramped from
     0.5 to 0.85: the first update is evaluated exactly, every later one from the slopes (one
-    Compiled.arrays call in the run, not one per update: a 12 s ramp of the whole cat took 40 s
-    and 4 GB before), and the run is the run with every update evaluated exactly, to 1e-9."""
+    exact evaluation of the arrays in the run, not one per update: a 12 s ramp of the whole cat
+    took 40 s and 4 GB before), and the run is the run with every update evaluated exactly, to 1e-9."""
     from npgdsl import events as E
 
     sc = load_scenario("cat")
@@ -387,13 +387,13 @@ def test_a_weight_ramped_in_from_zero_takes_the_slopes_after_one_exact_update(mo
     ov = sc.circuit_overrides(m)
     ev = parse_event_text("ramp param=coord_settle_hind from=0.2s to=0.6s start=0.5 value=0.85")
     calls = {"n": 0}
-    real = type(comp).arrays
+    real = type(comp).arrays_of  # every evaluation of the arrays ends here (Compiled.arrays too)
 
     def counting(self, *a, **k):
         calls["n"] += 1
         return real(self, *a, **k)
 
-    monkeypatch.setattr(type(comp), "arrays", counting)
+    monkeypatch.setattr(type(comp), "arrays_of", counting)
     fast, _ = run_circuit(m, sc, compiled=comp, overrides=ov, duration=0.8, events=[ev])
     n_fast = calls["n"]
     assert n_fast <= 6, n_fast  # the run's own arrays, the three slope probes, the first update
@@ -411,3 +411,31 @@ def test_a_weight_ramped_in_from_zero_takes_the_slopes_after_one_exact_update(mo
     assert calls["n"] - n_fast >= n_updates - 1, (calls["n"], n_fast)
     for k in ("trunk.x", "trunk.roll", "trunk.pitch", "LH.grf", "RF.grf"):
         assert np.allclose(fast.trace[k], slow.trace[k], rtol=0, atol=1e-9), k
+
+
+def test_an_exact_update_evaluates_what_changed_and_gives_the_whole_evaluation(monkeypatch):
+    """A threshold that is not affine in P (coord_unload_force, the paw load's scale) ramped on
+    the whole cat: each update re-evaluates the symbols it reaches (reevaluate_symbols), and
+    the run is bit for bit the run whose every update evaluates every symbol again."""
+    from npgdsl import events as E
+    from npgdsl.lang import symbols as SY
+
+    sc = load_scenario("cat")
+    m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    comp = compile_model(m)
+    ov = sc.circuit_overrides(m)
+    ev = parse_event_text("ramp param=coord_unload_force from=0.1s to=0.4s start=5N value=7N")
+    pe = E.ParamEvents([ev], comp, ov, DT, [])
+    assert pe.exact == ["coord_unload_force"]
+    reached = SY.SymbolGraph(m).reached(["coord_unload_force"])
+    assert 0 < len(reached) < len(m.symbols) // 10, len(reached)
+    fast, _ = run_circuit(m, sc, compiled=comp, overrides=ov, duration=0.5, events=[ev])
+
+    def whole(model, values, overrides, changed, graph=None):
+        return SY.evaluate_symbols(model, overrides)
+
+    monkeypatch.setattr(SY, "reevaluate_symbols", whole)
+    slow, _ = run_circuit(m, sc, compiled=comp, overrides=ov, duration=0.5, events=[ev])
+    for k in fast.trace:
+        if k != "__meta__":
+            assert np.array_equal(fast.trace[k], slow.trace[k]), k

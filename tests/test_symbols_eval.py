@@ -151,3 +151,36 @@ def test_a_weight_of_a_sign_the_target_does_not_accept_is_e094():
     with pytest.raises(UserError) as e:
         fill_params(lay, evaluate_symbols(m, {"ti->w": 0.5}))
     assert e.value.code == "E094" and "ti -> w" in e.value.message and "negative" in e.value.message
+
+
+def test_reevaluating_what_changed_gives_the_whole_evaluation():
+    """reevaluate_symbols: from one evaluation, new values of some overrides (and an override
+    dropped) give the same floats as evaluating every symbol again, for the whole cat's circuit."""
+    import random
+
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.frontend import check_files
+    from npgdsl.lang.symbols import SymbolGraph, evaluate_symbols, reevaluate_symbols, sexpr_refs
+
+    sc = load_scenario("cat")
+    m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    g = SymbolGraph(m)
+    assert len(g.rank) == len(m.symbols)
+    for s in m.symbols:  # every symbol after what it refers to
+        assert all(g.rank[r] < g.rank[s.name] for r in sexpr_refs(s.default) if r in g.rank), s.name
+    rng = random.Random(5)
+    names = ["coord_unload_force", "hind_drive", "roll_kp", "coord_land_delay", "LH.npg.extensor.T1.tau", "fb_tau"]
+    base_ov = {"roll_kp": 11.0, "fb_tau": 0.006}
+    values = evaluate_symbols(m, base_ov)
+    ov = dict(base_ov)
+    for _ in range(12):
+        changed = rng.sample(names, 2)
+        for n in changed:
+            if n in ov and rng.random() < 0.3:
+                del ov[n]  # dropped: back to its default
+            else:
+                ov[n] = values[n] * rng.uniform(0.8, 1.2)
+        values = reevaluate_symbols(m, values, ov, changed, g)
+        assert values == evaluate_symbols(m, ov)
+        assert list(values) == [s.name for s in m.symbols]
