@@ -295,3 +295,69 @@ def test_recovery_after_a_push():
     assert [round(x["phase_dev"], 2) for x in r["after"][:3]] == [0.2, 0.2, 0.0]
     clean = recovery(quad_trace(offs, duty=duty), 6.05, settle=2.0)
     assert clean["strides"] == 0
+
+
+def switching_trace(schedule, period=1.0):
+    """Four legs whose offsets after LH change stride by stride: ``schedule`` is a list of
+    (strides, offsets, duty, drive); the trunk moves at 0.3 + 0.25 * drive m/s in each stride, and
+    the drive is recorded as LH.pfcm.D (the PFCM's tonic output)."""
+    plan = [(offs, duty, drive) for n, offs, duty, drive in schedule for _ in range(n)]
+    duration = 0.1 + period * (len(plan) + 1)
+    t = np.arange(0.0, duration, DT)
+    tr = {"time": t, "trunk.z": np.full_like(t, 0.22), "hip.z": np.full_like(t, 0.22),
+          "shoulder.z": np.full_like(t, 0.22)}
+    v = np.zeros_like(t)
+    drive = np.zeros_like(t)
+    for leg in ("LH", "RH", "LF", "RF"):
+        tr[f"{leg}.contact"] = np.zeros_like(t)
+    for k, (offs, duty, d) in enumerate(plan + [plan[-1]]):
+        a = 0.1 + k * period
+        m = (t >= a) & (t < a + period)
+        v[m], drive[m] = 0.3 + 0.25 * d, d
+        for leg in ("LH", "RH", "LF", "RF"):
+            td = a + offs.get(leg, 0.0) * period
+            tr[f"{leg}.contact"][(t >= td) & (t < td + duty * period)] = 1.0
+    tr["trunk.x"] = np.concatenate(([0.0], np.cumsum(v[:-1] * DT)))
+    tr["LH.pfcm.D"] = drive
+    return tr
+
+
+def test_gait_switches_and_their_hysteresis_on_synthetic_footfalls():
+    """walk -> (2 unclassified) -> trot, a one-stride walk excursion, trot -> (1) -> walk: two
+    switches, placed at the first stride of the new gait, with the strides between, the speed and
+    the drive of the switch; the excursion is not one."""
+    from npgdsl.analysis.gait import gait_hysteresis
+
+    walk, trot = GAITS["walk"][0], GAITS["trot"][0]
+    odd = {"RH": 0.5, "LF": 0.5, "RF": 0.5}  # diagonal 0.5: neither walk nor trot
+    s = analyze(switching_trace([(6, walk, 0.65, 1.0), (2, odd, 0.55, 1.5), (6, trot, 0.45, 2.0),
+                                 (1, walk, 0.65, 2.0), (5, trot, 0.45, 1.6), (1, odd, 0.55, 1.2),
+                                 (6, walk, 0.65, 0.8)]), settle=0.05)
+    gaits = [st.gait for st in s.strides]
+    assert gaits[:6] == ["walk"] * 6 and gaits[6:8] == ["unclassified"] * 2 and gaits[8:14] == ["trot"] * 6
+    assert gaits[14] == "walk" and gaits[15:20] == ["trot"] * 5 and gaits[20] == "unclassified"
+    assert s.strides[3].speed == pytest.approx(0.55, abs=1e-3) and s.strides[3].drive == pytest.approx(1.0)
+    up, down = s.gait_switches
+    assert (up.from_gait, up.to_gait, up.strides) == ("walk", "trot", 2)
+    assert up.t == pytest.approx(s.strides[8].t) and up.t_from == pytest.approx(s.strides[6].t, abs=2 * DT)
+    assert up.speed == pytest.approx(0.3 + 0.25 * (1.0 + 1.5 + 1.5 + 2.0) / 4, abs=1e-3)
+    assert up.drive == pytest.approx((1.0 + 1.5 + 1.5 + 2.0) / 4)
+    assert (down.from_gait, down.to_gait, down.strides) == ("trot", "walk", 1)
+    assert down.t == pytest.approx(s.strides[21].t)
+    assert down.speed == pytest.approx(0.3 + 0.25 * (1.6 + 1.2 + 0.8) / 3, abs=1e-3)
+    (h,) = gait_hysteresis([sw.model_dump() | {"from": sw.from_gait, "to": sw.to_gait} for sw in s.gait_switches])
+    assert h["gaits"] == ("walk", "trot") and h["width"] == pytest.approx(up.speed - down.speed)
+    assert any(name == "gait switch" and "walk -> trot" in text and "2 strides between" in text
+               for name, text in s.table())
+    from npgdsl.sweep.summary import body_metrics, metric_names
+
+    tr = switching_trace([(6, walk, 0.65, 1.0), (2, odd, 0.55, 1.5), (6, trot, 0.45, 2.0), (1, walk, 0.65, 2.0),
+                          (5, trot, 0.45, 1.6), (1, odd, 0.55, 1.2), (6, walk, 0.65, 0.8)])
+    m = body_metrics(analyze(tr, settle=0.05), tr, 0.05, False)
+    assert m["gait_switch_count"] == 2
+    assert (m["walk_trot_speed"], m["trot_walk_speed"]) == (pytest.approx(up.speed), pytest.approx(down.speed))
+    assert m["walk_trot_hysteresis"] == pytest.approx(up.speed - down.speed)
+    assert {"gait_switch_count", "walk_trot_speed", "trot_walk_speed", "walk_trot_hysteresis"} <= set(metric_names("body"))
+    # a steady gait has none; nor does a gait that settles only once
+    assert analyze(quad_trace(walk), settle=2.0).gait_switches == ()
+    assert analyze(switching_trace([(2, trot, 0.45, 1.0), (8, walk, 0.65, 1.0)]), settle=0.05).gait_switches == ()

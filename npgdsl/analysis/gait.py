@@ -37,6 +37,15 @@ bound     hind left-right <= 0.025 or >= 0.975
 ========  ===============================================================================
 
 and ``unclassified`` otherwise (or when a leg has no touchdown for the stride).
+
+*Gait switches* (:func:`gait_switches`, issue 11's walk -> trot -> walk): a run *settles* in a gait
+when at least ``SWITCH_HOLD`` (3) consecutive strides have that class; a switch is the change from
+one settled gait to the next settled one of another class. It is placed at the first stride of the
+new gait (``t``); ``strides`` is how many strides lie between the last stride of the old gait and
+that one (0: a clean switch); ``speed`` and ``drive`` are the mean forward speed and drive of the
+strides from the last old one to the first new one. A brief excursion (fewer than ``SWITCH_HOLD``
+strides of another class, then the old gait again) is not a switch. :func:`gait_hysteresis` pairs
+a switch A -> B with the next B -> A: the speeds up and down and their difference.
 """
 from __future__ import annotations
 
@@ -48,6 +57,7 @@ import numpy as np
 GAITS = ("walk", "trot", "pace", "gallop", "bound", "unclassified")
 QUAD = ("LH", "RH", "LF", "RF")
 WRAP = 0.1  # a touchdown this close outside a stride (a fraction of its length) stands for phase ~0
+SWITCH_HOLD = 3  # strides of one class for a gait to count as settled  # not in the paper: a choice of the analysis
 
 
 def stride_touchdown(tds: Sequence[float], a: float, b: float, wrap: float = WRAP) -> tuple[float, float] | None:
@@ -199,3 +209,81 @@ def stride_phases(touchdowns: Mapping[str, Sequence[float]], ref: str) -> list[t
 def _cdist(a: float, b: float) -> float:
     d = abs(a - b) % 1.0
     return min(d, 1.0 - d)
+
+
+def stride_means(strides: Sequence[dict], time, values) -> list[float | None]:
+    """The mean of ``values`` (sampled at ``time``) over each stride [t, t + period); None where
+    the stride holds no finite sample."""
+    t = np.asarray(time, dtype=float)
+    v = np.asarray(values, dtype=float)
+    out: list[float | None] = []
+    for st in strides:
+        m = (t >= st["t"]) & (t < st["t"] + st["period"]) & np.isfinite(v)
+        out.append(float(np.mean(v[m])) if m.any() else None)
+    return out
+
+
+def stride_speeds(strides: Sequence[dict], time, x) -> list[float | None]:
+    """The forward speed of each stride: the displacement of ``x`` over it divided by its period."""
+    t = np.asarray(time, dtype=float)
+    x = np.asarray(x, dtype=float)
+    out: list[float | None] = []
+    for st in strides:
+        a, b = st["t"], st["t"] + st["period"]
+        if b <= a or a < t[0] or b > t[-1]:
+            out.append(None)
+            continue
+        xa, xb = np.interp(a, t, x), np.interp(b, t, x)
+        out.append(float((xb - xa) / (b - a)) if np.isfinite(xa) and np.isfinite(xb) else None)
+    return out
+
+
+def _mean(xs) -> float | None:
+    xs = [x for x in xs if x is not None]
+    return float(np.mean(xs)) if xs else None
+
+
+def gait_switches(strides: Sequence[dict], hold: int = SWITCH_HOLD) -> list[dict]:
+    """The switches between settled gaits in a run's strides (the module doc). Each stride is a
+    dict with ``t``, ``period``, ``gait`` and optionally ``speed`` and ``drive``; each switch:
+    ``from``, ``to``, ``t``, ``t_from`` (the end of the old gait's last stride), ``strides``,
+    ``speed``, ``drive`` (None where the strides lack them)."""
+    runs: list[tuple[str, int, int]] = []  # (gait, first index, last index) of each run of one class
+    for i, st in enumerate(strides):
+        g = st["gait"]
+        if runs and runs[-1][0] == g and runs[-1][2] == i - 1:
+            runs[-1] = (g, runs[-1][1], i)
+        else:
+            runs.append((g, i, i))
+    settled = [r for r in runs if r[0] != "unclassified" and r[2] - r[1] + 1 >= hold]
+    out = []
+    for (ga, _, ia), (gb, ib, _) in zip(settled, settled[1:]):
+        if ga == gb:
+            continue  # an excursion: the same gait again
+        span = strides[ia:ib + 1]
+        out.append({"from": ga, "to": gb, "t": float(strides[ib]["t"]),
+                    "t_from": float(strides[ia]["t"] + strides[ia]["period"]), "strides": ib - ia - 1,
+                    "speed": _mean(s.get("speed") for s in span), "drive": _mean(s.get("drive") for s in span)})
+    return out
+
+
+def gait_hysteresis(switches: Sequence[dict]) -> list[dict]:
+    """Each switch A -> B paired with the next unpaired switch B -> A after it: ``{"gaits": (A, B),
+    "t_up", "t_down", "up": the speed of A -> B, "down": of B -> A, "width": up - down,
+    "drive_up", "drive_down"}`` (None where a speed or a drive is unknown)."""
+    used: set[int] = set()
+    out = []
+    for i, a in enumerate(switches):
+        if i in used:
+            continue
+        j = next((j for j in range(i + 1, len(switches)) if j not in used
+                  and switches[j]["from"] == a["to"] and switches[j]["to"] == a["from"]), None)
+        if j is None:
+            continue
+        used.update((i, j))
+        b = switches[j]
+        up, down = a["speed"], b["speed"]
+        out.append({"gaits": (a["from"], a["to"]), "t_up": a["t"], "t_down": b["t"], "up": up, "down": down,
+                    "width": (up - down) if up is not None and down is not None else None,
+                    "drive_up": a["drive"], "drive_down": b["drive"]})
+    return out

@@ -155,6 +155,20 @@ class Stride(_Out):
     diag: float | None = Field(None, description="phase of RF (diagonal)")
     fh: float | None = Field(None, description="phase of LF (same-side fore-hind)")
     gait: str = "unclassified"
+    speed: float | None = Field(None, description="forward speed over the stride (trunk.x), m/s")
+    drive: float | None = Field(None, description="mean descending drive over the stride (<LH>.pfcm.D), if recorded")
+
+
+class GaitSwitch(_Out):
+    """A switch between two settled gaits (analysis.gait.gait_switches)."""
+
+    from_gait: str
+    to_gait: str
+    t: float = Field(description="start of the first stride of the new gait, s")
+    t_from: float = Field(description="end of the last stride of the old gait, s")
+    strides: int = Field(description="strides between the two gaits (0: a clean switch)")
+    speed: float | None = Field(None, description="mean forward speed over the switch's strides, m/s")
+    drive: float | None = None
 
 
 class Girdle(_Out):
@@ -216,6 +230,7 @@ class GaitSummary(_Out):
     gait: str | None = Field(None, description="the most common class of Danner et al.'s rule")
     gait_fractions: dict[str, float] = Field(default_factory=dict)
     walk_fraction: float | None = Field(None, description="fraction of strides Danner's rule calls walk")
+    gait_switches: tuple[GaitSwitch, ...] = ()
     trunk_angles: dict[str, JointRange] = Field(default_factory=dict)
     heading_drift: float | None = Field(None, description="yaw at the end minus yaw at the start of the window, rad")
     heading_drift_max: float | None = Field(None, description="largest |yaw - yaw at the start| in the window, rad")
@@ -253,6 +268,10 @@ class GaitSummary(_Out):
             if self.gait_fractions:
                 rows.append(("gait (Danner)", ", ".join(f"{g} {v:.0%}" for g, v in self.gait_fractions.items())
                              + f" of {len(self.strides)} strides"))
+            for sw in self.gait_switches:
+                rows.append(("gait switch", f"{sw.from_gait} -> {sw.to_gait} at {sw.t:.2f} s, {f(sw.speed, ' m/s')}"
+                             + (f", drive {sw.drive:.3g}" if sw.drive is not None else "")
+                             + f", {sw.strides} stride{'s' if sw.strides != 1 else ''} between"))
             for name, a in self.trunk_angles.items():
                 rows.append((f"trunk {name}", f"{math.degrees(a.min):.1f} .. {math.degrees(a.max):.1f} deg"))
             if self.heading_drift is not None:
@@ -615,6 +634,8 @@ def analyze(
             out["phase_left_right"] = pairs[name]
             break
     out.update(_coordination(legs))
+    if out.get("strides"):
+        out.update(_switches(trace, time, out["strides"], out.get("phase_reference") or "LH"))
     out.update(_attitude(trace, w))
 
     # joints
@@ -734,6 +755,23 @@ def _coordination(legs: Mapping[str, LegGait]) -> dict[str, Any]:
         out["gait"] = G.most_common([s["gait"] for s in strides])[0]
         out["walk_fraction"] = out["gait_fractions"].get("walk", 0.0)
     return out
+
+
+def _switches(trace, time, strides, ref: str) -> dict[str, Any]:
+    """Each stride's forward speed and drive, and the switches between settled gaits."""
+    from . import gait as G
+
+    rows = [s.model_dump() for s in strides]
+    if "trunk.x" in trace:
+        for r, v in zip(rows, G.stride_speeds(rows, time, np.asarray(trace["trunk.x"], dtype=float).reshape(-1))):
+            r["speed"] = v
+    dkey = f"{ref}.pfcm.D"
+    if dkey in trace:
+        for r, v in zip(rows, G.stride_means(rows, time, np.asarray(trace[dkey], dtype=float).reshape(-1))):
+            r["drive"] = v
+    return {"strides": tuple(Stride(**r) for r in rows),
+            "gait_switches": tuple(GaitSwitch(from_gait=sw.pop("from"), to_gait=sw.pop("to"), **sw)
+                                   for sw in G.gait_switches(rows))}
 
 
 def _attitude(trace, w) -> dict[str, Any]:

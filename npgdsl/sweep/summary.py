@@ -121,6 +121,10 @@ BODY_DERIVED: dict[str, tuple[str | None, str]] = {
                                "(npgdsl.analysis.recovery: phases within 0.05, speed within 5 %); "
                                "None without an event or when it does not come back"),
     "recovered": (None, "the gait came back after the first added event (False without an event)"),
+    "gait_switch_count": (None, "switches between settled gaits (npgdsl.analysis.gait.gait_switches)"),
+    "walk_trot_speed": (None, "forward speed of the first walk -> trot switch, m/s (None without one)"),
+    "trot_walk_speed": (None, "forward speed of the first trot -> walk switch after it, m/s"),
+    "walk_trot_hysteresis": (None, "walk_trot_speed - trot_walk_speed, m/s (npgdsl.analysis.gait.gait_hysteresis)"),
 }
 
 
@@ -162,6 +166,8 @@ def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverg
     (npgdsl.analysis.walks.walk_metrics: ``walks``, ``walk_score``, ...) when given. ``events``:
     the events the run added (a tune battery's, npgdsl.events.Event): how many, and how the gait
     recovers after the first (npgdsl.analysis.recovery, from ``settle`` on)."""
+    from ..analysis.gait import gait_hysteresis
+
     d = summary.model_dump(exclude={"notes"})
     out = flatten(d)
     legs = d.get("legs") or {}
@@ -187,6 +193,13 @@ def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverg
 
         n = recovery(trace, min(e.t0 for e in events), settle=settle).get("strides")
         out["recovery_strides"], out["recovered"] = n, n is not None
+    sw = [{**x, "from": x["from_gait"], "to": x["to_gait"]} for x in d.get("gait_switches") or ()]
+    out["gait_switch_count"] = len(sw)
+    h = next((x for x in gait_hysteresis(sw) if x["gaits"] == ("walk", "trot")), None)
+    first = next((x for x in sw if (x["from"], x["to"]) == ("walk", "trot")), None)
+    out["walk_trot_speed"] = first["speed"] if first else None
+    out["trot_walk_speed"] = h["down"] if h else None
+    out["walk_trot_hysteresis"] = h["width"] if h else None
     if walk:
         out.update(walk)
     return out
