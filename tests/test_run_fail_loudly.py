@@ -135,12 +135,12 @@ def test_a_tuning_objective_is_never_nan():
     from pydantic import ValidationError
 
     from npgdsl.sweep.expr import parse_expr
-    from npgdsl.sweep.spec import Term, TunePlan
+    from npgdsl.sweep.spec import CheckedTerm, Term, TunePlan
 
     with pytest.raises(ValidationError):
         Term(expr="x", weight=float("nan"))
-    plan = SimpleNamespace(terms=[(parse_expr("x"), 1e300), (parse_expr("x"), 1e300)], failed=1000.0,
-                           aggregate="mean")
+    plan = SimpleNamespace(terms=[CheckedTerm(parse_expr("x"), 1e300), CheckedTerm(parse_expr("x"), 1e300)],
+                           failed=1000.0, aggregate="mean", battery=[SimpleNamespace(name=n) for n in "abc"])
     f, vals = TunePlan.value(plan, [("ok", {"x": 10.0}), ("ok", {"x": float("nan")}), ("ok", {"x": 1e10})])
     assert vals == [2e301, 1000.0, 1000.0]  # a NaN metric, an overflow to inf: the failed score
     assert f == (2e301 + 2000.0) / 3

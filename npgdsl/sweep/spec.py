@@ -305,7 +305,9 @@ class TunePlan(_PlanBase):
         expressions may read the candidate's other runs (``runs.NAME.metric``)."""
         from .expr import Missing
 
-        names = [b.name for b in self.battery] or ["nominal"]
+        names = [b.name for b in self.battery]
+        if len(names) != len(metrics_list):
+            raise ValueError(f"{len(metrics_list)} results for a battery of {len(names)} runs")
         by_name = {n: (m if st == "ok" else None) for n, (st, m) in zip(names, metrics_list)}
         vals = []
         for name, (status, m) in zip(names, metrics_list):
