@@ -372,8 +372,8 @@ class ParamEvents:
     sign: checked at three values) are updated from per-parameter slopes and ``kernel.prepare``
     (microseconds), after an exact first update where the value before it is off that line (a
     weight ramped in from 0, whose channel changes at 0); any other is evaluated exactly, the
-    symbols it reaches only (``reevaluate_symbols``, then the arrays filled again: about 1 ms
-    per update on the whole cat, where a whole ``Compiled.arrays`` takes 8–13 ms).
+    symbols it reaches only (``reevaluate_symbols``) and their slots of P and I (``update_params``):
+    about 0.3 ms per update on the whole cat, where a whole ``Compiled.arrays`` takes 8–13 ms.
     ``cuts``: (step, signal name) of the cut events."""
 
     def __init__(self, events: Sequence[Event], compiled, overrides: Mapping[str, float] | None, dt: float,
@@ -453,22 +453,31 @@ class ParamEvents:
             self.refresh = set()
         self.exact = [n for n in self.names if n not in self.slopes]
         self._values: dict[str, float] | None = None  # the symbols at the last exact update
+        self._at: dict[str, float] = {}  # the event parameters' values then
 
     def _exact_arrays(self):
         """The arrays for the current values, evaluated exactly: the symbols that the values
         changed since the last exact update reach are evaluated again (``reevaluate_symbols``:
-        the same floats as a whole evaluation, in a twentieth of its time on the whole cat)."""
-        from .lang.symbols import SymbolGraph, reevaluate_symbols
+        the same floats as a whole evaluation) and their P and I slots refilled in place
+        (``update_params``); the first time, the whole arrays are filled from the symbols."""
+        import numpy as np
 
-        if self._values is None:
-            self._graph = SymbolGraph(self.comp.model)
-            self._values, self._at = dict(self.base), {}
+        from .lang.symbols import SymbolGraph, reevaluate_symbols
+        from .lower import update_params
+
         changed = [n for n in self.names if self._at.get(n) != self.cur[n]]
         ov = {**self.overrides, **{n: self.cur[n] for n in self.names}}
-        self._values = reevaluate_symbols(self.comp.model, self._values, ov, changed, self._graph)
+        if self._values is None:
+            self._graph = SymbolGraph(self.comp.model)
+            self._values = reevaluate_symbols(self.comp.model, self.base, ov, changed, self._graph)
+            _, self._Px, _, self._Ix, D = self.comp.arrays_of(self._values, self.dt)
+        else:
+            self._values = reevaluate_symbols(self.comp.model, self._values, ov, changed, self._graph)
+            update_params(self.comp.layout, self._Px, self._Ix, self._values, changed + self._graph.reached(changed))
+            D = np.zeros(self.comp.layout.n_d)
+            self.comp.kernel.prepare(self._Px, self.dt, D)
         self._at = {n: self.cur[n] for n in self.names}
-        _, P, _, I, D = self.comp.arrays_of(self._values, self.dt)
-        return P, I, D
+        return self._Px.copy(), self._Ix.copy(), D
 
     def arrays_at(self, k_updates: Sequence[tuple[str, float]]):
         """Apply the (name, value) updates of one step; the new (P, I, D)."""

@@ -51,7 +51,7 @@ from .errors import UserError
 from .lang.expr import refs
 from .model import CheckedModel, Expr, KindDef, weight_sign
 
-__all__ = ["Layout", "KindBlock", "SynapseSlots", "lower", "fill_params", "expr_refs", "value_params"]
+__all__ = ["Layout", "KindBlock", "SynapseSlots", "lower", "fill_params", "update_params", "expr_refs", "value_params"]
 
 
 def expr_refs(e: Expr):
@@ -130,6 +130,14 @@ class Layout:
     @property
     def n_synapses(self) -> int:
         return len(self.synapses)
+
+    @cached_property
+    def p_slots(self) -> dict[str, tuple[int, ...]]:
+        """The P slots that hold each symbol's value (``p_symbols`` inverted)."""
+        out: dict[str, list[int]] = {}
+        for k, name in enumerate(self.p_symbols):
+            out.setdefault(name, []).append(k)
+        return {n: tuple(v) for n, v in out.items()}
 
     @cached_property
     def _neuron_index(self) -> dict[str, int]:
@@ -369,15 +377,26 @@ def fill_params(layout: Layout, symbol_values) -> tuple[np.ndarray, np.ndarray, 
         raise ValueError(f"no value for symbol {exc.args[0]!r}") from None
     P = P.reshape(layout.n_p)
     I = np.zeros(layout.n_i, dtype=np.int64)
-    bad = []
     for k, sy in enumerate(layout.synapses):
-        w = P[layout.w_base + k]
         I[layout.i_pre + k] = sy.pre_index
+    _set_slots(layout, P, I, range(len(layout.synapses)))
+    for ii, k in layout.signal_slots:
+        I[ii] = k
+    return P, X0, I
+
+
+def _set_slots(layout: Layout, P: np.ndarray, I: np.ndarray, synapses) -> None:
+    """The input slot of each synapse in ``synapses`` (indices), by the sign of its weight in P:
+    the one rule of which slot a weight feeds. E094 when its target does not accept that sign."""
+    bad = []
+    for k in synapses:
+        sy = layout.synapses[k]
+        w = P[layout.w_base + k]
         side = weight_sign(w, sy.pos_slot >= 0)  # a zero weight: see model.weight_sign
         if side == "pos":
-            slot, inh, ch, sign = sy.pos_slot, sy.pos_inhibitory, sy.channel_pos, "non-negative"
+            slot, sign = sy.pos_slot, "non-negative"
         elif side == "neg":
-            slot, inh, ch, sign = sy.neg_slot, sy.neg_inhibitory, sy.channel_neg, "negative"
+            slot, sign = sy.neg_slot, "negative"
         else:
             raise UserError("E094", f"synapse {sy.pre} -> {sy.post} ({sy.where}): weight {sy.weight} is NaN")
         if slot < 0:
@@ -393,6 +412,16 @@ def fill_params(layout: Layout, symbol_values) -> tuple[np.ndarray, np.ndarray, 
             f"synapse {sy.pre} -> {sy.post} ({sy.where}): weight {sy.weight} = {w:g} is {sign}, "
             f"but {sy.post} accepts only {accepted} weights from it{more}",
             "change the sign of the weight (--set NAME=VALUE) or give the target kind such an input")
-    for ii, k in layout.signal_slots:
-        I[ii] = k
-    return P, X0, I
+
+
+def update_params(layout: Layout, P: np.ndarray, I: np.ndarray, symbol_values, names) -> None:
+    """:func:`fill_params`'s P and I again, in place, where only the symbols ``names`` changed:
+    their P slots, and the input slot of each synapse whose weight is one of them (a parameter
+    event's exact update; the same arrays as a whole fill, tested)."""
+    changed = []
+    for name in names:
+        for k in layout.p_slots.get(name, ()):
+            P[k] = symbol_values[name]
+            changed.append(k)
+    n_syn = len(layout.synapses)
+    _set_slots(layout, P, I, sorted(k - layout.w_base for k in changed if 0 <= k - layout.w_base < n_syn))

@@ -386,14 +386,21 @@ def test_a_weight_ramped_in_from_zero_takes_the_slopes_after_one_exact_update(mo
     comp = compile_model(m)
     ov = sc.circuit_overrides(m)
     ev = parse_event_text("ramp param=coord_settle_hind from=0.2s to=0.6s start=0.5 value=0.85")
+    from npgdsl.lang import symbols as SY
+
     calls = {"n": 0}
-    real = type(comp).arrays_of  # every evaluation of the arrays ends here (Compiled.arrays too)
+    real, real_re = type(comp).arrays, SY.reevaluate_symbols  # a whole evaluation, an exact update
 
     def counting(self, *a, **k):
         calls["n"] += 1
         return real(self, *a, **k)
 
-    monkeypatch.setattr(type(comp), "arrays_of", counting)
+    def counting_re(*a, **k):
+        calls["n"] += 1
+        return real_re(*a, **k)
+
+    monkeypatch.setattr(type(comp), "arrays", counting)
+    monkeypatch.setattr(SY, "reevaluate_symbols", counting_re)
     fast, _ = run_circuit(m, sc, compiled=comp, overrides=ov, duration=0.8, events=[ev])
     n_fast = calls["n"]
     assert n_fast <= 6, n_fast  # the run's own arrays, the three slope probes, the first update

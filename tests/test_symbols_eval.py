@@ -184,3 +184,33 @@ def test_reevaluating_what_changed_gives_the_whole_evaluation():
         values = reevaluate_symbols(m, values, ov, changed, g)
         assert values == evaluate_symbols(m, ov)
         assert list(values) == [s.name for s in m.symbols]
+
+
+def test_updating_the_arrays_in_place_gives_the_whole_fill():
+    """lower.update_params: the P slots and synapse input slots of the symbols a change reaches,
+    refilled in place, equal a whole fill_params, including a weight that changes sign (its
+    input slot, here from 0 to positive) and one whose target refuses the new sign (E094, as a
+    whole fill says)."""
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.scenario import load_scenario
+    from npgdsl.frontend import check_files
+    from npgdsl.lang.symbols import SymbolGraph, reevaluate_symbols
+    import numpy as np
+
+    from npgdsl.lower import update_params
+
+    sc = load_scenario("cat")
+    m = check_files([sc.circuit], body_checker=body_checker(sc.body, sc.legs)).models[0]
+    layout, g = lower(m), SymbolGraph(m)
+    v0 = evaluate_symbols(m, {})
+    P, _, I = fill_params(layout, v0)
+    ov = {"coord_unload_force": 7.0, "coord_settle_hind": 0.5, "roll_kp": 3.0}
+    v1 = reevaluate_symbols(m, v0, ov, list(ov), g)
+    P1, _, I1 = fill_params(layout, v1)
+    assert not np.array_equal(I, I1)  # the settle rule's synapses changed their input slot at 0
+    update_params(layout, P, I, v1, list(ov) + g.reached(list(ov)))
+    assert np.array_equal(P, P1) and np.array_equal(I, I1)
+    v2 = reevaluate_symbols(m, v1, {**ov, "fore_aep_top": -0.1}, ["fore_aep_top"], g)  # X -> NF: inhibitory only
+    with pytest.raises(UserError) as e:
+        update_params(layout, P, I, v2, ["fore_aep_top"] + g.reached(["fore_aep_top"]))
+    assert e.value.code == "E094" and "NF" in e.value.message
