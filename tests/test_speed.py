@@ -83,6 +83,32 @@ def test_speed_rises_with_the_drive(circuit, scenario, param, drives, fixed):
     assert all(a + 0.03 < b for a, b in zip(v, v[1:])), f"{scenario}: speeds {v} at drives {drives}"
 
 
+def test_the_fore_top_is_reached_by_a_ramp():
+    """The forelegs past fore_drive_top (docs/speed.md): started at drive 2.5 and ramped to 3.5
+    over 3-8 s, at the rule's push, they walk faster than at 2.5 (the top terms searched from ramp
+    starts, speed_forelegs_top_ramp_tune.yaml); started at 3.5 they sit down (a start transient)."""
+    from npgdsl.analysis import analyze
+    from npgdsl.body.bind import body_checker
+    from npgdsl.body.sim import run_circuit
+    from npgdsl.events import parse_event_text
+
+    res = check_files([str(ROOT / "circuits/forelegs.circuit")],
+                      body_checker=body_checker(str(ROOT / "circuits/bodies/cat.yaml")))
+    assert res.ok
+    m = res.models[0]
+    ramp = parse_event_text("ramp param=fore_drive from=3s to=8s value=3.5")
+    r, comp = run_circuit(m, "forelegs", sets=["push=1.599N"], overrides={"fore_drive": 2.5}, duration=13.0,
+                          neurons=(), events=(ramp,))
+    top = analyze(r.trace, settle=10.0)
+    base = analyze(run_circuit(m, "forelegs", sets=["push=1.557N"], overrides={"fore_drive": 2.5}, compiled=comp,
+                               duration=6.0, neurons=())[0].trace, settle=3.0)
+    direct = analyze(run_circuit(m, "forelegs", sets=["push=1.599N"], overrides={"fore_drive": 3.5}, compiled=comp,
+                                 duration=3.0, neurons=())[0].trace, settle=0.5)
+    assert not top.fell and not base.fell and direct.fell
+    assert top.speed_mean > base.speed_mean + 0.02 and top.speed_mean > 0.88, (top.speed_mean, base.speed_mean)
+    assert abs(top.phase_left_right - 0.5) < 0.1
+
+
 def test_a_synergy_drive_that_is_not_a_neuron_is_a_diagnostic(tmp_path):
     """`synergy ... drive PATH`: PATH is resolved like any neuron reference, with its place."""
     src = (ROOT / "circuits/hindlegs.circuit").read_text()

@@ -10,6 +10,9 @@ push at each speed to the hind legs' steady reaction force at that speed; the hi
 viscous damper (support_damping, hindlegs.yaml), so that force is support_damping x speed. At each
 fore drive the push is where the sweep's push grid crosses push = support_damping x speed (linear
 interpolation between the two grid pushes that bracket it; every metric interpolated alike).
+Above fore drive RAMP_FROM (2.5) the forelegs sit down within 2 s when started at the drive (a
+start transient, docs/speed.md): the runs by the rule there start at RAMP_FROM and ramp the drive
+to its value over 3-8 s (a scenario event), 20 s, measured over 10-20 s.
 """
 from __future__ import annotations
 
@@ -21,6 +24,8 @@ import pandas as pd
 
 ROOT = Path(__file__).resolve().parents[1]
 HIND_DAMPING = 1.8  # N*s/m, circuits/scenarios/hindlegs.yaml support_damping
+RAMP_FROM = 2.5  # fore drives above it are reached by a ramp from it (docs/speed.md)
+RAMP = (3.0, 8.0, 20.0, 10.0)  # the ramp's start and end, the run's duration and its settle, s
 COLS = ["speed_mean", "cycle_period", "stance_duration", "swing_duration", "duty_factor",
         "cycle_period_cv", "phase_left_right"]
 
@@ -75,19 +80,31 @@ def rerun_by_rule(est: pd.DataFrame, iterations: int = 3) -> pd.DataFrame:
     to HIND_DAMPING x the speed of the previous run (``iterations`` runs; the last one reported)."""
     from npgdsl.analysis import analyze
     from npgdsl.body.sim import run_circuit
+    from npgdsl.events import parse_event_text
 
     res, comp = _checked("forelegs")
     rows = []
-    for _, e in est.iterrows():
-        push = e["push"] if not pd.isna(e["push"]) else 1.0
+    last = 1.0
+    for _, e in est.sort_values("fore_drive").iterrows():
+        drive = float(e["fore_drive"])
+        push = e["push"] if not pd.isna(e["push"]) else last  # no crossing on the grid: the drive below's push
+        ramp = drive > RAMP_FROM
+        t0, t1, dur, settle = RAMP if ramp else (None, None, None, 2.0)
         for _i in range(iterations):
-            r, _ = run_circuit(res.models[0], "forelegs", sets=[f"push={push}N"], overrides={"fore_drive": e["fore_drive"]},
-                               compiled=comp, neurons=("LF.npg", "RF.npg"))
-            s = analyze(r.trace, settle=2.0)
+            if ramp:
+                ev = parse_event_text(f"ramp param=fore_drive from={t0}s to={t1}s value={drive}")
+                r, _ = run_circuit(res.models[0], "forelegs", sets=[f"push={push}N"], overrides={"fore_drive": RAMP_FROM},
+                                   compiled=comp, neurons=("LF.npg", "RF.npg"), duration=dur, events=(ev,))
+            else:
+                r, _ = run_circuit(res.models[0], "forelegs", sets=[f"push={push}N"], overrides={"fore_drive": drive},
+                                   compiled=comp, neurons=("LF.npg", "RF.npg"))
+            s = analyze(r.trace, settle=settle)
             used, push = push, HIND_DAMPING * (s.speed_mean or 0.0)
+        last = push if s.speed_mean else last
         legs = [g for g in s.legs.values() if g.cycles > 0]
         m = (lambda f: float(np.mean([getattr(g, f) for g in legs])) if legs else np.nan)  # noqa: E731
-        row = {"fore_drive": e["fore_drive"], "push": used, "speed_mean": s.speed_mean,
+        row = {"fore_drive": drive, "push": used, "start": f"ramp from {RAMP_FROM:g}" if ramp else "at the drive",
+               "speed_mean": s.speed_mean,
                "cycle_period": m("cycle_period"), "stance_duration": m("stance_duration"),
                "swing_duration": m("swing_duration"), "duty_factor": m("duty_factor"),
                "cycle_period_cv": float(max(g.cycle_period_cv for g in legs)) if legs else np.nan,
@@ -184,6 +201,8 @@ def main():
     print("\n## forelegs, rerun at push = 1.8 N*s/m x the speed of the run before (rule: push / (1.8 N*s/m x "
           "speed); steady needs it within 5 % of 1)\n")
     print(table(fr, "fore_drive", extra=("push", "rule")))
+    print(f"\n(drives above {RAMP_FROM:g}: started at {RAMP_FROM:g} and ramped over {RAMP[0]:g}-{RAMP[1]:g} s, "
+          f"{RAMP[2]:g} s runs measured after {RAMP[3]:g} s)")
     print("\n| fore_drive | NPG extensor (s) | NPG flexor (s) |\n|---|---|---|")
     for _, r in fr.iterrows():
         print(f"| {r['fore_drive']:g} | {r['npg_extensor']:.3f} | {r['npg_flexor']:.3f} |")
