@@ -1,5 +1,6 @@
-# The forelegs past fore_drive_top, reached by a ramp (issue 11, docs/speed.md "What is not done",
-# fore top): the same top terms as speed_forelegs_top_tune.yaml, but every run starts at drive 2.5
+# The forelegs past fore_drive_top, reached by a ramp (issue 11, docs/speed.md "The fore top terms
+# searched from a ramp"; its best are circuits/forelegs.circuit's top values): the same top terms as
+# speed_forelegs_top_tune.yaml, but every run starts at drive 2.5
 # (a walk) and ramps the drive over 3-8 s (a scenario event) to 3.0, 3.25 or 3.5, with a push near
 # the paper's rule for 0.9-0.95 m/s, and is measured over 10-20 s. Direct starts at drive 2.75 or
 # more sit down within 2 s whatever these values (a start transient, docs/speed.md).
