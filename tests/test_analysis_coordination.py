@@ -345,7 +345,7 @@ def test_gait_switches_and_their_hysteresis_on_synthetic_footfalls():
     assert (down.from_gait, down.to_gait, down.strides) == ("trot", "walk", 1)
     assert down.t == pytest.approx(s.strides[21].t)
     assert down.speed == pytest.approx(0.3 + 0.25 * (1.6 + 1.2 + 0.8) / 3, abs=1e-3)
-    (h,) = gait_hysteresis([sw.model_dump() | {"from": sw.from_gait, "to": sw.to_gait} for sw in s.gait_switches])
+    (h,) = gait_hysteresis([sw.model_dump() for sw in s.gait_switches])
     assert h["gaits"] == ("walk", "trot") and h["width"] == pytest.approx(up.speed - down.speed)
     assert any(name == "gait switch" and "walk -> trot" in text and "2 strides between" in text
                for name, text in s.table())

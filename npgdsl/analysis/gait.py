@@ -246,7 +246,7 @@ def _mean(xs) -> float | None:
 def gait_switches(strides: Sequence[dict], hold: int = SWITCH_HOLD) -> list[dict]:
     """The switches between settled gaits in a run's strides (the module doc). Each stride is a
     dict with ``t``, ``period``, ``gait`` and optionally ``speed`` and ``drive``; each switch:
-    ``from``, ``to``, ``t``, ``t_from`` (the end of the old gait's last stride), ``strides``,
+    ``from_gait``, ``to_gait``, ``t``, ``t_from`` (the end of the old gait's last stride), ``strides``,
     ``speed``, ``drive`` (None where the strides lack them)."""
     runs: list[tuple[str, int, int]] = []  # (gait, first index, last index) of each run of one class
     for i, st in enumerate(strides):
@@ -261,7 +261,7 @@ def gait_switches(strides: Sequence[dict], hold: int = SWITCH_HOLD) -> list[dict
         if ga == gb:
             continue  # an excursion: the same gait again
         span = strides[ia:ib + 1]
-        out.append({"from": ga, "to": gb, "t": float(strides[ib]["t"]),
+        out.append({"from_gait": ga, "to_gait": gb, "t": float(strides[ib]["t"]),
                     "t_from": float(strides[ia]["t"] + strides[ia]["period"]), "strides": ib - ia - 1,
                     "speed": _mean(s.get("speed") for s in span), "drive": _mean(s.get("drive") for s in span)})
     return out
@@ -277,13 +277,13 @@ def gait_hysteresis(switches: Sequence[dict]) -> list[dict]:
         if i in used:
             continue
         j = next((j for j in range(i + 1, len(switches)) if j not in used
-                  and switches[j]["from"] == a["to"] and switches[j]["to"] == a["from"]), None)
+                  and switches[j]["from_gait"] == a["to_gait"] and switches[j]["to_gait"] == a["from_gait"]), None)
         if j is None:
             continue
         used.update((i, j))
         b = switches[j]
         up, down = a["speed"], b["speed"]
-        out.append({"gaits": (a["from"], a["to"]), "t_up": a["t"], "t_down": b["t"], "up": up, "down": down,
+        out.append({"gaits": (a["from_gait"], a["to_gait"]), "t_up": a["t"], "t_down": b["t"], "up": up, "down": down,
                     "width": (up - down) if up is not None and down is not None else None,
                     "drive_up": a["drive"], "drive_down": b["drive"]})
     return out

@@ -770,8 +770,7 @@ def _switches(trace, time, strides, ref: str) -> dict[str, Any]:
         for r, v in zip(rows, G.stride_means(rows, time, np.asarray(trace[dkey], dtype=float).reshape(-1))):
             r["drive"] = v
     return {"strides": tuple(Stride(**r) for r in rows),
-            "gait_switches": tuple(GaitSwitch(from_gait=sw.pop("from"), to_gait=sw.pop("to"), **sw)
-                                   for sw in G.gait_switches(rows))}
+            "gait_switches": tuple(GaitSwitch(**sw) for sw in G.gait_switches(rows))}
 
 
 def _attitude(trace, w) -> dict[str, Any]:

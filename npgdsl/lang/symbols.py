@@ -84,13 +84,19 @@ def evaluate_symbols(model: CheckedModel, overrides: Mapping[str, float] | None 
     for name in overrides:
         if name not in table:
             raise _unknown(name, table)
-    values: dict[str, float] = {n: float(v) for n, v in overrides.items()}
-    state: dict[str, int] = {}  # 1 = on the stack, 2 = done
-    for sym in model.symbols:
-        _visit(sym.name, [], table, values, state)
+    values = _evaluate_all(model, table, {n: float(v) for n, v in overrides.items()})
     if overrides:
         _check_domains(model, values, overrides)
     return {s.name: values[s.name] for s in model.symbols}
+
+
+def _evaluate_all(model: CheckedModel, table: Mapping[str, Symbol], values: dict[str, float]) -> dict[str, float]:
+    """Every symbol into ``values`` (which holds the overrides), each after the symbols its default
+    refers to: the insertion order is a topological order (SymbolGraph reads it)."""
+    state: dict[str, int] = {}  # 1 = on the stack, 2 = done
+    for sym in model.symbols:
+        _visit(sym.name, [], table, values, state)
+    return values
 
 
 def _check_domains(model: CheckedModel, values: Mapping[str, float], overrides: Mapping[str, float]) -> None:
@@ -105,8 +111,8 @@ def _check_domains(model: CheckedModel, values: Mapping[str, float], overrides: 
 
 class SymbolGraph:
     """Who depends on whom among a model's symbols: for re-evaluating only what a changed
-    override reaches (:func:`reevaluate_symbols`). ``order`` is a topological order (every
-    symbol after the symbols its default refers to)."""
+    override reaches (:func:`reevaluate_symbols`). ``rank`` numbers the symbols in the
+    evaluation's own order, every symbol after the symbols its default refers to."""
 
     def __init__(self, model: CheckedModel):
         self.table = symbol_table(model)
@@ -115,19 +121,7 @@ class SymbolGraph:
             for ref in dict.fromkeys(sexpr_refs(sym.default)):
                 if ref in self.users:
                     self.users[ref].append(sym.name)
-        order: dict[str, None] = {}
-        for sym in model.symbols:  # depth-first, references first (cycles are the evaluation's E093)
-            stack = [(sym.name, iter(dict.fromkeys(sexpr_refs(sym.default))))]
-            seen = {sym.name}
-            while stack:
-                name, it = stack[-1]
-                ref = next((r for r in it if r in self.table and r not in order and r not in seen), None)
-                if ref is None:
-                    stack.pop()
-                    order[name] = None
-                else:
-                    seen.add(ref)
-                    stack.append((ref, iter(dict.fromkeys(sexpr_refs(self.table[ref].default)))))
+        order = _evaluate_all(model, self.table, {})  # the evaluation's own order: references first
         self.rank = {n: i for i, n in enumerate(order)}
         self._reach: dict[frozenset, list[str]] = {}
 

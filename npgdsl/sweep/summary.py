@@ -193,10 +193,10 @@ def body_metrics(summary, trace: Mapping[str, np.ndarray], settle: float, diverg
 
         n = recovery(trace, min(e.t0 for e in events), settle=settle).get("strides")
         out["recovery_strides"], out["recovered"] = n, n is not None
-    sw = [{**x, "from": x["from_gait"], "to": x["to_gait"]} for x in d.get("gait_switches") or ()]
+    sw = list(d.get("gait_switches") or ())
     out["gait_switch_count"] = len(sw)
     h = next((x for x in gait_hysteresis(sw) if x["gaits"] == ("walk", "trot")), None)
-    first = next((x for x in sw if (x["from"], x["to"]) == ("walk", "trot")), None)
+    first = next((x for x in sw if (x["from_gait"], x["to_gait"]) == ("walk", "trot")), None)
     out["walk_trot_speed"] = first["speed"] if first else None
     out["trot_walk_speed"] = h["down"] if h else None
     out["walk_trot_hysteresis"] = h["width"] if h else None
